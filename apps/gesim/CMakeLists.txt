@@ -1,0 +1,1 @@
+# gesim command-line tool

@@ -1,0 +1,51 @@
+# Helpers shared by every module's CMakeLists.txt.
+
+# Compile options every gesim target gets.
+add_library(gesim_options INTERFACE)
+target_compile_options(gesim_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion)
+if(GESIM_WARNINGS_AS_ERRORS)
+  target_compile_options(gesim_options INTERFACE -Werror)
+endif()
+if(GESIM_SANITIZE)
+  target_compile_options(gesim_options INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(gesim_options INTERFACE -fsanitize=address,undefined)
+endif()
+install(TARGETS gesim_options EXPORT gesimTargets)
+
+# gesim_add_library(NAME SOURCES ... DEPS ...): library gesim_NAME exported as gesim::NAME.
+function(gesim_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(gesim_${name} ${ARG_SOURCES})
+  add_library(gesim::${name} ALIAS gesim_${name})
+  set_target_properties(gesim_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME gesim_${name}
+                                                 POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(gesim_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(gesim_${name} PUBLIC ${ARG_DEPS} PRIVATE gesim_options ${ARG_PRIVATE_DEPS})
+  install(TARGETS gesim_${name} EXPORT gesimTargets)
+endfunction()
+
+# gesim_add_test(NAME SOURCES ... DEPS ... [LABELS ...]): a GoogleTest executable under ctest.
+function(gesim_add_test name)
+  if(NOT GESIM_BUILD_TESTS)
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} gesim_options GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE GESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;${ARG_LABELS}")
+endfunction()
+
+# gesim_add_benchmark(NAME SOURCES ... DEPS ...): a Google Benchmark executable (never a test).
+function(gesim_add_benchmark name)
+  if(NOT GESIM_BUILD_BENCHMARKS)
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} gesim_options benchmark::benchmark
+                                        benchmark::benchmark_main)
+endfunction()

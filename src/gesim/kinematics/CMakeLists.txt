@@ -1,0 +1,1 @@
+# Owned by the kinematics module; see its sources.

@@ -1,0 +1,82 @@
+// The kinematic analysis of a System over time: per time step and per group in DAG order,
+// Newton-Raphson on the positions (from the predictor q + q'dt + q''dt^2/2), then the exact
+// velocity and acceleration solves with the Jacobian factorised at the converged position.
+// Step() neither allocates nor logs nor locks.
+#ifndef GESIM_KINEMATICS_SIMULATION_H_
+#define GESIM_KINEMATICS_SIMULATION_H_
+
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "gesim/kinematics/system.h"
+
+namespace gesim::kinematics {
+
+// The outcome of solving one time step. On failure the step names the group, the time and the
+// residual; the simulation keeps the last iterate so that a caller may continue.
+struct StepStatus {
+  enum class Failure { kNone, kSingularJacobian, kNoConvergence, kBranchFlip, kNonFinite };
+  Failure failure = Failure::kNone;
+  int group = -1;         // group index (System::groups order)
+  double time = 0.0;
+  int step = 0;
+  double residual = 0.0;  // ||Phi_g||_inf at the last iterate
+  int iterations = 0;
+  bool ok() const { return failure == Failure::kNone; }
+  // "group 'leg3' at t = 0.25 (step 250): no convergence after 25 iterations, residual 3.1e-4"
+  std::string Describe(const System& system) const;
+};
+
+// Per-group counters, accumulated over the run.
+struct GroupStats {
+  int last_iterations = 0;
+  long total_iterations = 0;
+  double max_residual = 0.0;  // largest converged ||Phi_g||_inf seen
+  int failures = 0;
+};
+
+class SimulationState;  // private buffers
+
+class Simulation {
+ public:
+  explicit Simulation(const System& system);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Assembles the initial configuration at t = 0 from the model's initial guesses, then solves
+  // velocity and acceleration.
+  StepStatus Initialise();
+
+  // Advances one step of tIncr.
+  StepStatus Step();
+
+  double time() const;
+  int step() const;
+  int step_count() const;  // round(tEnd / tIncr)
+
+  // Over all coordinates (fixed ones included), in System::coordinates() order.
+  std::span<const double> positions() const;
+  std::span<const double> velocities() const;
+  std::span<const double> accelerations() const;
+
+  // Value, first and second time derivative of every output, exact (not finite differences).
+  // Each span has System::output_count() entries.
+  void EvaluateOutputs(std::span<double> value, std::span<double> rate,
+                       std::span<double> acceleration) const;
+
+  // max ||Phi||_inf over all equations at the current positions.
+  double ConstraintResidual() const;
+
+  const std::vector<GroupStats>& group_stats() const;
+
+ private:
+  const System& system_;
+  std::unique_ptr<SimulationState> state_;
+};
+
+}  // namespace gesim::kinematics
+
+#endif  // GESIM_KINEMATICS_SIMULATION_H_

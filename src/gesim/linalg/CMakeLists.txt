@@ -1,0 +1,1 @@
+# Owned by the linalg module; see its sources.

@@ -1,0 +1,1 @@
+# Owned by the mechanisms module; see its sources.

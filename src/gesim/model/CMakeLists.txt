@@ -1,0 +1,1 @@
+# Owned by the model module; see its sources.

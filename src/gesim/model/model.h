@@ -1,0 +1,211 @@
+// The model document: what a model file says, element by element, with where each element was
+// written. It is plain data (no solver state): the reader fills it, the writer saves it, the
+// coherence check inspects it, the kinematics module compiles it, the studio edits it.
+//
+// Format and meaning of every field: docs/model-format.md.
+#ifndef GESIM_MODEL_MODEL_H_
+#define GESIM_MODEL_MODEL_H_
+
+#include <optional>
+#include <utility>
+#include <string>
+#include <vector>
+
+namespace gesim::model {
+
+inline constexpr int kFormatVersion = 1;
+
+// Where an element was written; line 0 when it was built in code.
+struct Location {
+  int line = 0;    // 1-based
+  int column = 0;  // 1-based
+};
+
+// A number of the model: a literal or an expression over parameters ("2*L1", "pi/2").
+// `text` is what was written (kept so that saving gives back the same file); `value` is its
+// evaluation. A Scalar built in code has empty `text` and is saved as its value.
+struct Scalar {
+  double value = 0.0;
+  std::string text;
+  Location where;
+
+  Scalar() = default;
+  Scalar(double v) : value(v) {}  // NOLINT(google-explicit-constructor): numbers are scalars
+  Scalar(double v, std::string t) : value(v), text(std::move(t)) {}
+};
+
+// A named number other fields may use.
+struct Parameter {
+  std::string name;
+  Scalar value;
+  Location where;
+};
+
+// A point or a vector of natural coordinates. A fixed one is a constant of the model; an unknown
+// one contributes `dimension` coordinates named NAME.x, NAME.y (, NAME.z), starting from `at`.
+struct Point {
+  std::string name;
+  std::vector<Scalar> at;  // dimension entries: the fixed position or the initial guess
+  bool fixed = false;
+  Location where;
+};
+using Vector = Point;  // a unit vector of natural coordinates; same fields
+
+// An operand of dot products, angles and linear combinations: a vector, or the difference of two
+// points (to - from).
+struct Operand {
+  std::string vector;  // set for a vector operand
+  std::string from;    // set (with `to`) for a point difference
+  std::string to;
+  bool is_vector() const { return !vector.empty(); }
+};
+
+// A motion law f(t) of a driver, with exact first and second derivatives.
+struct MotionLaw {
+  enum class Type { kConstant, kLinear, kHarmonic, kPolynomial, kTable };
+  Type type = Type::kConstant;
+  // constant: value. linear: value + rate*t.
+  // harmonic: offset + amplitude*sin(frequency*t + phase)   (frequency in rad/s)
+  Scalar value, rate, offset, amplitude, frequency, phase;
+  std::vector<Scalar> coefficients;  // polynomial: sum coefficients[k] * t^k
+  std::vector<Scalar> times;         // table: knots (strictly increasing) ...
+  std::vector<Scalar> values;        // ... and values; natural cubic spline, linear outside
+  Location where;
+};
+
+// A constraint: rigid-body conditions and joints, each one or more scalar equations.
+struct Constraint {
+  enum class Kind {
+    kDistance,     // |points[1] - points[0]| = length                                 (1)
+    kUnit,         // |vectors[0]| = 1                                                 (1)
+    kDot,          // a . b = value                                                     (1)
+    kLinear,       // target = base + sum coefficients[k] * terms[k]; target and base are
+                   // points (or both vectors; base may be empty for vectors)         (dim)
+    kSpherical,    // points[0] = points[1]                                            (dim)
+    kRevolute,     // points[0] = points[1]; in 3D also vectors[0] = vectors[1]        (dim or 6)
+    kUniversal,    // points[0] = points[1], vectors[0] . vectors[1] = 0                (4, 3D)
+    kCylindrical,  // vectors[0] = vectors[1] unless the same vector; (points[1] - points[0]) .
+                   // normals[k] = 0 for each normal (dim-1 of them)                  (2 or 5)
+    kPrismatic,    // cylindrical, plus lock[0] . lock[1] = 0 (no rotation about the axis)
+  };
+  std::string name;
+  Kind kind = Kind::kDistance;
+  std::vector<std::string> points;
+  std::vector<std::string> vectors;
+  std::vector<std::string> normals;  // cylindrical, prismatic
+  std::vector<std::string> lock;     // prismatic: two vectors kept perpendicular
+  Operand a, b;                      // dot
+  std::string target, base;          // linear
+  std::vector<Scalar> coefficients;  // linear
+  std::vector<Operand> terms;        // linear
+  Scalar length;                     // distance
+  Scalar value;                      // dot
+  Location where;
+};
+
+// A driver: an equation that prescribes a degree of freedom as a function of time.
+struct Driver {
+  enum class Kind {
+    kCoordinate,   // component `axis` (0 x, 1 y, 2 z) of `point` (point or vector) = law(t)
+    kDistance,     // |points[1] - points[0]| = law(t)
+    kAngle,        // angle from operand a to operand b, about `rotation_axis` (3D; the z axis
+                   // in 2D), = law(t), in radians
+    kOrientation,  // the frame vectors[0..2] (orthonormal u, v, w) = R(t) = Rz(yaw) Ry(pitch)
+                   // Rx(roll) applied to the axes: three equations        (3D only)
+  };
+  std::string name;
+  Kind kind = Kind::kCoordinate;
+  std::string point;
+  int axis = 0;
+  std::vector<std::string> points;
+  std::vector<std::string> vectors;
+  Operand a, b;
+  std::string rotation_axis;  // a fixed vector (3D angle driver)
+  MotionLaw law;              // coordinate, distance, angle
+  MotionLaw roll, pitch, yaw;  // orientation
+  Location where;
+};
+
+// A group of the Group Equations formulation: the unknowns it owns (points and vectors) and the
+// equations it owns (constraint and driver names). Its equations may also use unknowns of the
+// groups it depends on (connections).
+struct Group {
+  std::string name;
+  std::vector<std::string> unknowns;
+  std::vector<std::string> equations;
+  Location where;
+  Location unknowns_where;
+  Location equations_where;
+};
+
+// An edge of the DAG: `to` is solved after `from`.
+struct Connection {
+  std::string from;
+  std::string to;
+  Location where;
+};
+
+// A quantity written to the trajectory besides the coordinates.
+struct Output {
+  enum class Kind {
+    kDistance,    // |points[1] - points[0]|
+    kCoordinate,  // component `axis` of `point`
+    kAngle,       // planar angle of operand b measured from operand a (2D), or the unsigned
+                  // angle between them (3D)
+  };
+  std::string name;
+  Kind kind = Kind::kDistance;
+  std::vector<std::string> points;
+  std::string point;
+  int axis = 0;
+  Operand a, b;
+  Location where;
+};
+
+// How a run integrates and solves.
+struct Settings {
+  Scalar t_end = 1.0;                    // tEnd
+  Scalar t_incr = 1e-3;                  // tIncr
+  Scalar absolute_tolerance = 1e-12;     // on the Newton step, ||dq||_inf
+  Scalar relative_tolerance = 1e-12;     // on the Newton step relative to ||q||_inf
+  Scalar residual_tolerance = 1e-10;     // on ||Phi||_inf
+  int max_iterations = 25;               // Newton iterations per group and step
+  bool stop_on_failure = true;           // onFailure: stop | continue
+  bool write_coordinates = true;         // trajectory: every unknown coordinate (else outputs)
+  Location where;
+};
+
+struct Model {
+  int format_version = kFormatVersion;
+  std::string name;
+  std::string description;
+  int dimension = 3;  // 2 (planar) or 3 (spatial)
+  std::vector<Parameter> parameters;
+  std::vector<Point> points;
+  std::vector<Vector> vectors;
+  std::vector<Constraint> constraints;
+  std::vector<Driver> drivers;
+  std::vector<Group> groups;  // empty: one group owning every unknown and equation (global)
+  std::vector<Connection> connections;
+  std::vector<Output> outputs;
+  Settings settings;
+
+  // Look-ups by name; nullptr when absent.
+  const Point* FindPoint(const std::string& name) const;
+  const Vector* FindVector(const std::string& name) const;
+  const Constraint* FindConstraint(const std::string& name) const;
+  const Driver* FindDriver(const std::string& name) const;
+  const Group* FindGroup(const std::string& name) const;
+};
+
+// Number of scalar equations an element contributes in a model of `dimension`.
+int EquationCount(const Constraint& c, int dimension);
+int EquationCount(const Driver& d, int dimension);
+
+// Semantic equality: the same elements with the same values (locations and the spelling of
+// numbers ignored). Used by round-trip tests and by the studio's "modified" flag.
+bool SameModel(const Model& a, const Model& b);
+
+}  // namespace gesim::model
+
+#endif  // GESIM_MODEL_MODEL_H_

@@ -1,0 +1,1 @@
+# Owned by the output module; see its sources.
