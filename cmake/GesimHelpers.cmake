@@ -4,6 +4,10 @@
 add_library(gesim_options INTERFACE)
 target_compile_options(gesim_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion)
+# GCC 12 reports false -Wrestrict positives inside std::string's operator+ (GCC bug 105651).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(gesim_options INTERFACE -Wno-restrict)
+endif()
 if(GESIM_WARNINGS_AS_ERRORS)
   target_compile_options(gesim_options INTERFACE -Werror)
 endif()

@@ -1,1 +1,21 @@
-# Owned by the model module; see its sources.
+# The model document: file I/O (YAML, format v1), expressions, the structural coherence check.
+# yaml-cpp stays private: no header of this module names a yaml-cpp type.
+gesim_add_library(model
+  SOURCES model.cc expression.cc model_reader.cc model_writer.cc model_check.cc
+  DEPS gesim::core
+  PRIVATE_DEPS yaml-cpp)
+
+gesim_add_test(model_test
+  SOURCES model_test.cc expression_test.cc model_reader_test.cc model_writer_test.cc
+          model_check_test.cc model_format_doc_test.cc
+  DEPS gesim::model)
+
+# The JSON Schema against the documented examples, with Debian's python3-jsonschema and
+# python3-yaml (installed by scripts/bootstrap; the system interpreter, not a user's own).
+if(GESIM_BUILD_TESTS)
+  find_program(GESIM_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+  add_test(NAME model_schema_test
+           COMMAND ${GESIM_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/model_schema_test.py
+                   ${PROJECT_SOURCE_DIR}/docs)
+  set_tests_properties(model_schema_test PROPERTIES LABELS unit)
+endif()

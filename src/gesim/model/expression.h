@@ -1,6 +1,8 @@
-// Arithmetic expressions of model numbers: + - * / ^, parentheses, unary minus, the constants
-// pi and deg (pi/180), the functions sin cos tan asin acos atan atan2 sqrt abs exp log min max,
-// and parameter names.
+// Arithmetic expressions of model numbers: + - * / ^ (right associative, binds tighter than unary
+// minus: -2^2 = -4), parentheses, unary minus, the constants pi and deg (pi/180), the functions
+// sin cos tan asin acos atan sqrt abs exp log (one argument) and atan2 min max (two), and
+// parameter names. Domain errors are not errors here: sqrt(-1) gives NaN, 1/0 gives inf, and the
+// coherence check reports the non-finite number where it is used.
 #ifndef GESIM_MODEL_EXPRESSION_H_
 #define GESIM_MODEL_EXPRESSION_H_
 
@@ -12,13 +14,16 @@ namespace gesim::model {
 
 struct ExpressionResult {
   double value = 0.0;
-  std::string error;  // empty on success: "unknown parameter 'L3'", "unexpected ')' at 5"
+  std::string error;  // empty on success: "unknown parameter 'L3' at 1", "unexpected ')' at 5"
   bool ok() const { return error.empty(); }
 };
 
 // `lookup` returns a parameter's value, or nullopt when there is no such parameter.
 ExpressionResult Evaluate(const std::string& text,
                           const std::function<std::optional<double>(const std::string&)>& lookup);
+
+// True for the names expressions reserve (pi, deg and the functions): no parameter may use them.
+bool IsReservedName(const std::string& name);
 
 }  // namespace gesim::model
 

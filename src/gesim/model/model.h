@@ -7,8 +7,8 @@
 #define GESIM_MODEL_MODEL_H_
 
 #include <optional>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gesim::model {
@@ -81,12 +81,13 @@ struct Constraint {
     kDot,          // a . b = value                                                     (1)
     kLinear,       // target = base + sum coefficients[k] * terms[k]; target and base are
                    // points (or both vectors; base may be empty for vectors)         (dim)
-    kSpherical,    // points[0] = points[1]                                            (dim)
-    kRevolute,     // points[0] = points[1]; in 3D also vectors[0] = vectors[1]        (dim or 6)
+    kSpherical,    // points[0] = points[1] (two different points)                     (dim)
+    kRevolute,     // points[0] = points[1]; in 3D also vectors[0] = vectors[1]        (2 or 6)
     kUniversal,    // points[0] = points[1], vectors[0] . vectors[1] = 0                (4, 3D)
-    kCylindrical,  // vectors[0] = vectors[1] unless the same vector; (points[1] - points[0]) .
-                   // normals[k] = 0 for each normal (dim-1 of them)                  (2 or 5)
-    kPrismatic,    // cylindrical, plus lock[0] . lock[1] = 0 (no rotation about the axis)
+    kCylindrical,  // vectors[0] = vectors[1] unless the same vector (dim equations, else 0);
+                   // (points[1] - points[0]) . normals[k] = 0 for each normal (dim-1 of them)
+                   // 3D: 5 (or 2 with one shared vector); 2D: 3 (or 1)
+    kPrismatic,    // cylindrical, plus lock[0] . lock[1] = 0 (no rotation about the axis)  (+1)
   };
   std::string name;
   Kind kind = Kind::kDistance;
@@ -120,8 +121,8 @@ struct Driver {
   std::vector<std::string> points;
   std::vector<std::string> vectors;
   Operand a, b;
-  std::string rotation_axis;  // a fixed vector (3D angle driver)
-  MotionLaw law;              // coordinate, distance, angle
+  std::string rotation_axis;   // a fixed vector (3D angle driver)
+  MotionLaw law;               // coordinate, distance, angle
   MotionLaw roll, pitch, yaw;  // orientation
   Location where;
 };
@@ -164,14 +165,14 @@ struct Output {
 
 // How a run integrates and solves.
 struct Settings {
-  Scalar t_end = 1.0;                    // tEnd
-  Scalar t_incr = 1e-3;                  // tIncr
-  Scalar absolute_tolerance = 1e-12;     // on the Newton step, ||dq||_inf
-  Scalar relative_tolerance = 1e-12;     // on the Newton step relative to ||q||_inf
-  Scalar residual_tolerance = 1e-10;     // on ||Phi||_inf
-  int max_iterations = 25;               // Newton iterations per group and step
-  bool stop_on_failure = true;           // onFailure: stop | continue
-  bool write_coordinates = true;         // trajectory: every unknown coordinate (else outputs)
+  Scalar t_end = 1.0;                 // tEnd
+  Scalar t_incr = 1e-3;               // tIncr
+  Scalar absolute_tolerance = 1e-12;  // on the Newton step, ||dq||_inf
+  Scalar relative_tolerance = 1e-12;  // on the Newton step relative to ||q||_inf
+  Scalar residual_tolerance = 1e-10;  // on ||Phi||_inf
+  int max_iterations = 25;            // Newton iterations per group and step
+  bool stop_on_failure = true;        // onFailure: stop | continue
+  bool write_coordinates = true;      // trajectory: every unknown coordinate (else outputs)
   Location where;
 };
 
@@ -179,7 +180,8 @@ struct Model {
   int format_version = kFormatVersion;
   std::string name;
   std::string description;
-  int dimension = 3;  // 2 (planar) or 3 (spatial)
+  int dimension = 3;         // 2 (planar) or 3 (spatial)
+  Location dimension_where;  // where `dimension` was written (its range is checked later)
   std::vector<Parameter> parameters;
   std::vector<Point> points;
   std::vector<Vector> vectors;

@@ -1,0 +1,904 @@
+#include "gesim/model/model_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace gesim::model {
+
+namespace {
+
+constexpr double kUnitTolerance = 1e-9;
+constexpr double kMaxSteps = 1e8;
+
+std::string Join(const std::vector<std::string>& items, const std::string& separator = ", ") {
+  std::string out;
+  for (size_t i = 0; i < items.size(); ++i) out += (i ? separator : "") + items[i];
+  return out;
+}
+
+const char* AxisName(int axis) {
+  static const char* const kNames[] = {"x", "y", "z"};
+  return axis >= 0 && axis < 3 ? kNames[axis] : "?";
+}
+
+// What a reference must name.
+enum class Want { kPoint, kVector, kPointOrVector };
+
+struct Ref {
+  std::string name;
+  Want want;
+  std::string role;  // "points", "a", "target", ...
+};
+
+void AddOperand(std::vector<Ref>& refs, const Operand& op, const std::string& role) {
+  if (op.is_vector()) {
+    refs.push_back({op.vector, Want::kVector, role});
+  } else {
+    refs.push_back({op.from, Want::kPoint, role});
+    refs.push_back({op.to, Want::kPoint, role});
+  }
+}
+
+void AddNames(std::vector<Ref>& refs, const std::vector<std::string>& names, Want want,
+              const std::string& role) {
+  for (const std::string& n : names) refs.push_back({n, want, role});
+}
+
+// Every point and vector an equation mentions.
+std::vector<Ref> References(const Constraint& c) {
+  std::vector<Ref> refs;
+  AddNames(refs, c.points, Want::kPoint, "points");
+  AddNames(refs, c.vectors, Want::kVector,
+           c.kind == Constraint::Kind::kUnit ? "vector" : "vectors");
+  AddNames(refs, c.normals, Want::kVector, "normals");
+  AddNames(refs, c.lock, Want::kVector, "lock");
+  if (c.kind == Constraint::Kind::kDot) {
+    AddOperand(refs, c.a, "a");
+    AddOperand(refs, c.b, "b");
+  }
+  if (c.kind == Constraint::Kind::kLinear) {
+    refs.push_back({c.target, Want::kPointOrVector, "target"});
+    if (!c.base.empty()) refs.push_back({c.base, Want::kPointOrVector, "base"});
+    for (const Operand& t : c.terms) AddOperand(refs, t, "terms");
+  }
+  return refs;
+}
+
+std::vector<Ref> References(const Driver& d) {
+  std::vector<Ref> refs;
+  switch (d.kind) {
+    case Driver::Kind::kCoordinate:
+      refs.push_back({d.point, Want::kPointOrVector, "point"});
+      break;
+    case Driver::Kind::kDistance:
+      AddNames(refs, d.points, Want::kPoint, "points");
+      break;
+    case Driver::Kind::kAngle:
+      AddOperand(refs, d.a, "a");
+      AddOperand(refs, d.b, "b");
+      if (!d.rotation_axis.empty()) refs.push_back({d.rotation_axis, Want::kVector, "axis"});
+      break;
+    case Driver::Kind::kOrientation:
+      AddNames(refs, d.vectors, Want::kVector, "vectors");
+      break;
+  }
+  return refs;
+}
+
+std::vector<Ref> References(const Output& o) {
+  std::vector<Ref> refs;
+  switch (o.kind) {
+    case Output::Kind::kDistance:
+      AddNames(refs, o.points, Want::kPoint, "points");
+      break;
+    case Output::Kind::kCoordinate:
+      refs.push_back({o.point, Want::kPointOrVector, "point"});
+      break;
+    case Output::Kind::kAngle:
+      AddOperand(refs, o.a, "a");
+      AddOperand(refs, o.b, "b");
+      break;
+  }
+  return refs;
+}
+
+const char* KindName(Constraint::Kind k) {
+  switch (k) {
+    case Constraint::Kind::kDistance:
+      return "distance";
+    case Constraint::Kind::kUnit:
+      return "unit";
+    case Constraint::Kind::kDot:
+      return "dot";
+    case Constraint::Kind::kLinear:
+      return "linear";
+    case Constraint::Kind::kSpherical:
+      return "spherical";
+    case Constraint::Kind::kRevolute:
+      return "revolute";
+    case Constraint::Kind::kUniversal:
+      return "universal";
+    case Constraint::Kind::kCylindrical:
+      return "cylindrical";
+    case Constraint::Kind::kPrismatic:
+      return "prismatic";
+  }
+  return "?";
+}
+
+const char* KindName(Driver::Kind k) {
+  switch (k) {
+    case Driver::Kind::kCoordinate:
+      return "coordinate";
+    case Driver::Kind::kDistance:
+      return "distance";
+    case Driver::Kind::kAngle:
+      return "angle";
+    case Driver::Kind::kOrientation:
+      return "orientation";
+  }
+  return "?";
+}
+
+class Checker {
+ public:
+  explicit Checker(const Model& m) : m_(m) {}
+
+  Diagnostics Run() {
+    CheckModel();
+    CheckParameters();
+    CheckPoints();
+    for (const Constraint& c : m_.constraints) CheckConstraint(c);
+    for (const Driver& d : m_.drivers) CheckDriver(d);
+    CheckEquationNames();
+    CheckOutputs();
+    CheckSettings();
+    if (m_.groups.empty()) {
+      CheckGlobal();
+    } else {
+      CheckGroups();
+      CheckConnections();
+      CheckCycles();
+      CheckAncestors();
+    }
+    // File order; problems without a line (models built in code) first.
+    std::stable_sort(out_.begin(), out_.end(),
+                     [](const Diagnostic& a, const Diagnostic& b) { return a.line < b.line; });
+    return std::move(out_);
+  }
+
+ private:
+  void Add(const Location& where, const std::string& element, const std::string& message,
+           const std::string& hint, Diagnostic::Severity severity = Diagnostic::Severity::kError) {
+    Diagnostic d;
+    d.severity = severity;
+    d.line = where.line;
+    d.column = where.column;
+    d.element = element;
+    d.message = message;
+    d.hint = hint;
+    out_.push_back(std::move(d));
+  }
+
+  static Location At(const Scalar& s, const Location& fallback) {
+    return s.where.line > 0 ? s.where : fallback;
+  }
+
+  bool DimensionOk() const { return m_.dimension == 2 || m_.dimension == 3; }
+
+  // A finite number; `what` names it in the message.
+  bool Finite(const Scalar& s, const Location& where, const std::string& element,
+              const std::string& what) {
+    if (std::isfinite(s.value)) return true;
+    std::string written = s.text.empty() ? "" : " ('" + s.text + "')";
+    Add(At(s, where), element, what + " is not a finite number" + written,
+        "write a finite number; check for a division by zero or sqrt/log/acos of a value out of "
+        "range");
+    return false;
+  }
+
+  void FiniteAll(const std::vector<Scalar>& values, const Location& where,
+                 const std::string& element, const std::string& what) {
+    for (const Scalar& s : values) {
+      if (!Finite(s, where, element, what)) return;
+    }
+  }
+
+  void CheckModel() {
+    if (m_.format_version != kFormatVersion) {
+      Add({}, "", "unsupported format version " + std::to_string(m_.format_version),
+          "write 'gesim: " + std::to_string(kFormatVersion) + "'");
+    }
+    if (!DimensionOk()) {
+      Add(m_.dimension_where, "", "dimension must be 2 or 3, not " + std::to_string(m_.dimension),
+          "write dimension: 2 for a planar model or dimension: 3 for a spatial one");
+    }
+  }
+
+  void CheckParameters() {
+    std::map<std::string, const Parameter*> seen;
+    for (const Parameter& p : m_.parameters) {
+      if (p.name.empty()) {
+        Add(p.where, "", "a parameter has no name", "write {name: L1, value: 1.0}");
+        continue;
+      }
+      if (auto [it, inserted] = seen.emplace(p.name, &p); !inserted) {
+        Add(p.where, p.name,
+            "duplicate parameter name (first defined at line " +
+                std::to_string(it->second->where.line) + ")",
+            "rename one of the parameters");
+      }
+      Finite(p.value, p.where, p.name, "the value");
+    }
+  }
+
+  void CheckPoints() {
+    for (const auto* list : {&m_.points, &m_.vectors}) {
+      const bool vectors = list == &m_.vectors;
+      const std::string what = vectors ? "vector" : "point";
+      for (const Point& p : *list) {
+        if (p.name.empty()) {
+          Add(p.where, "", "a " + what + " has no name", "give it a name: {name: A, ...}");
+          continue;
+        }
+        if (auto [it, inserted] = coordinates_.emplace(p.name, &p); !inserted) {
+          const bool first_vector = IsVector(*it->second);
+          Add(p.where, p.name,
+              "duplicate name: a " + std::string(first_vector ? "vector" : "point") + " '" +
+                  p.name + "' is already defined at line " + std::to_string(it->second->where.line),
+              "points and vectors share one namespace; rename one of them");
+          continue;
+        }
+        if (DimensionOk() && p.at.size() != static_cast<size_t>(m_.dimension)) {
+          Add(p.where, p.name,
+              "has " + std::to_string(p.at.size()) + " coordinates but the model's dimension is " +
+                  std::to_string(m_.dimension),
+              "give exactly " + std::to_string(m_.dimension) + " coordinates");
+          continue;
+        }
+        bool finite = true;
+        for (const Scalar& s : p.at) {
+          if (!Finite(s, p.where, p.name, "a coordinate")) {
+            finite = false;
+            break;
+          }
+        }
+        if (vectors && p.fixed && finite) {
+          double norm2 = 0.0;
+          for (const Scalar& s : p.at) norm2 += s.value * s.value;
+          const double norm = std::sqrt(norm2);
+          if (std::fabs(norm - 1.0) > kUnitTolerance) {
+            Add(p.where, p.name,
+                "a fixed vector must have unit length, but its length is " + std::to_string(norm),
+                "divide its components by their norm (e.g. [0.6, 0.8, 0])");
+          }
+        }
+      }
+    }
+  }
+
+  bool IsVector(const Point& p) const {
+    return !m_.vectors.empty() && &p >= m_.vectors.data() &&
+           &p < m_.vectors.data() + m_.vectors.size();
+  }
+
+  // The element a name refers to, or nullptr.
+  const Point* Coordinate(const std::string& name) const {
+    auto it = coordinates_.find(name);
+    return it == coordinates_.end() ? nullptr : it->second;
+  }
+
+  // Checks that every reference names an existing point or vector of the right sort.
+  void CheckReferences(const std::vector<Ref>& refs, const Location& where,
+                       const std::string& element) {
+    for (const Ref& r : refs) {
+      const std::string sort = r.want == Want::kPoint    ? "point"
+                               : r.want == Want::kVector ? "vector"
+                                                         : "point or vector";
+      if (r.name.empty()) {
+        Add(where, element, "'" + r.role + "' is missing a " + sort, "name a " + sort);
+        continue;
+      }
+      const Point* p = Coordinate(r.name);
+      if (p == nullptr) {
+        Add(where, element, "'" + r.role + "' names an unknown " + sort + " '" + r.name + "'",
+            "declare '" + r.name + "' under " + (r.want == Want::kVector ? "vectors" : "points") +
+                ", or fix the spelling");
+        continue;
+      }
+      const bool is_vector = IsVector(*p);
+      if ((r.want == Want::kPoint && is_vector) || (r.want == Want::kVector && !is_vector)) {
+        Add(where, element,
+            "'" + r.role + "' needs a " + sort + ", but '" + r.name + "' is a " +
+                (is_vector ? "vector" : "point"),
+            r.want == Want::kPoint ? "name a point; a vector operand is written as a plain name, "
+                                     "a point difference as [FROM, TO]"
+                                   : "name a vector, or write the point difference as [FROM, TO]");
+      }
+    }
+  }
+
+  // `names` must hold `count` different names.
+  bool Distinct(const std::vector<std::string>& names, size_t count, const std::string& role,
+                const Location& where, const std::string& element, const std::string& sort) {
+    if (names.size() != count) {
+      Add(where, element,
+          "'" + role + "' must list " + std::to_string(count) + " " + sort + ", not " +
+              std::to_string(names.size()),
+          "write " + role + ": [" + (count == 3 ? "u, v, w" : "A, B") + "]");
+      return false;
+    }
+    for (size_t i = 0; i < names.size(); ++i) {
+      for (size_t j = i + 1; j < names.size(); ++j) {
+        if (names[i] == names[j] && !names[i].empty()) {
+          Add(where, element, "'" + role + "' names '" + names[i] + "' twice",
+              "name " + std::to_string(count) + " different " + sort +
+                  " (an element shared by two bodies needs no joint equation)");
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  void Only3D(const Location& where, const std::string& element, const std::string& what,
+              const std::string& hint) {
+    if (m_.dimension == 2) {
+      Add(where, element, what + " exists only in 3D models (this model is planar)", hint);
+    }
+  }
+
+  void CheckConstraint(const Constraint& c) {
+    const std::string& e = c.name;
+    const Location& w = c.where;
+    using K = Constraint::Kind;
+    CheckReferences(References(c), w, e);
+    switch (c.kind) {
+      case K::kDistance:
+        Distinct(c.points, 2, "points", w, e, "points");
+        if (Finite(c.length, w, e, "length") && c.length.value <= 0.0) {
+          Add(At(c.length, w), e, "length must be positive, not " + std::to_string(c.length.value),
+              "give the distance between the two points (> 0); to join two points use a "
+              "spherical joint");
+        }
+        break;
+      case K::kUnit:
+        Distinct(c.vectors, 1, "vector", w, e, "vector");
+        break;
+      case K::kDot:
+        if (Finite(c.value, w, e, "value") && c.a.is_vector() && c.b.is_vector() &&
+            std::fabs(c.value.value) > 1.0) {
+          Add(At(c.value, w), e,
+              "the dot product of two unit vectors lies in [-1, 1], not " +
+                  std::to_string(c.value.value),
+              "write the cosine of the angle between them, or angle: ANGLE");
+        }
+        break;
+      case K::kLinear: {
+        const Point* target = Coordinate(c.target);
+        const Point* base = Coordinate(c.base);
+        if (target != nullptr && !IsVector(*target) && c.base.empty()) {
+          Add(w, e, "a linear constraint on a point needs a base point",
+              "write base: P (target = base + sum of the terms)");
+        }
+        if (target != nullptr && base != nullptr && IsVector(*target) != IsVector(*base)) {
+          Add(w, e, "target and base must be both points or both vectors",
+              "change 'base' to a " + std::string(IsVector(*target) ? "vector" : "point"));
+        }
+        if (c.terms.empty()) {
+          Add(w, e, "a linear constraint needs at least one term",
+              "write terms: [[COEFFICIENT, OPERAND], ...]");
+        }
+        if (c.coefficients.size() != c.terms.size()) {
+          Add(w, e,
+              "has " + std::to_string(c.coefficients.size()) + " coefficients for " +
+                  std::to_string(c.terms.size()) + " terms",
+              "give one coefficient per term");
+        }
+        FiniteAll(c.coefficients, w, e, "a coefficient");
+        break;
+      }
+      case K::kSpherical:
+        Distinct(c.points, 2, "points", w, e, "points");
+        break;
+      case K::kRevolute:
+        Distinct(c.points, 2, "points", w, e, "points");
+        if (m_.dimension == 2 && !c.vectors.empty()) {
+          Add(w, e, "a planar revolute joint takes points only",
+              "remove 'vectors' (in 2D every rotation is about z)");
+        } else if (m_.dimension == 3) {
+          Distinct(c.vectors, 2, "vectors", w, e, "vectors (the two bodies' axes)");
+        }
+        break;
+      case K::kUniversal:
+        Only3D(w, e, "a universal joint", "use a revolute joint in a planar model");
+        Distinct(c.points, 2, "points", w, e, "points");
+        Distinct(c.vectors, 2, "vectors", w, e, "vectors (one per body, kept perpendicular)");
+        break;
+      case K::kCylindrical:
+      case K::kPrismatic:
+        Distinct(c.points, 2, "points", w, e, "points (one on each body's axis)");
+        if (c.vectors.size() != 2) {
+          Add(w, e,
+              "'vectors' must list 2 vectors (the axis on each body), not " +
+                  std::to_string(c.vectors.size()),
+              "write vectors: [u1, u2], or [u, u] when both bodies share the axis vector");
+        }
+        if (DimensionOk() && c.normals.size() != static_cast<size_t>(m_.dimension - 1)) {
+          Add(w, e,
+              "'normals' must list " + std::to_string(m_.dimension - 1) + " vector" +
+                  (m_.dimension == 3 ? "s" : "") + " perpendicular to the axis in " +
+                  std::to_string(m_.dimension) + "D, not " + std::to_string(c.normals.size()),
+              m_.dimension == 3 ? "write normals: [n1, n2]" : "write normals: [n]");
+        }
+        if (c.kind == K::kPrismatic) {
+          Distinct(c.lock, 2, "lock", w, e, "vectors (one per body, kept perpendicular)");
+        }
+        break;
+    }
+  }
+
+  void CheckLaw(const MotionLaw& law, const Location& fallback, const std::string& e,
+                const std::string& key) {
+    const Location w = law.where.line > 0 ? law.where : fallback;
+    using T = MotionLaw::Type;
+    switch (law.type) {
+      case T::kConstant:
+        Finite(law.value, w, e, key + ".value");
+        break;
+      case T::kLinear:
+        Finite(law.value, w, e, key + ".value");
+        Finite(law.rate, w, e, key + ".rate");
+        break;
+      case T::kHarmonic:
+        Finite(law.offset, w, e, key + ".offset");
+        Finite(law.amplitude, w, e, key + ".amplitude");
+        Finite(law.frequency, w, e, key + ".frequency");
+        Finite(law.phase, w, e, key + ".phase");
+        break;
+      case T::kPolynomial:
+        if (law.coefficients.empty()) {
+          Add(w, e, "the polynomial law '" + key + "' has no coefficients",
+              "write coefficients: [c0, c1, ...] (c0 + c1 t + ...)");
+        }
+        FiniteAll(law.coefficients, w, e, key + " coefficient");
+        break;
+      case T::kTable: {
+        if (law.times.size() < 2) {
+          Add(w, e,
+              "the table law '" + key + "' needs at least 2 knots, not " +
+                  std::to_string(law.times.size()),
+              "give t: [t0, t1, ...] and values: [...] with 2 or more entries");
+        }
+        if (law.times.size() != law.values.size()) {
+          Add(w, e,
+              "the table law '" + key + "' has " + std::to_string(law.times.size()) +
+                  " times but " + std::to_string(law.values.size()) + " values",
+              "give one value per time");
+        }
+        FiniteAll(law.times, w, e, key + " time");
+        FiniteAll(law.values, w, e, key + " value");
+        for (size_t i = 1; i < law.times.size(); ++i) {
+          if (!(law.times[i].value > law.times[i - 1].value)) {
+            Add(At(law.times[i], w), e,
+                "the times of table law '" + key + "' must increase strictly, but t[" +
+                    std::to_string(i) + "] = " + std::to_string(law.times[i].value) + " follows " +
+                    std::to_string(law.times[i - 1].value),
+                "sort the knots by time and remove repeated times");
+            break;
+          }
+        }
+        break;
+      }
+    }
+  }
+
+  void CheckAxis(int axis, const Location& w, const std::string& e) {
+    if (DimensionOk() && (axis < 0 || axis >= m_.dimension)) {
+      Add(w, e,
+          std::string("axis ") + AxisName(axis) + " does not exist in a " +
+              std::to_string(m_.dimension) + "D model",
+          m_.dimension == 2 ? "use axis: x or y" : "use axis: x, y or z");
+    }
+  }
+
+  void CheckDriver(const Driver& d) {
+    const std::string& e = d.name;
+    const Location& w = d.where;
+    using K = Driver::Kind;
+    CheckReferences(References(d), w, e);
+    switch (d.kind) {
+      case K::kCoordinate:
+        CheckAxis(d.axis, w, e);
+        CheckLaw(d.law, w, e, "law");
+        break;
+      case K::kDistance:
+        Distinct(d.points, 2, "points", w, e, "points");
+        CheckLaw(d.law, w, e, "law");
+        break;
+      case K::kAngle:
+        if (m_.dimension == 3 && d.rotation_axis.empty()) {
+          Add(w, e, "a spatial angle driver needs the axis it measures about",
+              "add axis: N, a fixed unit vector perpendicular to both operands");
+        } else if (m_.dimension == 2 && !d.rotation_axis.empty()) {
+          Add(w, e, "a planar angle driver takes no axis", "remove 'axis' (in 2D it is z)");
+        } else if (const Point* axis = Coordinate(d.rotation_axis);
+                   axis != nullptr && IsVector(*axis) && !axis->fixed) {
+          Add(w, e, "the axis '" + d.rotation_axis + "' of an angle driver must be a fixed vector",
+              "use a fixed vector as the axis");
+        }
+        CheckLaw(d.law, w, e, "law");
+        break;
+      case K::kOrientation:
+        Only3D(w, e, "an orientation driver", "drive a planar body with an angle driver");
+        Distinct(d.vectors, 3, "vectors", w, e, "vectors (the frame u, v, w)");
+        CheckLaw(d.roll, w, e, "roll");
+        CheckLaw(d.pitch, w, e, "pitch");
+        CheckLaw(d.yaw, w, e, "yaw");
+        break;
+    }
+  }
+
+  void CheckEquationNames() {
+    auto add = [&](const std::string& name, const Location& where, const std::string& what,
+                   int count) {
+      if (name.empty()) {
+        Add(where, "", "a " + what + " has no name", "give it a name: {name: c1, ...}");
+        return;
+      }
+      if (auto [it, inserted] = equations_.emplace(name, Equation{where, count}); !inserted) {
+        Add(where, name,
+            "duplicate name: an equation '" + name + "' is already defined at line " +
+                std::to_string(it->second.where.line),
+            "constraints and drivers share one namespace; rename one of them");
+      }
+    };
+    const int dim = m_.dimension;
+    for (const Constraint& c : m_.constraints) {
+      add(c.name, c.where, std::string(KindName(c.kind)) + " constraint", EquationCount(c, dim));
+    }
+    for (const Driver& d : m_.drivers) {
+      add(d.name, d.where, std::string(KindName(d.kind)) + " driver", EquationCount(d, dim));
+    }
+  }
+
+  void CheckOutputs() {
+    std::map<std::string, const Output*> seen;
+    for (const Output& o : m_.outputs) {
+      if (o.name.empty()) {
+        Add(o.where, "", "an output has no name", "give it a name: {name: x1, ...}");
+      } else if (auto [it, inserted] = seen.emplace(o.name, &o); !inserted) {
+        Add(o.where, o.name,
+            "duplicate output name (first defined at line " +
+                std::to_string(it->second->where.line) + ")",
+            "rename one of the outputs");
+      }
+      CheckReferences(References(o), o.where, o.name);
+      if (o.kind == Output::Kind::kCoordinate) CheckAxis(o.axis, o.where, o.name);
+      if (o.kind == Output::Kind::kDistance) {
+        Distinct(o.points, 2, "points", o.where, o.name, "points");
+      }
+    }
+  }
+
+  void CheckSettings() {
+    const Settings& s = m_.settings;
+    auto positive = [&](const Scalar& v, const std::string& key, const std::string& hint) {
+      if (!Finite(v, s.where, "settings", key)) return false;
+      if (v.value <= 0.0) {
+        Add(At(v, s.where), "settings", key + " must be positive, not " + std::to_string(v.value),
+            hint);
+        return false;
+      }
+      return true;
+    };
+    const bool t_end = positive(s.t_end, "tEnd", "give the duration of the run in seconds");
+    const bool t_incr = positive(s.t_incr, "tIncr", "give the time step in seconds");
+    if (t_end && t_incr && s.t_end.value / s.t_incr.value > kMaxSteps) {
+      Add(At(s.t_incr, s.where), "settings",
+          "tEnd / tIncr = " + std::to_string(s.t_end.value / s.t_incr.value) +
+              " steps is more than the limit of 1e8",
+          "increase tIncr or shorten tEnd");
+    }
+    positive(s.absolute_tolerance, "absoluteTolerance", "give a small positive tolerance (1e-12)");
+    positive(s.relative_tolerance, "relativeTolerance", "give a small positive tolerance (1e-12)");
+    positive(s.residual_tolerance, "residualTolerance", "give a small positive tolerance (1e-10)");
+    if (s.max_iterations < 1) {
+      Add(s.where, "settings",
+          "maxIterations must be at least 1, not " + std::to_string(s.max_iterations),
+          "give the Newton-Raphson iteration limit per group and step (25)");
+    }
+  }
+
+  int UnknownCount() const {
+    int n = 0;
+    for (const auto* list : {&m_.points, &m_.vectors}) {
+      for (const Point& p : *list) n += p.fixed ? 0 : 1;
+    }
+    return n;
+  }
+
+  void CheckGlobal() {
+    if (!m_.connections.empty()) {
+      Add(m_.connections.front().where, "", "connections are given but there are no groups",
+          "define the groups they connect, or remove the connections");
+    }
+    if (!DimensionOk()) return;
+    int equations = 0;
+    for (const Constraint& c : m_.constraints) equations += EquationCount(c, m_.dimension);
+    for (const Driver& d : m_.drivers) equations += EquationCount(d, m_.dimension);
+    const int coordinates = UnknownCount() * m_.dimension;
+    if (equations == coordinates) return;
+    // The drivers set the mobility, so the mismatch is reported where they are.
+    Location where;
+    if (!m_.drivers.empty()) {
+      where = m_.drivers.front().where;
+    } else if (!m_.constraints.empty()) {
+      where = m_.constraints.front().where;
+    } else if (!m_.points.empty()) {
+      where = m_.points.front().where;
+    }
+    Add(where, "",
+        "the model has " + std::to_string(coordinates) + " unknown coordinates but " +
+            std::to_string(equations) + " equations (constraints and drivers)",
+        equations < coordinates ? "add " + std::to_string(coordinates - equations) +
+                                      " driver or constraint equations, or fix more points"
+                                : "remove " + std::to_string(equations - coordinates) +
+                                      " equations (redundant constraints or too many drivers)");
+  }
+
+  void CheckGroups() {
+    std::map<std::string, size_t> group_index;
+    std::map<std::string, size_t> equation_owner;
+    for (size_t gi = 0; gi < m_.groups.size(); ++gi) {
+      const Group& g = m_.groups[gi];
+      const Location uw = g.unknowns_where.line > 0 ? g.unknowns_where : g.where;
+      const Location ew = g.equations_where.line > 0 ? g.equations_where : g.where;
+      if (g.name.empty()) {
+        Add(g.where, "", "a group has no name", "give it a name: {name: g1, ...}");
+      } else if (auto [it, inserted] = group_index.emplace(g.name, gi); !inserted) {
+        Add(g.where, g.name,
+            "duplicate group name (first defined at line " +
+                std::to_string(m_.groups[it->second].where.line) + ")",
+            "rename one of the groups");
+      }
+      int coordinates = 0;
+      int equations = 0;
+      for (const std::string& u : g.unknowns) {
+        const Point* p = Coordinate(u);
+        if (p == nullptr) {
+          Add(uw, g.name, "unknowns names '" + u + "', which is neither a point nor a vector",
+              "declare '" + u + "' under points or vectors, or fix the spelling");
+          continue;
+        }
+        if (p->fixed) {
+          Add(uw, g.name, "'" + u + "' is fixed, so it cannot be an unknown of a group",
+              "remove '" + u + "' from unknowns, or make it an unknown with at: [...]");
+          continue;
+        }
+        if (auto [it, inserted] = owner_.emplace(u, gi); !inserted) {
+          const std::string other = m_.groups[it->second].name;
+          Add(uw, g.name,
+              "'" + u + "' is already an unknown of group '" + other + "'" +
+                  (it->second == gi ? " (listed twice)" : ""),
+              "list each unknown in exactly one group");
+          continue;
+        }
+        coordinates += m_.dimension;
+      }
+      std::vector<std::string> counts;
+      for (const std::string& q : g.equations) {
+        auto eq = equations_.find(q);
+        if (eq == equations_.end()) {
+          Add(ew, g.name, "equations names '" + q + "', which is neither a constraint nor a driver",
+              "declare '" + q + "' under constraints or drivers, or fix the spelling");
+          continue;
+        }
+        if (auto [it, inserted] = equation_owner.emplace(q, gi); !inserted) {
+          Add(ew, g.name,
+              "the equation '" + q + "' already belongs to group '" + m_.groups[it->second].name +
+                  "'" + (it->second == gi ? " (listed twice)" : ""),
+              "list each constraint and driver in exactly one group");
+          continue;
+        }
+        equations += eq->second.count;
+        counts.push_back(q + ": " + std::to_string(eq->second.count));
+      }
+      if (DimensionOk() && coordinates != equations) {
+        Add(g.where, g.name,
+            "the group is not square: " + std::to_string(coordinates) + " unknown coordinates (" +
+                std::to_string(coordinates / m_.dimension) + " unknowns x " +
+                std::to_string(m_.dimension) + ") but " + std::to_string(equations) +
+                " equations (" + Join(counts) + ")",
+            "give the group as many scalar equations as unknown coordinates: add or move "
+            "unknowns or equations");
+      }
+    }
+    group_index_ = std::move(group_index);
+    for (const auto* list : {&m_.points, &m_.vectors}) {
+      for (const Point& p : *list) {
+        if (!p.fixed && !p.name.empty() && owner_.count(p.name) == 0 && Coordinate(p.name) == &p) {
+          Add(p.where, p.name,
+              std::string("the unknown ") + (IsVector(p) ? "vector" : "point") +
+                  " belongs to no group",
+              "add '" + p.name + "' to the unknowns of the group that solves it");
+        }
+      }
+    }
+    auto unowned = [&](const std::string& name, const Location& where) {
+      if (!name.empty() && equation_owner.count(name) == 0 &&
+          equations_.at(name).where.line == where.line) {
+        Add(where, name, "the equation belongs to no group",
+            "add '" + name + "' to the equations of one group");
+      }
+    };
+    for (const Constraint& c : m_.constraints) unowned(c.name, c.where);
+    for (const Driver& d : m_.drivers) unowned(d.name, d.where);
+    equation_owner_ = std::move(equation_owner);
+  }
+
+  void CheckConnections() {
+    std::set<std::pair<std::string, std::string>> seen;
+    edges_.assign(m_.groups.size(), {});
+    for (size_t ci = 0; ci < m_.connections.size(); ++ci) {
+      const Connection& c = m_.connections[ci];
+      bool ok = true;
+      for (const auto& [role, name] : {std::pair{"from", &c.from}, std::pair{"to", &c.to}}) {
+        if (group_index_.count(*name) == 0) {
+          Add(c.where, *name,
+              std::string("the connection's '") + role + "' names an unknown group '" + *name + "'",
+              "name one of the groups, or fix the spelling");
+          ok = false;
+        }
+      }
+      if (!ok) continue;
+      if (!seen.emplace(c.from, c.to).second) {
+        Add(c.where, c.to, "the connection from '" + c.from + "' to '" + c.to + "' is repeated",
+            "remove the repeated connection", Diagnostic::Severity::kWarning);
+        continue;
+      }
+      edges_[group_index_.at(c.from)].push_back({group_index_.at(c.to), ci});
+    }
+  }
+
+  // Kahn's algorithm leaves exactly the groups on or after a cycle; walking back through
+  // predecessors that are left finds each cycle once.
+  void CheckCycles() {
+    const size_t n = m_.groups.size();
+    std::vector<int> indegree(n, 0);
+    std::vector<std::vector<std::pair<size_t, size_t>>> preds(n);
+    for (size_t u = 0; u < n; ++u) {
+      for (const auto& [v, ci] : edges_[u]) {
+        ++indegree[v];
+        preds[v].push_back({u, ci});
+      }
+    }
+    std::vector<size_t> queue;
+    for (size_t u = 0; u < n; ++u) {
+      if (indegree[u] == 0) queue.push_back(u);
+    }
+    std::vector<bool> removed(n, false);
+    for (size_t i = 0; i < queue.size(); ++i) {
+      removed[queue[i]] = true;
+      for (const auto& [v, ci] : edges_[queue[i]]) {
+        if (--indegree[v] == 0) queue.push_back(v);
+      }
+    }
+    std::vector<int> state(n, 0);  // 0 unseen, 1 on the current walk, 2 explained
+    for (size_t start = 0; start < n; ++start) {
+      if (removed[start] || state[start] != 0) continue;
+      std::vector<size_t> walk;
+      std::vector<size_t> via;  // walk[k] is reached from walk[k+1] by connection via[k]
+      size_t u = start;
+      while (state[u] == 0) {
+        state[u] = 1;
+        walk.push_back(u);
+        for (const auto& [p, ci] : preds[u]) {
+          if (!removed[p]) {
+            via.push_back(ci);
+            u = p;
+            break;
+          }
+        }
+      }
+      if (state[u] == 1) {
+        // A new cycle: the walk from u's position on, in reverse, is the forward cycle.
+        const size_t k = static_cast<size_t>(std::find(walk.begin(), walk.end(), u) - walk.begin());
+        std::vector<size_t> cycle(walk.rbegin(), walk.rend() - static_cast<long>(k));
+        // Start at the group written first, so that the message does not depend on the walk.
+        std::rotate(cycle.begin(), std::min_element(cycle.begin(), cycle.end()), cycle.end());
+        std::vector<std::string> names;
+        for (size_t g : cycle) names.push_back(m_.groups[g].name);
+        names.push_back(names.front());
+        size_t closing = 0;
+        for (size_t i = k; i < via.size(); ++i) closing = std::max(closing, via[i]);
+        Add(m_.connections[closing].where, names.front(),
+            "the connections form a cycle: " + Join(names, " -> "),
+            "the groups must form a DAG: remove one of these connections, or merge the groups "
+            "into one");
+      }
+      for (size_t w : walk) state[w] = 2;
+    }
+  }
+
+  // Whether `a` is solved before `g`: `a` reaches `g` through connections.
+  bool IsAncestor(size_t a, size_t g) {
+    auto it = ancestors_.find(g);
+    if (it == ancestors_.end()) {
+      if (preds_.empty()) {
+        preds_.resize(m_.groups.size());
+        for (size_t u = 0; u < edges_.size(); ++u) {
+          for (const auto& [v, ci] : edges_[u]) preds_[v].push_back(u);
+        }
+      }
+      std::vector<bool> reach(m_.groups.size(), false);
+      std::vector<size_t> stack = {g};
+      while (!stack.empty()) {
+        const size_t v = stack.back();
+        stack.pop_back();
+        for (size_t p : preds_[v]) {
+          if (!reach[p]) {
+            reach[p] = true;
+            stack.push_back(p);
+          }
+        }
+      }
+      it = ancestors_.emplace(g, std::move(reach)).first;
+    }
+    return it->second[a];
+  }
+
+  template <typename E>
+  void CheckUses(const E& eq, const char* what) {
+    auto owner = equation_owner_.find(eq.name);
+    if (owner == equation_owner_.end()) return;
+    const size_t g = owner->second;
+    const Group& group = m_.groups[g];
+    std::set<std::string> reported;
+    for (const Ref& r : References(eq)) {
+      auto it = owner_.find(r.name);
+      if (it == owner_.end() || it->second == g || IsAncestor(it->second, g)) continue;
+      if (!reported.insert(r.name).second) continue;
+      const std::string other = m_.groups[it->second].name;
+      Add(group.equations_where.line > 0 ? group.equations_where : group.where, group.name,
+          std::string(what) + " '" + eq.name + "' of group '" + group.name + "' uses '" + r.name +
+              "', an unknown of group '" + other + "', which is not solved before '" + group.name +
+              "'",
+          "add the connection {from: " + other + ", to: " + group.name + "}, or move '" + eq.name +
+              "' to group '" + other + "'");
+    }
+  }
+
+  void CheckAncestors() {
+    for (const Constraint& c : m_.constraints) CheckUses(c, "constraint");
+    for (const Driver& d : m_.drivers) CheckUses(d, "driver");
+  }
+
+  struct Equation {
+    Location where;
+    int count = 0;
+  };
+
+  const Model& m_;
+  Diagnostics out_;
+  std::map<std::string, const Point*> coordinates_;  // points and vectors, first definition
+  std::map<std::string, Equation> equations_;        // constraints and drivers, first definition
+  std::map<std::string, size_t> group_index_;
+  std::map<std::string, size_t> owner_;                        // unknown -> group
+  std::map<std::string, size_t> equation_owner_;               // equation -> group
+  std::vector<std::vector<std::pair<size_t, size_t>>> edges_;  // group -> (group, connection)
+  std::vector<std::vector<size_t>> preds_;
+  std::map<size_t, std::vector<bool>> ancestors_;
+};
+
+}  // namespace
+
+Diagnostics CheckStructure(const Model& model) { return Checker(model).Run(); }
+
+}  // namespace gesim::model

@@ -1,0 +1,121 @@
+#include "gesim/model/model.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace gesim::model {
+namespace {
+
+Constraint Make(Constraint::Kind kind) {
+  Constraint c;
+  c.kind = kind;
+  return c;
+}
+
+TEST(ModelTest, FindReturnsTheElementOrNull) {
+  Model m;
+  m.points.push_back({"A", {0.0, 0.0}, true, {}});
+  m.vectors.push_back({"u", {1.0, 0.0}, false, {}});
+  m.constraints.push_back(Make(Constraint::Kind::kUnit));
+  m.constraints.back().name = "uu";
+  Driver d;
+  d.name = "phi";
+  m.drivers.push_back(d);
+  m.groups.push_back({"g", {"u"}, {"uu"}, {}, {}, {}});
+  EXPECT_EQ(m.FindPoint("A"), &m.points[0]);
+  EXPECT_EQ(m.FindPoint("u"), nullptr);  // vectors are not points
+  EXPECT_EQ(m.FindVector("u"), &m.vectors[0]);
+  EXPECT_EQ(m.FindConstraint("uu"), &m.constraints[0]);
+  EXPECT_EQ(m.FindDriver("phi"), &m.drivers[0]);
+  EXPECT_EQ(m.FindGroup("g"), &m.groups[0]);
+  EXPECT_EQ(m.FindGroup("h"), nullptr);
+}
+
+TEST(ModelTest, EquationCountsFollowTheDocumentedEquations) {
+  using K = Constraint::Kind;
+  EXPECT_EQ(EquationCount(Make(K::kDistance), 3), 1);
+  EXPECT_EQ(EquationCount(Make(K::kUnit), 2), 1);
+  EXPECT_EQ(EquationCount(Make(K::kDot), 3), 1);
+  EXPECT_EQ(EquationCount(Make(K::kLinear), 2), 2);
+  EXPECT_EQ(EquationCount(Make(K::kLinear), 3), 3);
+  EXPECT_EQ(EquationCount(Make(K::kSpherical), 3), 3);
+  EXPECT_EQ(EquationCount(Make(K::kRevolute), 2), 2);  // the shared point only
+  EXPECT_EQ(EquationCount(Make(K::kRevolute), 3), 6);  // point and axis
+  EXPECT_EQ(EquationCount(Make(K::kUniversal), 3), 4);
+  Constraint cyl = Make(K::kCylindrical);
+  cyl.vectors = {"u1", "u2"};
+  EXPECT_EQ(EquationCount(cyl, 3), 5);  // 3 (u1 = u2) + 2 normals
+  EXPECT_EQ(EquationCount(cyl, 2), 3);  // 2 (u1 = u2) + 1 normal
+  cyl.vectors = {"u", "u"};
+  EXPECT_EQ(EquationCount(cyl, 3), 2);  // shared axis vector: the normals only
+  Constraint pri = Make(K::kPrismatic);
+  pri.vectors = {"u1", "u2"};
+  EXPECT_EQ(EquationCount(pri, 3), 6);
+  pri.vectors = {"u", "u"};
+  EXPECT_EQ(EquationCount(pri, 3), 3);
+  Driver d;
+  for (Driver::Kind k :
+       {Driver::Kind::kCoordinate, Driver::Kind::kDistance, Driver::Kind::kAngle}) {
+    d.kind = k;
+    EXPECT_EQ(EquationCount(d, 3), 1);
+  }
+  d.kind = Driver::Kind::kOrientation;
+  EXPECT_EQ(EquationCount(d, 3), 3);
+}
+
+Model Sample() {
+  Model m;
+  m.name = "m";
+  m.dimension = 2;
+  m.parameters.push_back({"L1", Scalar(2.0, "2"), {3, 5}});
+  m.points.push_back({"A", {Scalar(0.0), Scalar(1.0, "L1/2")}, true, {4, 3}});
+  Constraint c = Make(Constraint::Kind::kDistance);
+  c.name = "c";
+  c.points = {"A", "B"};
+  c.length = 2.0;
+  m.constraints.push_back(c);
+  return m;
+}
+
+TEST(ModelTest, SameModelIgnoresLocationsAndSpelling) {
+  Model a = Sample();
+  Model b = Sample();
+  b.parameters[0].where = {};
+  b.parameters[0].value.text.clear();
+  b.points[0].at[1].text = "0.5*L1";
+  b.points[0].where = {9, 9};
+  EXPECT_TRUE(SameModel(a, b));
+}
+
+TEST(ModelTest, SameModelSeesEveryDifferenceInValuesAndNames) {
+  Model a = Sample();
+  Model b = Sample();
+  b.points[0].at[1].value = std::nextafter(1.0, 2.0);  // exact comparison: one ulp differs
+  EXPECT_FALSE(SameModel(a, b));
+  b = Sample();
+  b.constraints[0].points[1] = "C";
+  EXPECT_FALSE(SameModel(a, b));
+  b = Sample();
+  b.settings.max_iterations = 3;
+  EXPECT_FALSE(SameModel(a, b));
+  b = Sample();
+  b.description = "x";
+  EXPECT_FALSE(SameModel(a, b));
+  b = Sample();
+  b.points[0].fixed = false;
+  EXPECT_FALSE(SameModel(a, b));
+}
+
+TEST(ModelTest, SameModelTreatsNanAsEqualToItself) {
+  Model a = Sample();
+  a.constraints[0].length = std::numeric_limits<double>::quiet_NaN();
+  Model b = a;
+  EXPECT_TRUE(SameModel(a, b));
+  b.constraints[0].length = 1.0;
+  EXPECT_FALSE(SameModel(a, b));
+}
+
+}  // namespace
+}  // namespace gesim::model
