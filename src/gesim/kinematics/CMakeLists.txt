@@ -1,1 +1,13 @@
-# Owned by the kinematics module; see its sources.
+# The natural-coordinate kinematics engine: compiled systems, Newton-Raphson per group,
+# velocities and accelerations, and the numerical coherence check.
+gesim_add_library(kinematics
+                  SOURCES motion_law.cc system.cc simulation.cc model_check_numeric.cc
+                  DEPS gesim::core gesim::model gesim::linalg
+                  PRIVATE_DEPS Eigen3::Eigen)
+gesim_add_test(kinematics_test
+               SOURCES motion_law_test.cc system_test.cc simulation_test.cc
+                       model_check_numeric_test.cc
+               DEPS gesim::kinematics)
+# Its own binary: it replaces the global operator new to count allocations.
+gesim_add_test(kinematics_allocation_test SOURCES simulation_allocation_test.cc
+               DEPS gesim::kinematics)

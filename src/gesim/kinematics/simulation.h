@@ -5,21 +5,30 @@
 #ifndef GESIM_KINEMATICS_SIMULATION_H_
 #define GESIM_KINEMATICS_SIMULATION_H_
 
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "gesim/kinematics/system.h"
+#include "gesim/linalg/linear_solver.h"
 
 namespace gesim::kinematics {
 
 // The outcome of solving one time step. On failure the step names the group, the time and the
-// residual; the simulation keeps the last iterate so that a caller may continue.
+// residual; the simulation keeps the last iterate so that a caller may continue. On success
+// `group` is -1 and `iterations` / `residual` are the largest over the groups.
+//
+// Convergence of a group: ||Phi_g||_inf <= residual tolerance, or the last Newton step
+// ||dq||_inf <= absolute + relative * ||q_g||_inf (then Phi and J are evaluated once more at the
+// new q). Either way the last factorisation is at the converged q and serves the velocity and
+// acceleration solves. A branch flip (the sign of det J_g changed since the previous step) is
+// reported after the whole step is solved; other failures stop the step at their group.
 struct StepStatus {
   enum class Failure { kNone, kSingularJacobian, kNoConvergence, kBranchFlip, kNonFinite };
   Failure failure = Failure::kNone;
-  int group = -1;         // group index (System::groups order)
+  int group = -1;  // group index (System::groups order)
   double time = 0.0;
   int step = 0;
   double residual = 0.0;  // ||Phi_g||_inf at the last iterate
@@ -39,19 +48,33 @@ struct GroupStats {
 
 class SimulationState;  // private buffers
 
+// Makes the linear solver of one group (its Jacobian has `pattern`, CSC); the default gives
+// every group linalg::DenseLu ("dense-small").
+using SolverFactory = std::function<std::unique_ptr<linalg::LinearSolver>(
+    const GroupInfo& group, const linalg::SparsityPattern& pattern)>;
+
+// The System must outlive the Simulation (and stay where it is).
 class Simulation {
  public:
-  explicit Simulation(const System& system);
+  explicit Simulation(const System& system, const SolverFactory& solvers = {});
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  // Assembles the initial configuration at t = 0 from the model's initial guesses, then solves
-  // velocity and acceleration.
+  // Assembles the initial configuration at t = 0 from the model's initial guesses (allowing at
+  // least 50 Newton iterations per group, as guesses may be rough), then solves velocity and
+  // acceleration. May be called again to restart.
   StepStatus Initialise();
 
-  // Advances one step of tIncr.
+  // Advances one step of tIncr: BeginStep() then SolveGroup(g) for every group in order.
   StepStatus Step();
+
+  // The two halves of Step(), for executors that solve the groups of one level in parallel:
+  // BeginStep() advances the time, applies the predictor and evaluates the motion laws;
+  // SolveGroup(g) solves group g (positions, velocities, accelerations) once its predecessors
+  // are solved. Groups of one level touch disjoint state, so they may run concurrently.
+  void BeginStep();
+  StepStatus SolveGroup(int group);
 
   double time() const;
   int step() const;

@@ -26,7 +26,7 @@ struct Equation {
   std::string name;
   std::string element;  // constraint or driver name
   bool is_driver = false;
-  int line = 0;         // where the element was written
+  int line = 0;  // where the element was written
 };
 
 struct GroupInfo {
@@ -53,11 +53,11 @@ class System {
   ~System();
 
   const std::string& name() const;
-  int dimension() const;
+  int dimension() const;  // 2 (planar) or 3 (spatial); coordinates().size() counts coordinates
   const std::vector<Coordinate>& coordinates() const;
   const std::vector<Equation>& equations() const;
-  const std::vector<GroupInfo>& groups() const;      // in topological order
-  std::vector<std::vector<int>> levels() const;      // group indices per level
+  const std::vector<GroupInfo>& groups() const;       // in topological order
+  std::vector<std::vector<int>> levels() const;       // group indices per level
   int FindCoordinate(const std::string& name) const;  // -1 when absent
   const model::Settings& settings() const;
   const model::Model& model() const;

@@ -1,0 +1,259 @@
+#include "gesim/kinematics/model_check_numeric.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "gesim/core/error.h"
+#include "gesim/kinematics/simulation.h"
+#include "gesim/kinematics/system_data.h"
+#include "gesim/linalg/dense_lu.h"
+
+namespace gesim::kinematics {
+
+namespace {
+
+// Rows whose norm after projection on the earlier rows falls below this fraction of their own
+// norm are linearly dependent on them.
+constexpr double kDependence = 1e-9;
+
+Diagnostic Error(int line, const std::string& element, const std::string& message,
+                 const std::string& hint = "") {
+  Diagnostic d;
+  d.severity = Diagnostic::Severity::kError;
+  d.line = line;
+  d.element = element;
+  d.message = message;
+  d.hint = hint;
+  return d;
+}
+
+std::string Number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", x);
+  return buffer;
+}
+
+std::string Count(int n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+// q with the sentinel, at the initial guesses.
+std::vector<double> InitialPositions(const SystemData& d) {
+  std::vector<double> q(d.dimension + 1, 1.0);
+  for (int c = 0; c < d.dimension; ++c) q[c] = d.coordinates[c].initial;
+  return q;
+}
+
+// Every group's Jacobian at the initial guess is nonsingular: the full Jacobian (block
+// triangular) is then nonsingular, so the constraint rows are independent.
+bool AllGroupJacobiansRegular(const SystemData& d, const std::vector<double>& q,
+                              const std::vector<Jet>& slots) {
+  for (size_t g = 0; g < d.groups.size(); ++g) {
+    const GroupData& gd = d.group_data[g];
+    std::vector<double> jac(gd.pattern.nonzeros() + 1, 0.0);
+    for (const Term& t : gd.terms) {
+      const double c = t.coef * slots[t.slot].value;
+      jac[t.ja] += c * q[t.b];
+      jac[t.jb] += c * q[t.a];
+    }
+    linalg::DenseLu lu;
+    lu.Analyse(gd.pattern);
+    try {
+      lu.Factorise({jac.data(), jac.size() - 1});
+    } catch (const NumericalError&) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+Diagnostics CheckNumerics(const model::Model& model) {
+  Diagnostics out;
+  std::unique_ptr<SystemData> data;
+  try {
+    data = CompileEquations(model, "");
+  } catch (const ModelError& e) {
+    out.push_back(Error(e.line(), e.element(), e.what()));
+    return out;
+  }
+  const SystemData& d = *data;
+  std::vector<int> unknowns, constraints;
+  int drivers = 0;
+  for (int c = 0; c < d.dimension; ++c) {
+    if (!d.coordinates[c].fixed) unknowns.push_back(c);
+  }
+  for (int e = 0; e < static_cast<int>(d.equations.size()); ++e) {
+    if (d.equations[e].is_driver) {
+      ++drivers;
+    } else {
+      constraints.push_back(e);
+    }
+  }
+  const int nu = static_cast<int>(unknowns.size());
+  const int nc = static_cast<int>(constraints.size());
+  const std::vector<double> q = InitialPositions(d);
+  std::vector<Jet> slots(d.slots.size());
+  d.EvaluateSlots(0.0, slots.data());
+
+  // Groups: compiled here too, so that a square, regular model skips the dense rank analysis.
+  bool groups_ok = true;
+  try {
+    CompileGroups(*data);
+  } catch (const ModelError& e) {
+    groups_ok = false;
+    if (nu == nc + drivers) {
+      out.push_back(Error(e.line(), e.element(), e.what()));
+      return out;
+    }
+  }
+
+  int rank = nc;
+  if (!(groups_ok && nu == nc + drivers && AllGroupJacobiansRegular(d, q, slots))) {
+    // Jacobian of the constraints (drivers excluded) with respect to the unknowns.
+    std::vector<int> column(d.dimension + 1, -1);
+    for (int k = 0; k < nu; ++k) column[unknowns[k]] = k;
+    Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(nc, nu);
+    for (int r = 0; r < nc; ++r) {
+      for (const RawTerm& t : d.equation_terms[constraints[r]]) {
+        const double c = t.coef * slots[t.slot].value;
+        if (column[t.a] >= 0) jac(r, column[t.a]) += c * q[t.b];
+        if (column[t.b] >= 0) jac(r, column[t.b]) += c * q[t.a];
+      }
+    }
+    // Rows in model order: a row dependent on the rows before it is redundant (Gram-Schmidt,
+    // twice for orthogonality).
+    std::vector<Eigen::VectorXd> basis;
+    std::map<std::string, int> redundant;  // element -> dependent equations
+    std::vector<std::string> order;
+    for (int r = 0; r < nc; ++r) {
+      Eigen::VectorXd row = jac.row(r).transpose();
+      const double norm = row.norm();
+      for (int pass = 0; pass < 2; ++pass) {
+        for (const auto& b : basis) row -= b.dot(row) * b;
+      }
+      const double left = row.norm();
+      if (norm == 0.0 || left <= kDependence * norm) {
+        const std::string& el = d.equations[constraints[r]].element;
+        if (redundant[el]++ == 0) order.push_back(el);
+        continue;
+      }
+      basis.push_back(row / left);
+    }
+    rank = static_cast<int>(basis.size());
+    for (const auto& el : order) {
+      int line = 0;
+      for (const auto& e : d.equations) {
+        if (e.element == el) line = e.line;
+      }
+      const int k = redundant[el];
+      out.push_back(Error(line, el,
+                          "constraint '" + el + "' is redundant: " +
+                              (k == 1 ? std::string("its equation depends")
+                                      : std::to_string(k) + " of its equations depend") +
+                              " linearly on the constraints before it (at the initial guess)",
+                          "remove it, or replace it by a condition the other constraints do not "
+                          "already impose"));
+    }
+  }
+  const int mobility = nu - rank;
+  if (drivers != mobility) {
+    // The last driver (one too many, or where more go), else the last constraint.
+    int line = 0;
+    std::string element;
+    for (const auto& e : d.equations) {
+      if (e.is_driver || drivers == 0) {
+        line = e.line;
+        element = e.element;
+      }
+    }
+    const std::string counts =
+        "the model has " + std::to_string(drivers) + " driver equations but its mobility is " +
+        std::to_string(mobility) + " (" + std::to_string(nu) +
+        " unknown coordinates, constraint Jacobian of rank " + std::to_string(rank) + ")";
+    out.push_back(Error(line, drivers > mobility ? element : "", counts,
+                        drivers > mobility
+                            ? "remove " + Count(drivers - mobility, "driver equation") +
+                                  ", or free as many constrained coordinates"
+                            : "add " + Count(mobility - drivers, "driver equation") +
+                                  " (one per degree of freedom)"));
+  }
+  if (HasErrors(out)) return out;
+  if (!groups_ok) {
+    try {
+      CompileGroups(*data);
+    } catch (const ModelError& e) {
+      out.push_back(Error(e.line(), e.element(), e.what()));
+      return out;
+    }
+  }
+
+  // Assembly at t = 0 from the initial guesses.
+  System system = System::Compile(model, "");
+  Simulation sim(system);
+  const StepStatus st = sim.Initialise();
+  if (!st.ok()) {
+    const SystemData& sd = system.data();
+    const GroupInfo& g = sd.groups[st.group];
+    // The group's equation farthest from zero at the last iterate.
+    std::vector<double> x(sim.positions().begin(), sim.positions().end());
+    x.push_back(1.0);
+    std::vector<Jet> s0(sd.slots.size());
+    sd.EvaluateSlots(0.0, s0.data());
+    int worst = g.equations.empty() ? -1 : g.equations[0];
+    double worst_value = -1.0;
+    for (int e : g.equations) {
+      double phi = 0.0;
+      for (const RawTerm& t : sd.equation_terms[e]) {
+        phi += t.coef * s0[t.slot].value * x[t.a] * x[t.b];
+      }
+      if (std::abs(phi) > worst_value) {
+        worst_value = std::abs(phi);
+        worst = e;
+      }
+    }
+    const int line = g.line > 0 ? g.line : (worst >= 0 ? sd.equations[worst].line : 0);
+    std::string worst_text;
+    if (worst >= 0) {
+      worst_text =
+          "; the largest residual is in '" + sd.equations[worst].name + "'" +
+          (sd.equations[worst].line > 0 ? " (line " + std::to_string(sd.equations[worst].line) + ")"
+                                        : std::string());
+    }
+    if (st.failure == StepStatus::Failure::kSingularJacobian && st.residual <= 1e-6) {
+      out.push_back(Error(line, g.name,
+                          "the Jacobian of group '" + g.name +
+                              "' is singular at the assembled configuration (t = 0, residual " +
+                              Number(st.residual) + ")",
+                          "the group's equations are dependent there: check for redundant "
+                          "constraints, or start from a non-singular configuration"));
+    } else {
+      std::string what;
+      switch (st.failure) {
+        case StepStatus::Failure::kSingularJacobian:
+          what =
+              "its Jacobian became singular after " + std::to_string(st.iterations) + " iterations";
+          break;
+        case StepStatus::Failure::kNonFinite:
+          what = "NaN or Inf after " + std::to_string(st.iterations) + " iterations";
+          break;
+        default:
+          what = "no convergence after " + std::to_string(st.iterations) + " iterations";
+          break;
+      }
+      out.push_back(Error(line, g.name,
+                          "the initial configuration does not assemble at t = 0: group '" + g.name +
+                              "': " + what + ", residual " + Number(st.residual) + worst_text,
+                          "move the initial guesses (at:) closer to an assembled configuration"));
+    }
+  }
+  return out;
+}
+
+}  // namespace gesim::kinematics

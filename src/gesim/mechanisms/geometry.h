@@ -1,0 +1,24 @@
+// Closed-form planar geometry the generators use to assemble their mechanisms at t = 0 and to
+// check the prescribed motion: the intersection of two circles.
+#ifndef GESIM_MECHANISMS_GEOMETRY_H_
+#define GESIM_MECHANISMS_GEOMETRY_H_
+
+#include <Eigen/Core>
+
+namespace gesim::mechanisms {
+
+struct CircleIntersection {
+  bool ok = false;        // false when the circles do not meet (or are concentric)
+  Eigen::Vector2d left;   // to the left of the directed line centre0 -> centre1
+  Eigen::Vector2d right;  // to the right
+  // |sin| of the angle between the two radii at an intersection point: 0 when the circles are
+  // tangent (the two-distance Jacobian is singular there), 1 when they cross at right angles.
+  double crossing_sine = 0.0;
+};
+
+CircleIntersection IntersectCircles(const Eigen::Vector2d& centre0, double radius0,
+                                    const Eigen::Vector2d& centre1, double radius1);
+
+}  // namespace gesim::mechanisms
+
+#endif  // GESIM_MECHANISMS_GEOMETRY_H_
