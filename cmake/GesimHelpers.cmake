@@ -40,7 +40,11 @@ function(gesim_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} gesim_options GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE GESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;${ARG_LABELS}")
+  # Every test is labelled "unit" plus its own labels ("gpu", "display", ...); the semicolons
+  # of the list are escaped so that gtest_discover_tests passes it as one property value.
+  set(labels unit ${ARG_LABELS})
+  string(REPLACE ";" "\\;" labels "${labels}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
 endfunction()
 
 # gesim_add_benchmark(NAME SOURCES ... DEPS ...): a Google Benchmark executable (never a test).

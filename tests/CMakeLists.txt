@@ -1,1 +1,7 @@
-# integration tests
+# Integration tests: run the built gesim binary end to end, as a user would (docs/cli.md).
+# Each test works in its own folder under the build tree (cli_test_tmp/).
+gesim_add_test(cli_test SOURCES cli_test.cc DEPS gesim::model nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_test PRIVATE GESIM_CLI="$<TARGET_FILE:gesim>"
+                                            GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli_test_tmp"
+                                            GESIM_EXPECTED_VERSION="${PROJECT_VERSION}")
+add_dependencies(cli_test gesim)

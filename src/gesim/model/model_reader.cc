@@ -452,10 +452,12 @@ class Reader {
     }
     MotionLaw law;
     law.where = Where(n);
-    const YAML::Node* type_node = nullptr;
+    // A copy: yaml-cpp's iterator yields temporaries, so a pointer into one would dangle.
+    std::optional<YAML::Node> type_copy;
     for (auto it = n.begin(); it != n.end(); ++it) {
-      if (it->first.IsScalar() && it->first.Scalar() == "type") type_node = &it->second;
+      if (it->first.IsScalar() && it->first.Scalar() == "type") type_copy = it->second;
     }
+    const YAML::Node* type_node = type_copy ? &*type_copy : nullptr;
     std::vector<std::string> types = KindNames(LawTypes());
     if (type_node == nullptr || !type_node->IsScalar()) {
       Error(n, element, "the motion law '" + key + "' needs a 'type'",
@@ -617,7 +619,7 @@ class Reader {
                           const std::string& what, const std::string& element) {
     for (auto it = map.begin(); it != map.end(); ++it) {
       if (!(it->first.IsScalar() && it->first.Scalar() == "kind")) continue;
-      const YAML::Node& v = it->second;
+      const YAML::Node v = it->second;
       if (v.IsScalar()) {
         for (const auto& k : kinds) {
           if (v.Scalar() == k.name) return &k;

@@ -1,1 +1,20 @@
-# Owned by the output module; see its sources.
+# Trajectory recording and CSV, summary JSON, SVG and PNG charts and progress reporting for the
+# applications (gesim run / plot / bench and the studio).
+# PNG needs only zlib (compression and CRC); the text comes from a built-in glyph atlas.
+find_package(ZLIB REQUIRED)
+gesim_add_library(output
+                  SOURCES trajectory_table.cc trajectory_csv.cc trajectory_recorder.cc
+                          run_statistics.cc run_summary.cc progress.cc nice_ticks.cc chart.cc
+                          svg_plot.cc font_atlas.cc raster_canvas.cc png_writer.cc png_plot.cc
+                  DEPS gesim::kinematics gesim::core
+                  PRIVATE_DEPS nlohmann_json::nlohmann_json ZLIB::ZLIB)
+target_compile_definitions(gesim_output PRIVATE GESIM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
+gesim_add_test(output_test
+               SOURCES trajectory_table_test.cc trajectory_csv_test.cc trajectory_recorder_test.cc
+                       run_statistics_test.cc run_summary_test.cc nice_ticks_test.cc
+                       chart_test.cc svg_plot_test.cc font_atlas_test.cc raster_canvas_test.cc
+                       png_writer_test.cc png_plot_test.cc progress_test.cc
+               DEPS gesim::output nlohmann_json::nlohmann_json ZLIB::ZLIB)
+# Its own binary: it replaces the global operator new to count allocations.
+gesim_add_test(output_allocation_test SOURCES output_allocation_test.cc DEPS gesim::output)

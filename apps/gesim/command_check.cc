@@ -1,0 +1,50 @@
+// gesim check FILE: the coherence check (structure, then numerics when the structure is clean).
+#include <cstdio>
+
+#include "args.h"
+#include "commands.h"
+#include "exit_codes.h"
+#include "gesim/kinematics/system.h"
+#include "model_input.h"
+
+namespace gesim::cli {
+
+int CommandCheck(const Arguments& arguments) {
+  ArgParser parser(
+      "gesim check", "FILE [--set KEY=VALUE ...]",
+      "Checks that a model file is coherent: it reads, every reference resolves, numbers are "
+      "finite and in range, every coordinate and equation is in exactly one group, groups are "
+      "square, the DAG has no cycle and respects what each group uses, the drivers match the "
+      "mobility, and the initial configuration assembles at t = 0.\n"
+      "Each problem is printed on stderr as FILE:LINE: error: what is wrong; how to fix it.\n"
+      "Exit code 0 when coherent (one line on stdout), 3 when not, 1 when the file cannot be "
+      "read.");
+  parser
+      .Option("set", 0, "KEY=VALUE", "override a setting or a parameter, as 'gesim run' does", true)
+      .Positionals(1, 1, "FILE (the model file to check)");
+  const Args args = parser.Parse(arguments);
+  if (args.help) {
+    std::fputs(parser.Help().c_str(), stdout);
+    return kExitOk;
+  }
+  const std::string file = args.positional.front();
+  const Overrides overrides = ParseOverrides(args.Values("set"));
+  const CheckedModel checked = ReadAndCheck(file, overrides);
+  PrintDiagnostics(checked.diagnostics, file);
+  if (!checked.coherent()) {
+    int errors = 0;
+    for (const auto& d : checked.diagnostics) errors += d.severity == Diagnostic::Severity::kError;
+    std::fprintf(stderr, "%s: incoherent: %d error%s\n", file.c_str(), errors,
+                 errors == 1 ? "" : "s");
+    return kExitIncoherent;
+  }
+  const kinematics::System system = kinematics::System::Compile(checked.model, file);
+  int unknowns = 0;
+  for (const auto& c : system.coordinates()) unknowns += c.fixed ? 0 : 1;
+  const auto levels = system.levels();
+  std::printf("%s: coherent: %d coordinates, %zu groups, DAG depth %zu\n", file.c_str(), unknowns,
+              system.groups().size(), levels.size());
+  return kExitOk;
+}
+
+}  // namespace gesim::cli

@@ -1,0 +1,104 @@
+// gesim: the command-line tool. Data goes to stdout or files; logs, diagnostics and progress to
+// stderr. Exit codes: 0 success, 1 runtime failure (numerical or I/O), 2 usage error,
+// 3 incoherent model.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "exit_codes.h"
+#include "gesim/core/error.h"
+#include "gesim/core/version.h"
+
+namespace gesim::cli {
+namespace {
+
+constexpr const char* kHelp =
+    "usage: gesim COMMAND [ARGS...]\n"
+    "\n"
+    "gesim: kinematic simulation of multibody systems with the Group Equations formulation.\n"
+    "\n"
+    "commands:\n"
+    "  new MECHANISM [--PARAM VALUE ...] -o FILE   a built-in mechanism as a model file\n"
+    "  check FILE                                  the coherence check (FILE:LINE: error: ...)\n"
+    "  run FILE [--out DIR] [--set KEY=VALUE ...]  simulate; writes DIR/trajectory.csv and\n"
+    "                                              DIR/summary.json\n"
+    "  plot DIR [--y NAME ...] -o FILE.svg|png     chart trajectory columns against time\n"
+    "  bench model FILE [--format md|json|csv]     time the time-step loop\n"
+    "  backends [--json]                           the linear-algebra backends built in\n"
+    "\n"
+    "  gesim --version     version, build and backends\n"
+    "  gesim COMMAND --help\n"
+    "\n"
+    "exit codes: 0 success, 1 numerical or I/O failure, 2 usage error, 3 incoherent model\n"
+    "quick start:\n"
+    "  gesim new stewart -o stewart.yaml && gesim check stewart.yaml\n"
+    "  gesim run stewart.yaml --out out/stewart && gesim plot out/stewart -o legs.svg\n"
+    "documentation: docs/cli.md\n";
+
+int Version() {
+  std::string backends;
+  for (const auto& b : BuiltInBackends()) backends += (backends.empty() ? "" : ", ") + b.name;
+  std::printf("gesim %s\nbuild: %s\nbackends: %s\n", kVersion, BuildDescription().c_str(),
+              backends.c_str());
+  return kExitOk;
+}
+
+int Dispatch(const std::vector<std::string>& argv) {
+  if (argv.empty()) {
+    std::fputs(kHelp, stderr);
+    return kExitUsage;
+  }
+  const std::string& command = argv.front();
+  const Arguments rest(argv.begin() + 1, argv.end());
+  if (command == "-h" || command == "--help" || command == "help") {
+    std::fputs(kHelp, stdout);
+    return kExitOk;
+  }
+  if (command == "--version" || command == "-V" || command == "version") return Version();
+  if (command == "new") return CommandNew(rest);
+  if (command == "check") return CommandCheck(rest);
+  if (command == "run") return CommandRun(rest);
+  if (command == "plot") return CommandPlot(rest);
+  if (command == "bench") return CommandBench(rest);
+  if (command == "backends") return CommandBackends(rest);
+  if (command == "report") {
+    throw UsageError("gesim report: arrives with the results database (a later issue)");
+  }
+  throw UsageError("unknown command '" + command +
+                   "'; commands: new, check, run, plot, bench, backends; see 'gesim --help'");
+}
+
+}  // namespace
+}  // namespace gesim::cli
+
+int main(int argc, char** argv) {
+  using namespace gesim;
+  using namespace gesim::cli;
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    return Dispatch(args);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "gesim: usage error: %s\n", e.what());
+    return kExitUsage;
+  } catch (const ModelError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitIncoherent;
+  } catch (const NumericalError& e) {
+    std::fprintf(stderr, "gesim: numerical failure: %s\n", e.what());
+    return kExitFailure;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "gesim: error: %s\n", e.what());
+    return kExitFailure;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "gesim: error: %s\n", e.what());
+    return kExitFailure;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "gesim: error: out of memory; try a smaller model or fewer steps\n");
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gesim: internal error: %s; please report it\n", e.what());
+    return kExitFailure;
+  }
+}

@@ -1,0 +1,32 @@
+// Reading a model file for a command: the file must be readable (else InputError, exit 1);
+// --set overrides apply (an unknown key is a UsageError, exit 2); then the coherence check
+// (structure, and numerics when the structure is clean) gives the diagnostics.
+#ifndef GESIM_APPS_GESIM_MODEL_INPUT_H_
+#define GESIM_APPS_GESIM_MODEL_INPUT_H_
+
+#include <string>
+
+#include "gesim/core/diagnostic.h"
+#include "gesim/model/model.h"
+#include "settings_override.h"
+
+namespace gesim::cli {
+
+struct CheckedModel {
+  model::Model model;
+  Diagnostics diagnostics;  // reader, structure and numerics, in that order
+  bool coherent() const { return !HasErrors(diagnostics); }
+};
+
+// Throws InputError naming `path` when it is missing, a folder, or unreadable.
+void RequireReadableFile(const std::string& path);
+
+CheckedModel ReadAndCheck(const std::string& path, const Overrides& overrides,
+                          bool numeric_check = true);
+
+// Every diagnostic as FILE:LINE: error: ...; hint, one per line, on stderr.
+void PrintDiagnostics(const Diagnostics& diagnostics, const std::string& file);
+
+}  // namespace gesim::cli
+
+#endif  // GESIM_APPS_GESIM_MODEL_INPUT_H_

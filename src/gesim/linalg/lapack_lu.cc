@@ -1,0 +1,142 @@
+#include "gesim/linalg/lapack_lu.h"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <limits>
+#include <string>
+
+// The Fortran LAPACK interface (gfortran's calling convention: every argument by reference,
+// a hidden length after the arguments for each character argument).
+extern "C" {
+void dgetrf_(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info);
+void dgetrs_(const char* trans, const int* n, const int* nrhs, const double* a, const int* lda,
+             const int* ipiv, double* b, const int* ldb, int* info, std::size_t trans_length);
+void dgecon_(const char* norm, const int* n, const double* a, const int* lda, const double* anorm,
+             double* rcond, double* work, int* iwork, int* info, std::size_t norm_length);
+void ilaver_(int* major, int* minor, int* patch);
+}
+
+namespace gesim::linalg {
+
+std::string LapackLu::LibraryVersion() {
+  int major = 0, minor = 0, patch = 0;
+  ilaver_(&major, &minor, &patch);
+  std::string version = "LAPACK " + std::to_string(major) + "." + std::to_string(minor) + "." +
+                        std::to_string(patch) + ", BLAS: ";
+  // Optimised BLAS libraries say who they are; the reference BLAS does not.
+  using ConfigFn = const char* (*)();
+  if (auto f = reinterpret_cast<ConfigFn>(dlsym(RTLD_DEFAULT, "openblas_get_config"))) {
+    return version + "OpenBLAS (" + f() + ")";
+  }
+  if (auto f = reinterpret_cast<ConfigFn>(dlsym(RTLD_DEFAULT, "bli_info_get_version_str"))) {
+    return version + "BLIS " + f();
+  }
+  if (dlsym(RTLD_DEFAULT, "MKL_Get_Version_String") != nullptr) return version + "Intel MKL";
+  return version + "reference (netlib) or unidentified";
+}
+
+void LapackLu::Analyse(const SparsityPattern& pattern) {
+  if (pattern.rows != pattern.cols) {
+    throw DimensionError("dense-lapack: the matrix must be square, got " +
+                         std::to_string(pattern.rows) + " x " + std::to_string(pattern.cols));
+  }
+  if (static_cast<int>(pattern.column_starts.size()) != pattern.cols + 1) {
+    throw DimensionError("dense-lapack: the pattern needs cols + 1 column starts");
+  }
+  n_ = pattern.rows;
+  const size_t nn = static_cast<size_t>(n_) * n_;
+  dense_ = pattern.nonzeros() == static_cast<int>(nn);
+  scatter_.assign(pattern.nonzeros(), 0);
+  for (int j = 0; j < n_; ++j) {
+    for (int k = pattern.column_starts[j]; k < pattern.column_starts[j + 1]; ++k) {
+      const int i = pattern.row_indices[k];
+      if (i < 0 || i >= n_) throw DimensionError("dense-lapack: row index out of range");
+      scatter_[k] = j * n_ + i;
+    }
+  }
+  lu_.assign(nn, 0.0);
+  ipiv_.assign(n_, 0);
+  work_.assign(4 * static_cast<size_t>(n_), 0.0);
+  iwork_.assign(n_, 0);
+  det_sign_ = 1;
+  factorised_ = false;
+}
+
+void LapackLu::Factorise(std::span<const double> values) {
+  if (values.size() != scatter_.size()) {
+    throw DimensionError("dense-lapack: " + std::to_string(values.size()) +
+                         " values for a pattern of " + std::to_string(scatter_.size()));
+  }
+  factorised_ = false;
+  for (double v : values) {
+    if (!std::isfinite(v)) throw NonFiniteInputError("dense-lapack: NaN or Inf in the matrix");
+  }
+  det_sign_ = 1;
+  if (n_ == 0) {
+    factorised_ = true;
+    return;
+  }
+  if (dense_) {
+    std::memcpy(lu_.data(), values.data(), sizeof(double) * values.size());
+  } else {
+    std::fill(lu_.begin(), lu_.end(), 0.0);
+    for (size_t k = 0; k < values.size(); ++k) lu_[scatter_[k]] = values[k];
+  }
+  // 1-norm (largest column sum), for the singularity test and dgecon.
+  double norm1 = 0.0;
+  for (int j = 0; j < n_; ++j) {
+    double s = 0.0;
+    for (int i = 0; i < n_; ++i) s += std::abs(lu_[static_cast<size_t>(j) * n_ + i]);
+    norm1 = std::max(norm1, s);
+  }
+  int info = 0;
+  dgetrf_(&n_, &n_, lu_.data(), &n_, ipiv_.data(), &info);
+  if (info < 0) {
+    throw NumericalError("dense-lapack: dgetrf rejected argument " + std::to_string(-info));
+  }
+  const double tol = n_ * std::numeric_limits<double>::epsilon() * norm1;
+  int sign = 1;
+  for (int k = 0; k < n_; ++k) {
+    const double u = lu_[static_cast<size_t>(k) * n_ + k];
+    if (!(std::abs(u) > tol)) {
+      double rcond = 0.0;
+      if (info == 0) {  // no exact zero pivot: dgecon can estimate
+        int con_info = 0;
+        dgecon_("1", &n_, lu_.data(), &n_, &norm1, &rcond, work_.data(), iwork_.data(), &con_info,
+                1);
+        if (con_info != 0 || !std::isfinite(rcond)) rcond = 0.0;
+      }
+      throw SingularMatrixError(k, rcond);
+    }
+    if (u < 0.0) sign = -sign;
+    if (ipiv_[k] != k + 1) sign = -sign;  // a row interchange
+  }
+  det_sign_ = sign;
+  factorised_ = true;
+}
+
+void LapackLu::Solve(std::span<double> rhs, int count) const {
+  if (!factorised_) throw DimensionError("dense-lapack: Solve called without a factorisation");
+  if (count < 0 || rhs.size() < static_cast<size_t>(n_) * count) {
+    throw DimensionError("dense-lapack: right-hand side of " + std::to_string(rhs.size()) +
+                         " entries for " + std::to_string(count) + " x " + std::to_string(n_));
+  }
+  const size_t total = static_cast<size_t>(n_) * count;
+  for (size_t i = 0; i < total; ++i) {
+    if (!std::isfinite(rhs[i])) {
+      throw NonFiniteInputError("dense-lapack: NaN or Inf in the right-hand side");
+    }
+  }
+  if (n_ == 0 || count == 0) return;
+  int info = 0;
+  dgetrs_("N", &n_, &count, lu_.data(), &n_, ipiv_.data(), rhs.data(), &n_, &info, 1);
+  if (info != 0) {
+    throw NumericalError("dense-lapack: dgetrs rejected argument " + std::to_string(-info));
+  }
+}
+
+}  // namespace gesim::linalg

@@ -1,0 +1,605 @@
+// End-to-end tests of the gesim command-line tool: they run the built binary in a temporary
+// folder and check its exit codes, messages and files (docs/cli.md).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "gesim/model/model.h"
+#include "gesim/model/model_reader.h"
+
+namespace gesim {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct Result {
+  int rc = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string Quote(const std::string& arg) {
+  std::string q = "'";
+  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::path(GESIM_TEST_TMP) / (std::string(info->test_suite_name()) + "." + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+
+  // Runs gesim with `args` in the test's folder.
+  Result Gesim(const std::vector<std::string>& args) const {
+    std::string command = "cd " + Quote(dir_.string()) + " && " + Quote(GESIM_CLI);
+    for (const auto& a : args) command += " " + Quote(a);
+    command += " >stdout.txt 2>stderr.txt";
+    const int status = std::system(command.c_str());
+    Result r;
+    r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = Slurp(dir_ / "stdout.txt");
+    r.err = Slurp(dir_ / "stderr.txt");
+    return r;
+  }
+
+  fs::path Path(const std::string& name) const { return dir_ / name; }
+
+  void Write(const std::string& name, const std::string& text) const {
+    std::ofstream(Path(name)) << text;
+  }
+
+  fs::path dir_;
+};
+
+// The trajectory.csv columns, read independently of the output module.
+struct Csv {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+  int Column(const std::string& name) const {
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == name) return static_cast<int>(i);
+    }
+    return -1;
+  }
+};
+
+Csv ReadCsv(const fs::path& path) {
+  Csv csv;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::stringstream header(line);
+  std::string cell;
+  while (std::getline(header, cell, ',')) csv.names.push_back(cell);
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream s(line);
+    while (std::getline(s, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
+    csv.rows.push_back(std::move(row));
+  }
+  return csv;
+}
+
+std::vector<json> JsonLines(const std::string& text) {
+  std::vector<json> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) out.push_back(json::parse(line));  // throws when not JSON
+  return out;
+}
+
+// The value of a point or vector of the model at one row: from the CSV for an unknown, from the
+// model for a fixed one.
+std::vector<double> Element(const model::Model& m, const Csv& csv, const std::vector<double>& row,
+                            const std::string& name) {
+  const model::Point* p = m.FindPoint(name);
+  if (p == nullptr) p = m.FindVector(name);
+  EXPECT_NE(p, nullptr) << name;
+  if (p == nullptr) return {};
+  std::vector<double> v;
+  for (int k = 0; k < m.dimension; ++k) {
+    if (p->fixed) {
+      v.push_back(p->at[static_cast<std::size_t>(k)].value);
+    } else {
+      const int c = csv.Column("q:" + name + "." + "xyz"[k]);
+      EXPECT_GE(c, 0) << name;
+      v.push_back(c >= 0 ? row[static_cast<std::size_t>(c)] : NAN);
+    }
+  }
+  return v;
+}
+
+std::vector<double> Operand(const model::Model& m, const Csv& csv, const std::vector<double>& row,
+                            const model::Operand& o) {
+  if (o.is_vector()) return Element(m, csv, row, o.vector);
+  auto to = Element(m, csv, row, o.to);
+  const auto from = Element(m, csv, row, o.from);
+  for (std::size_t k = 0; k < to.size(); ++k) to[k] -= from[k];
+  return to;
+}
+
+double Norm(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x * x;
+  return std::sqrt(s);
+}
+
+// Recomputes every output of the model from the trajectory's coordinates and compares it with
+// the output columns gesim wrote: two independent routes to the same number.
+int CrossCheckOutputs(const model::Model& m, const Csv& csv) {
+  int checked = 0;
+  for (const auto& o : m.outputs) {
+    const int c = csv.Column("q:" + o.name);
+    EXPECT_GE(c, 0) << o.name;
+    if (c < 0) continue;
+    for (const auto& row : csv.rows) {
+      const double written = row[static_cast<std::size_t>(c)];
+      double expected = NAN;
+      if (o.kind == model::Output::Kind::kDistance) {
+        auto d = Element(m, csv, row, o.points[1]);
+        const auto a = Element(m, csv, row, o.points[0]);
+        for (std::size_t k = 0; k < d.size(); ++k) d[k] -= a[k];
+        expected = Norm(d);
+      } else if (o.kind == model::Output::Kind::kCoordinate) {
+        expected = Element(m, csv, row, o.point)[static_cast<std::size_t>(o.axis)];
+      } else {
+        const auto a = Operand(m, csv, row, o.a);
+        const auto b = Operand(m, csv, row, o.b);
+        if (m.dimension == 2) {
+          expected = std::atan2(a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1]);
+          // The same angle up to whole turns.
+          const double turns = std::round((written - expected) / (2.0 * M_PI));
+          expected += turns * 2.0 * M_PI;
+        } else {
+          double dot = 0.0;
+          for (int k = 0; k < 3; ++k) dot += a[k] * b[k];
+          expected = std::acos(dot / (Norm(a) * Norm(b)));
+        }
+      }
+      EXPECT_NEAR(written, expected, 1e-9 * std::max(1.0, std::abs(expected)))
+          << o.name << " at t = " << row[0];
+      ++checked;
+    }
+  }
+  return checked;
+}
+
+TEST_F(CliTest, StewartNewCheckRunPlot) {
+  Result r = Gesim({"new", "stewart", "--t-end", "0.05", "-o", "stewart.yaml"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  ASSERT_TRUE(fs::exists(Path("stewart.yaml")));
+
+  r = Gesim({"check", "stewart.yaml"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  // "stewart.yaml: coherent: N coordinates, 7 groups, DAG depth 2"
+  const std::string head = "stewart.yaml: coherent: ";
+  const std::string tail = " coordinates, 7 groups, DAG depth 2\n";
+  ASSERT_EQ(r.out.rfind(head, 0), 0u) << r.out;
+  ASSERT_GT(r.out.size(), head.size() + tail.size()) << r.out;
+  ASSERT_EQ(r.out.substr(r.out.size() - tail.size()), tail) << r.out;
+  const int coordinates = std::stoi(r.out.substr(head.size()));
+
+  r = Gesim({"run", "stewart.yaml", "--out", "out"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const json summary = json::parse(Slurp(Path("out/summary.json")));
+  EXPECT_EQ(summary["status"], "ok");
+  EXPECT_EQ(summary["steps"], 50);  // tEnd 0.05 / tIncr 0.001
+  EXPECT_EQ(summary["steps_completed"], 50);
+  EXPECT_EQ(summary["coordinates"], coordinates);
+  EXPECT_EQ(summary["model"]["name"], "stewart");
+  EXPECT_EQ(summary["groups"].size(), 7u);
+  EXPECT_EQ(summary["groups"][0]["level"], 0);
+  for (std::size_t g = 1; g < 7; ++g) {
+    EXPECT_EQ(summary["groups"][g]["level"], 1);
+    EXPECT_EQ(summary["groups"][g]["predecessors"].size(), 1u);
+  }
+  EXPECT_LE(summary["max_constraint_residual"].get<double>(), 1e-10);
+  EXPECT_EQ(summary["failures_total"], 0);
+  EXPECT_EQ(summary["configuration"]["explicit_threads"], 1);
+  EXPECT_GT(summary["timings"]["steps_per_second"].get<double>(), 0.0);
+  EXPECT_GE(summary["machine"]["logical_cores"].get<int>(), 1);
+
+  const Csv csv = ReadCsv(Path("out/trajectory.csv"));
+  const std::size_t outputs = summary["outputs"].size();
+  EXPECT_EQ(outputs, 6u);  // six leg lengths
+  ASSERT_EQ(csv.names.size(), 1 + 3 * (coordinates + outputs));
+  EXPECT_EQ(csv.names[0], "t");
+  const std::size_t block = coordinates + outputs;
+  for (std::size_t i = 0; i < block; ++i) {
+    const std::string name = csv.names[1 + i].substr(2);
+    EXPECT_EQ(csv.names[1 + i], "q:" + name);
+    EXPECT_EQ(csv.names[1 + block + i], "v:" + name);
+    EXPECT_EQ(csv.names[1 + 2 * block + i], "a:" + name);
+  }
+  ASSERT_EQ(csv.rows.size(), 51u);
+  for (std::size_t r2 = 0; r2 < csv.rows.size(); ++r2) {
+    ASSERT_EQ(csv.rows[r2].size(), csv.names.size());
+    EXPECT_NEAR(csv.rows[r2][0], 0.001 * static_cast<double>(r2), 1e-12);
+  }
+
+  // Leg lengths |B_i - A_i| from the coordinates equal the leg length outputs.
+  const model::Model m = model::LoadModel(Path("stewart.yaml").string());
+  EXPECT_EQ(CrossCheckOutputs(m, csv), 6 * 51);
+  // The leg extension rate is (B - A) . B' / |B - A| with A fixed.
+  for (const auto& o : m.outputs) {
+    const int c = csv.Column("v:" + o.name);
+    ASSERT_GE(c, 0);
+    for (const auto& row : csv.rows) {
+      const auto b = Element(m, csv, row, o.points[1]);
+      const auto a = Element(m, csv, row, o.points[0]);
+      double rate = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        rate += (b[k] - a[k]) * row[csv.Column("v:" + o.points[1] + "." + "xyz"[k])];
+      }
+      rate /= Norm({b[0] - a[0], b[1] - a[1], b[2] - a[2]});
+      EXPECT_NEAR(row[c], rate, 1e-9) << o.name;
+    }
+  }
+
+  r = Gesim({"plot", "out", "-o", "legs.svg"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string svg = Slurp(Path("legs.svg"));
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  int series = 0;
+  for (std::size_t i = svg.find("<polyline"); i != std::string::npos;
+       i = svg.find("<polyline", i + 1), ++series) {
+    const std::size_t start = svg.find(" points=\"", i) + 9;
+    const std::string points = svg.substr(start, svg.find('"', start) - start);
+    EXPECT_EQ(std::count(points.begin(), points.end(), ','), 51);
+  }
+  EXPECT_EQ(series, 6);  // every output by default
+  EXPECT_NE(svg.find("q:leg1_length"), std::string::npos);
+}
+
+TEST_F(CliTest, FourBarNewCheckRunPlot) {
+  Result r = Gesim({"new", "four-bar", "--t-end", "0.1", "-o", "fb.yaml"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  r = Gesim({"check", "fb.yaml"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(r.out, "fb.yaml: coherent: 4 coordinates, 2 groups, DAG depth 2\n");  // B, C
+
+  r = Gesim({"run", "fb.yaml"});  // default folder: out/<model name>
+  ASSERT_EQ(r.rc, 0) << r.err;
+  ASSERT_TRUE(fs::exists(Path("out/four-bar/trajectory.csv")));
+  const json summary = json::parse(Slurp(Path("out/four-bar/summary.json")));
+  EXPECT_EQ(summary["steps"], 100);
+  const Csv csv = ReadCsv(Path("out/four-bar/trajectory.csv"));
+  EXPECT_EQ(csv.rows.size(), 101u);
+  for (const char* name : {"q:B.x", "q:B.y", "q:C.x", "q:C.y", "v:C.y", "a:B.x"}) {
+    EXPECT_GE(csv.Column(name), 0) << name;
+  }
+  const model::Model m = model::LoadModel(Path("fb.yaml").string());
+  EXPECT_EQ(CrossCheckOutputs(m, csv), static_cast<int>(m.outputs.size()) * 101);
+  // The links keep their lengths: |B - A| = crank, |C - D| = rocker (A, D fixed).
+  const auto* crank = m.FindConstraint("crank_length");
+  ASSERT_NE(crank, nullptr);
+  for (const auto& row : csv.rows) {
+    const auto a = Element(m, csv, row, crank->points[0]);
+    const auto b = Element(m, csv, row, crank->points[1]);
+    EXPECT_NEAR(Norm({b[0] - a[0], b[1] - a[1]}), crank->length.value, 1e-10);
+  }
+
+  // --set tEnd=0.01 with tIncr = 0.001: 10 steps, 11 rows.
+  r = Gesim({"run", "fb.yaml", "--out", "short", "--set", "tEnd=0.01"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(ReadCsv(Path("short/trajectory.csv")).rows.size(), 11u);
+  EXPECT_EQ(json::parse(Slurp(Path("short/summary.json")))["steps"], 10);
+
+  r = Gesim({"plot", "out/four-bar", "--y", "C.y", "--y", "v:C.y", "-o", "c.svg"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string svg = Slurp(Path("c.svg"));
+  EXPECT_NE(svg.find("data-name=\"q:C.y\""), std::string::npos);
+  EXPECT_NE(svg.find("data-name=\"v:C.y\""), std::string::npos);
+}
+
+// A point sliding on the unit circle: x = x0 + rate t. Past x = 1 there is no solution.
+constexpr const char* kCircle = R"(gesim: 1
+name: circle
+dimension: 2
+parameters:
+  - {name: x0, value: 0.6}
+  - {name: rate, value: 0.1}
+points:
+  - {name: A, fixed: [0, 0]}
+  - {name: B, at: [x0, 0.9]}
+constraints:
+  - {name: on_circle, kind: distance, points: [A, B], length: 1}
+drivers:
+  - {name: drive_x, kind: coordinate, point: B, axis: x, law: {type: linear, value: x0, rate: rate}}
+outputs:
+  - {name: height, kind: coordinate, point: B, axis: y}
+settings: {tEnd: 0.2, tIncr: 0.01}
+)";
+
+TEST_F(CliTest, SetChangesSettingsAndParameters) {
+  Write("circle.yaml", kCircle);
+  Result r = Gesim({"run", "circle.yaml", "--out", "a", "--set", "tEnd=0.05"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(ReadCsv(Path("a/trajectory.csv")).rows.size(), 6u);
+  EXPECT_EQ(json::parse(Slurp(Path("a/summary.json")))["steps"], 5);
+
+  r = Gesim({"run", "circle.yaml", "--out", "b", "--set", "x0=0", "--set", "tIncr=0.05"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const Csv csv = ReadCsv(Path("b/trajectory.csv"));
+  ASSERT_EQ(csv.rows.size(), 5u);  // 0.2 / 0.05 steps + 1
+  // x0 = 0: B.x = 0.1 t and B.y = sqrt(1 - x^2).
+  const double x = 0.1 * csv.rows[4][0];
+  EXPECT_NEAR(csv.rows[4][csv.Column("q:B.x")], x, 1e-12);
+  EXPECT_NEAR(csv.rows[4][csv.Column("q:height")], std::sqrt(1 - x * x), 1e-12);
+
+  r = Gesim({"run", "circle.yaml", "--set", "L9=1"});
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("'L9' is neither a setting"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(x0, rate)"), std::string::npos) << r.err;
+  r = Gesim({"run", "circle.yaml", "--set", "tEnd=soon"});
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("--set tEnd"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, NumericalFailureStopsWithExitOneAndNoTrajectory) {
+  Write("circle.yaml", kCircle);
+  // x = 0.95 + t leaves the circle after t = 0.05.
+  fs::create_directories(Path("out"));
+  Write("out/trajectory.csv", "t\n0\n");  // left by an earlier run
+  Result r = Gesim({"run", "circle.yaml", "--out", "out", "--set", "x0=0.95", "--set", "rate=1"});
+  EXPECT_EQ(r.rc, 1) << r.err;
+  EXPECT_NE(r.err.find("circle.yaml: error: group '"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(step "), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(Path("out/trajectory.csv")));  // neither partial nor stale
+  const json summary = json::parse(Slurp(Path("out/summary.json")));
+  EXPECT_EQ(summary["status"], "stopped");
+  EXPECT_TRUE(summary["trajectory"].is_null());
+  EXPECT_EQ(summary["failures_total"], 1);
+  const int step = summary["failures"][0]["step"];
+  EXPECT_GE(step, 5);
+  EXPECT_LE(step, 6);
+  EXPECT_EQ(summary["steps_completed"], step);
+  for (const auto& entry : fs::directory_iterator(Path("out"))) {
+    EXPECT_EQ(entry.path().filename(), "summary.json");  // no temporary files either
+  }
+}
+
+TEST_F(CliTest, OnFailureContinueRecordsFailuresInTheSummary) {
+  Write("circle.yaml", kCircle);
+  Result r = Gesim({"run", "circle.yaml", "--out", "out", "--set", "x0=0.95", "--set", "rate=1",
+                    "--on-failure", "continue"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: "), std::string::npos) << r.err;
+  const json summary = json::parse(Slurp(Path("out/summary.json")));
+  EXPECT_EQ(summary["status"], "failures");
+  EXPECT_EQ(summary["steps_completed"], 20);
+  EXPECT_GE(summary["failures_total"].get<int>(), 10);  // t = 0.06 ... 0.2: x > 1
+  const json& first = summary["failures"][0];
+  EXPECT_EQ(first["group"], summary["groups"][0]["name"]);
+  EXPECT_NEAR(first["time"].get<double>(), 0.01 * first["step"].get<int>(), 1e-12);
+  EXPECT_NE(first["kind"], "none");
+  EXPECT_FALSE(first["message"].get<std::string>().empty());
+  EXPECT_EQ(ReadCsv(Path("out/trajectory.csv")).rows.size(), 21u);  // every step, failed ones too
+  EXPECT_EQ(summary["trajectory"], "trajectory.csv");
+  // The same through the settings key.
+  r = Gesim({"run", "circle.yaml", "--out", "out2", "--set", "x0=0.95", "--set", "rate=1", "--set",
+             "onFailure=continue"});
+  EXPECT_EQ(r.rc, 0) << r.err;
+}
+
+TEST_F(CliTest, ProgressJsonlEventsParse) {
+  Write("circle.yaml", kCircle);
+  Result r = Gesim({"run", "circle.yaml", "--out", "out", "--progress=jsonl", "--set", "x0=0.95",
+                    "--set", "rate=1", "--on-failure", "continue"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto events = JsonLines(r.err);
+  ASSERT_GE(events.size(), 3u) << r.err;
+  EXPECT_EQ(events.front()["event"], "start");
+  EXPECT_EQ(events.front()["model"], "circle");
+  EXPECT_EQ(events.front()["steps"], 20);
+  EXPECT_EQ(events.back()["event"], "done");
+  EXPECT_EQ(events.back()["status"], "failures");
+  EXPECT_EQ(events.back()["steps_completed"], 20);
+  EXPECT_EQ(events.back()["out"], "out");
+  int failures = 0;
+  for (const auto& e : events) {
+    if (e["event"] == "failure") {
+      ++failures;
+      EXPECT_TRUE(e.contains("group") && e.contains("step") && e.contains("t"));
+    } else if (e["event"] == "progress") {
+      EXPECT_LE(e["step"].get<int>(), 20);
+      EXPECT_GE(e["remaining_s"].get<double>(), 0.0);
+    }
+  }
+  EXPECT_EQ(failures, events.back()["failures"].get<int>());
+  EXPECT_GE(failures, 10);
+
+  r = Gesim({"run", "circle.yaml", "--out", "out", "--progress=none"});
+  ASSERT_EQ(r.rc, 0);
+  EXPECT_EQ(r.err.find("{\"event\""), std::string::npos);
+  r = Gesim({"run", "circle.yaml", "--progress=fancy"});
+  EXPECT_EQ(r.rc, 2);
+}
+
+TEST_F(CliTest, IncoherentModelExitsThreeNamingTheLine) {
+  std::string text = kCircle;
+  // Line 11 (1-based) is the constraint; make it name a point that does not exist.
+  const std::string good = "points: [A, B], length: 1";
+  text.replace(text.find(good), good.size(), "points: [A, Q], length: 1");
+  Write("bad.yaml", text);
+  Result r = Gesim({"check", "bad.yaml"});
+  EXPECT_EQ(r.rc, 3);
+  EXPECT_NE(r.err.find("bad.yaml:11:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("error: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Q"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+
+  r = Gesim({"run", "bad.yaml", "--out", "out"});
+  EXPECT_EQ(r.rc, 3);
+  EXPECT_NE(r.err.find("bad.yaml:11:"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(Path("out/trajectory.csv")));
+
+  Write("broken.yaml", "gesim: 1\nname: x\npoints: [\n");  // malformed YAML
+  r = Gesim({"check", "broken.yaml"});
+  EXPECT_EQ(r.rc, 3);
+  EXPECT_EQ(r.err.rfind("broken.yaml:", 0), 0u) << r.err;  // FILE:LINE[:COLUMN]: error:
+  EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(r.err[12]))) << r.err;
+  EXPECT_NE(r.err.find(": error: "), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, UnreadableFileExitsOne) {
+  Result r = Gesim({"check", "missing.yaml"});
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.err.find("missing.yaml"), std::string::npos) << r.err;
+  r = Gesim({"run", "missing.yaml"});
+  EXPECT_EQ(r.rc, 1);
+  fs::create_directories(Path("folder.yaml"));
+  r = Gesim({"check", "folder.yaml"});
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.err.find("folder.yaml: is a folder"), std::string::npos) << r.err;
+  Write("circle.yaml", kCircle);
+  Write("taken", "a file, not a folder");
+  r = Gesim({"run", "circle.yaml", "--out", "taken"});
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.err.find("taken: cannot create the output folder"), std::string::npos) << r.err;
+  r = Gesim({"plot", "nowhere", "-o", "x.svg"});
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.err.find("nowhere/trajectory.csv"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, UsageErrorsExitTwo) {
+  Write("circle.yaml", kCircle);
+  const std::vector<std::vector<std::string>> cases = {
+      {},
+      {"frobnicate"},
+      {"run", "circle.yaml", "--bogus"},
+      {"run"},
+      {"run", "circle.yaml", "--mode", "normal"},
+      {"run", "circle.yaml", "--on-failure", "maybe"},
+      {"new", "no-such-mechanism", "-o", "x.yaml"},
+      {"new", "four-bar", "--no-such-parameter", "1", "-o", "x.yaml"},
+      {"new", "scenario", "-o", "x.yaml"},
+      {"bench", "solvers"},
+      {"bench", "model", "circle.yaml", "--steps", "zero"},
+      {"check"},
+  };
+  for (const auto& args : cases) {
+    const Result r = Gesim(args);
+    std::string joined;
+    for (const auto& a : args) joined += a + " ";
+    EXPECT_EQ(r.rc, 2) << joined << "\n" << r.err;
+    EXPECT_FALSE(r.err.empty()) << joined;
+  }
+  EXPECT_NE(Gesim({"run", "circle.yaml", "--bogus"}).err.find("'--bogus'"), std::string::npos);
+  EXPECT_NE(Gesim({"run", "circle.yaml", "--mode", "training"}).err.find("issue #4"),
+            std::string::npos);
+  EXPECT_NE(Gesim({"bench", "solvers"}).err.find("issue #3"), std::string::npos);
+  EXPECT_NE(Gesim({"new", "scenario"}).err.find("later issue"), std::string::npos);
+}
+
+TEST_F(CliTest, PlotNamesColumnsAndWritesSvgOrPng) {
+  Write("circle.yaml", kCircle);
+  ASSERT_EQ(Gesim({"run", "circle.yaml", "--out", "out"}).rc, 0);
+  Result r = Gesim({"plot", "out", "--y", "nope", "-o", "x.svg"});
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("no column 'q:nope'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("q:B.x"), std::string::npos) << r.err;  // lists what there is
+  r = Gesim({"plot", "out", "-o", "x.pdf"});
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("FILE.svg or FILE.png"), std::string::npos) << r.err;
+  r = Gesim({"plot", "out", "--size", "big", "-o", "x.png"});
+  EXPECT_EQ(r.rc, 2);
+  r = Gesim({"plot", "out"});  // default: out/plot.svg, the outputs
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(Slurp(Path("out/plot.svg")).find("data-name=\"q:height\""), std::string::npos);
+  r = Gesim({"plot", "out/trajectory.csv", "--y", "a:B.y", "-o", "acc.svg"});  // the CSV itself
+  EXPECT_EQ(r.rc, 0) << r.err;
+
+  r = Gesim({"plot", "out", "--y", "B.x", "--y", "height", "--size", "640x360", "-o", "c.png"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string png = Slurp(Path("c.png"));
+  ASSERT_GT(png.size(), 33u);
+  EXPECT_EQ(png.substr(0, 8), "\x89PNG\r\n\x1a\n");
+  EXPECT_EQ(png.substr(12, 4), "IHDR");
+  auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(png[at]) << 24) |
+           (static_cast<unsigned char>(png[at + 1]) << 16) |
+           (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+  };
+  EXPECT_EQ(be32(16), 640);  // width
+  EXPECT_EQ(be32(20), 360);  // height
+  EXPECT_EQ(png.substr(png.size() - 8, 4), "IEND");
+}
+
+TEST_F(CliTest, BenchBackendsVersionHelp) {
+  Write("circle.yaml", kCircle);
+  Result r = Gesim({"bench", "model", "circle.yaml", "--steps", "10", "--repeat", "3", "--min-time",
+                    "0.01", "--format", "json"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const json bench = json::parse(r.out);
+  EXPECT_EQ(bench["steps_per_pass"], 10);
+  EXPECT_EQ(bench["repeats"].size(), 3u);
+  const double median = bench["us_per_step"]["median"];
+  EXPECT_GT(median, 0.0);
+  EXPECT_LE(bench["us_per_step"]["min"].get<double>(), median);
+  EXPECT_GE(bench["us_per_step"]["max"].get<double>(), median);
+  EXPECT_NEAR(bench["steps_per_second"].get<double>(), 1e6 / median, 1e-6 * 1e6 / median);
+  for (const auto& rep : bench["repeats"]) EXPECT_EQ(rep["steps"].get<int>() % 10, 0);
+  EXPECT_EQ(bench["configuration"]["implicit_threads"], 1);
+  EXPECT_TRUE(bench["machine"].contains("cpu"));
+
+  r = Gesim({"bench", "model", "circle.yaml", "--steps", "10", "--min-time", "0.01"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("| circle |"), std::string::npos) << r.out;
+
+  r = Gesim({"backends", "--json"});
+  ASSERT_EQ(r.rc, 0);
+  const json backends = json::parse(r.out);
+  ASSERT_GE(backends.size(), 1u);
+  EXPECT_EQ(backends[0]["name"], "dense-small");
+  EXPECT_EQ(backends[0]["devices"][0], "cpu");
+
+  r = Gesim({"--version"});
+  ASSERT_EQ(r.rc, 0);
+  EXPECT_EQ(r.out.rfind("gesim " GESIM_EXPECTED_VERSION "\n", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("dense-small"), std::string::npos);
+
+  for (const char* command : {"new", "check", "run", "plot", "bench", "backends"}) {
+    r = Gesim({command, "--help"});
+    EXPECT_EQ(r.rc, 0) << command;
+    EXPECT_NE(r.out.find("usage: gesim " + std::string(command)), std::string::npos) << command;
+  }
+  r = Gesim({"new", "--list"});
+  EXPECT_EQ(r.rc, 0);
+  EXPECT_NE(r.out.find("stewart:"), std::string::npos);
+  EXPECT_NE(r.out.find("four-bar:"), std::string::npos);
+}
+
+TEST_F(CliTest, NewWithoutOutputPrintsTheModel) {
+  Result r = Gesim({"new", "four-bar", "--crank", "0.25"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const model::ReadResult read = model::ReadModelText(r.out, "stdout");
+  ASSERT_TRUE(read.ok());
+  const model::Constraint* crank = read.model.FindConstraint("crank_length");
+  ASSERT_NE(crank, nullptr);
+  EXPECT_DOUBLE_EQ(crank->length.value, 0.25);
+}
+
+}  // namespace
+}  // namespace gesim
