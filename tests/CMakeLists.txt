@@ -5,3 +5,7 @@ target_compile_definitions(cli_test PRIVATE GESIM_CLI="$<TARGET_FILE:gesim>"
                                             GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli_test_tmp"
                                             GESIM_EXPECTED_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_test gesim)
+
+# The example files in models/: coherent, solvable, equal to their generators.
+gesim_add_test(example_models_test SOURCES example_models_test.cc
+               DEPS gesim::kinematics gesim::mechanisms gesim::model)
