@@ -142,4 +142,42 @@ bool SameModel(const Model& a, const Model& b) {
          Same(a.settings, b.settings);
 }
 
+const char* ToString(Constraint::Kind k) {
+  switch (k) {
+    case Constraint::Kind::kDistance:
+      return "distance";
+    case Constraint::Kind::kUnit:
+      return "unit";
+    case Constraint::Kind::kDot:
+      return "dot";
+    case Constraint::Kind::kLinear:
+      return "linear";
+    case Constraint::Kind::kSpherical:
+      return "spherical";
+    case Constraint::Kind::kRevolute:
+      return "revolute";
+    case Constraint::Kind::kUniversal:
+      return "universal";
+    case Constraint::Kind::kCylindrical:
+      return "cylindrical";
+    case Constraint::Kind::kPrismatic:
+      return "prismatic";
+  }
+  return "?";
+}
+
+const char* ToString(Driver::Kind k) {
+  switch (k) {
+    case Driver::Kind::kCoordinate:
+      return "coordinate";
+    case Driver::Kind::kDistance:
+      return "distance";
+    case Driver::Kind::kAngle:
+      return "angle";
+    case Driver::Kind::kOrientation:
+      return "orientation";
+  }
+  return "?";
+}
+
 }  // namespace gesim::model

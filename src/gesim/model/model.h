@@ -200,6 +200,10 @@ struct Model {
   const Group* FindGroup(const std::string& name) const;
 };
 
+// The kind as the model file spells it ("distance", "orientation").
+const char* ToString(Constraint::Kind kind);
+const char* ToString(Driver::Kind kind);
+
 // Number of scalar equations an element contributes in a model of `dimension`.
 int EquationCount(const Constraint& c, int dimension);
 int EquationCount(const Driver& d, int dimension);

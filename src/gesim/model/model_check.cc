@@ -108,44 +108,6 @@ std::vector<Ref> References(const Output& o) {
   return refs;
 }
 
-const char* KindName(Constraint::Kind k) {
-  switch (k) {
-    case Constraint::Kind::kDistance:
-      return "distance";
-    case Constraint::Kind::kUnit:
-      return "unit";
-    case Constraint::Kind::kDot:
-      return "dot";
-    case Constraint::Kind::kLinear:
-      return "linear";
-    case Constraint::Kind::kSpherical:
-      return "spherical";
-    case Constraint::Kind::kRevolute:
-      return "revolute";
-    case Constraint::Kind::kUniversal:
-      return "universal";
-    case Constraint::Kind::kCylindrical:
-      return "cylindrical";
-    case Constraint::Kind::kPrismatic:
-      return "prismatic";
-  }
-  return "?";
-}
-
-const char* KindName(Driver::Kind k) {
-  switch (k) {
-    case Driver::Kind::kCoordinate:
-      return "coordinate";
-    case Driver::Kind::kDistance:
-      return "distance";
-    case Driver::Kind::kAngle:
-      return "angle";
-    case Driver::Kind::kOrientation:
-      return "orientation";
-  }
-  return "?";
-}
-
 class Checker {
  public:
   explicit Checker(const Model& m) : m_(m) {}
@@ -561,10 +523,10 @@ class Checker {
     };
     const int dim = m_.dimension;
     for (const Constraint& c : m_.constraints) {
-      add(c.name, c.where, std::string(KindName(c.kind)) + " constraint", EquationCount(c, dim));
+      add(c.name, c.where, std::string(ToString(c.kind)) + " constraint", EquationCount(c, dim));
     }
     for (const Driver& d : m_.drivers) {
-      add(d.name, d.where, std::string(KindName(d.kind)) + " driver", EquationCount(d, dim));
+      add(d.name, d.where, std::string(ToString(d.kind)) + " driver", EquationCount(d, dim));
     }
   }
 

@@ -143,33 +143,9 @@ std::string WriteLaw(const MotionLaw& law) {
   return f.str();
 }
 
-const char* KindName(Constraint::Kind k) {
-  switch (k) {
-    case Constraint::Kind::kDistance:
-      return "distance";
-    case Constraint::Kind::kUnit:
-      return "unit";
-    case Constraint::Kind::kDot:
-      return "dot";
-    case Constraint::Kind::kLinear:
-      return "linear";
-    case Constraint::Kind::kSpherical:
-      return "spherical";
-    case Constraint::Kind::kRevolute:
-      return "revolute";
-    case Constraint::Kind::kUniversal:
-      return "universal";
-    case Constraint::Kind::kCylindrical:
-      return "cylindrical";
-    case Constraint::Kind::kPrismatic:
-      return "prismatic";
-  }
-  return "?";
-}
-
 std::string WriteConstraint(const Constraint& c) {
   Flow f;
-  f.Add("name", Quote(c.name)).Add("kind", KindName(c.kind));
+  f.Add("name", Quote(c.name)).Add("kind", ToString(c.kind));
   using K = Constraint::Kind;
   switch (c.kind) {
     case K::kDistance:
