@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -495,7 +496,8 @@ TEST_F(CliTest, UsageErrorsExitTwo) {
       {"new", "no-such-mechanism", "-o", "x.yaml"},
       {"new", "four-bar", "--no-such-parameter", "1", "-o", "x.yaml"},
       {"new", "scenario", "-o", "x.yaml"},
-      {"bench", "solvers"},
+      {"bench", "solvers", "--format", "xml"},
+      {"bench", "no-such-benchmark"},
       {"bench", "model", "circle.yaml", "--steps", "zero"},
       {"check"},
   };
@@ -509,7 +511,7 @@ TEST_F(CliTest, UsageErrorsExitTwo) {
   EXPECT_NE(Gesim({"run", "circle.yaml", "--bogus"}).err.find("'--bogus'"), std::string::npos);
   EXPECT_NE(Gesim({"run", "circle.yaml", "--mode", "training"}).err.find("issue #4"),
             std::string::npos);
-  EXPECT_NE(Gesim({"bench", "solvers"}).err.find("issue #3"), std::string::npos);
+  EXPECT_NE(Gesim({"bench", "no-such-benchmark"}).err.find("no-such-benchmark"), std::string::npos);
   EXPECT_NE(Gesim({"new", "scenario"}).err.find("later issue"), std::string::npos);
 }
 
@@ -570,7 +572,7 @@ TEST_F(CliTest, BenchBackendsVersionHelp) {
 
   r = Gesim({"backends", "--json"});
   ASSERT_EQ(r.rc, 0);
-  const json backends = json::parse(r.out);
+  const json backends = json::parse(r.out)["backends"];
   ASSERT_GE(backends.size(), 1u);
   EXPECT_EQ(backends[0]["name"], "dense-small");
   EXPECT_EQ(backends[0]["devices"][0], "cpu");
@@ -589,6 +591,151 @@ TEST_F(CliTest, BenchBackendsVersionHelp) {
   EXPECT_EQ(r.rc, 0);
   EXPECT_NE(r.out.find("stewart:"), std::string::npos);
   EXPECT_NE(r.out.find("four-bar:"), std::string::npos);
+}
+
+// The columns of two trajectories agree to `relative` of each column's largest magnitude.
+void ExpectSameTrajectory(const Csv& a, const Csv& b, double relative) {
+  ASSERT_EQ(a.names, b.names);
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  for (std::size_t c = 0; c < a.names.size(); ++c) {
+    double scale = 0.0, diff = 0.0;
+    for (std::size_t r = 0; r < a.rows.size(); ++r) {
+      scale = std::max(scale, std::abs(a.rows[r][c]));
+      diff = std::max(diff, std::abs(a.rows[r][c] - b.rows[r][c]));
+    }
+    EXPECT_LE(diff, relative * scale) << a.names[c];
+  }
+}
+
+std::vector<std::string> SummaryBackends(const json& summary) {
+  std::vector<std::string> out;
+  const json& backends = summary["configuration"]["backends"];
+  EXPECT_EQ(backends.size(), summary["groups"].size());
+  for (std::size_t g = 0; g < backends.size(); ++g) {
+    EXPECT_EQ(backends[g]["group"], summary["groups"][g]["name"]);
+    out.push_back(backends[g]["backend"]);
+  }
+  return out;
+}
+
+TEST_F(CliTest, RunBackendChoiceIsUsedAndRecorded) {
+  Result r = Gesim({"new", "stewart", "--t-end", "0.02", "-o", "stewart.yaml"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  r = Gesim({"run", "stewart.yaml", "--out", "dense", "--progress", "none"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const json dense = json::parse(Slurp(Path("dense/summary.json")));
+  EXPECT_EQ(SummaryBackends(dense), std::vector<std::string>(7, "dense-small"));
+
+  r = Gesim(
+      {"run", "stewart.yaml", "--out", "klu", "--backend", "sparse-klu", "--progress", "none"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const json klu = json::parse(Slurp(Path("klu/summary.json")));
+  EXPECT_EQ(klu["status"], "ok");
+  EXPECT_EQ(SummaryBackends(klu), std::vector<std::string>(7, "sparse-klu"));
+  ExpectSameTrajectory(ReadCsv(Path("klu/trajectory.csv")), ReadCsv(Path("dense/trajectory.csv")),
+                       1e-12);
+
+  // Per class: the platform is the one terminal group (level 0).
+  r = Gesim({"run", "stewart.yaml", "--out", "mixed", "--progress", "none", "--backend",
+             "terminal=sparse-klu,structural=dense-small"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const json mixed = json::parse(Slurp(Path("mixed/summary.json")));
+  std::vector<std::string> expected(7, "dense-small");
+  for (std::size_t g = 0; g < 7; ++g) {
+    if (mixed["groups"][g]["terminal"].get<bool>()) expected[g] = "sparse-klu";
+  }
+  ASSERT_EQ(std::count(expected.begin(), expected.end(), "sparse-klu"), 1);
+  EXPECT_EQ(SummaryBackends(mixed), expected);
+
+  // Per group by name, over a bare name for the rest.
+  const std::string leg = dense["groups"][3]["name"];
+  r = Gesim({"run", "stewart.yaml", "--out", "one", "--progress", "none", "--backend",
+             leg + "=sparse-klu", "--backend", "dense-small"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  expected.assign(7, "dense-small");
+  expected[3] = "sparse-klu";
+  EXPECT_EQ(SummaryBackends(json::parse(Slurp(Path("one/summary.json")))), expected);
+}
+
+TEST_F(CliTest, UnknownBackendOrGroupExitsTwo) {
+  Write("circle.yaml", kCircle);
+  Result r = Gesim({"run", "circle.yaml", "--backend", "no-such-backend"});
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_NE(r.err.find("no-such-backend"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("dense-small"), std::string::npos) << r.err;  // the registered names
+  EXPECT_NE(r.err.find("sparse-klu"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(Path("out/circle/summary.json")));  // refused before running
+
+  r = Gesim({"run", "circle.yaml", "--backend", "no-such-group=dense-small"});
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_NE(r.err.find("no-such-group"), std::string::npos) << r.err;
+
+  r = Gesim({"run", "circle.yaml", "--backend", "terminal=dense-small,terminal=sparse-klu"});
+  EXPECT_EQ(r.rc, 2) << r.err;
+}
+
+TEST_F(CliTest, BackendsJsonAndVersionListBuiltAndMissing) {
+  Result r = Gesim({"backends", "--json"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const json listing = json::parse(r.out);
+  std::vector<std::string> names;
+  for (const auto& b : listing["backends"]) {
+    const std::string name = b["name"];
+    names.push_back(name);
+    EXPECT_FALSE(b["library"].get<std::string>().empty()) << name;
+    // A version has a digit: read from the library, not a placeholder.
+    const std::string version = b["version"];
+    EXPECT_TRUE(std::any_of(version.begin(), version.end(), ::isdigit)) << name << ": " << version;
+    EXPECT_TRUE(b["kind"] == "dense" || b["kind"] == "sparse") << name;
+    EXPECT_GE(b["devices"].size(), 1u) << name;
+    EXPECT_TRUE(b["thread_control"].is_boolean()) << name;
+    EXPECT_FALSE(b["description"].get<std::string>().empty()) << name;
+  }
+  EXPECT_NE(std::find(names.begin(), names.end(), "dense-small"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "sparse-klu"), names.end());
+  for (const auto& b : listing["backends"]) {
+    if (b["name"] == "sparse-klu") {
+      EXPECT_EQ(b["kind"], "sparse");
+      EXPECT_NE(b["version"].get<std::string>().find("KLU"), std::string::npos);
+    }
+    if (b["name"] == "dense-small") {
+      EXPECT_EQ(b["kind"], "dense");
+    }
+  }
+
+  const Result version = Gesim({"--version"});
+  ASSERT_EQ(version.rc, 0) << version.err;
+  const Result table = Gesim({"backends"});
+  ASSERT_EQ(table.rc, 0) << table.err;
+  for (const auto& name : names) {
+    EXPECT_NE(version.out.find("\n  " + name + " "), std::string::npos) << name << version.out;
+    EXPECT_NE(table.out.find(name), std::string::npos) << name;
+  }
+  // Known but not built: in the JSON, in --version and in the table, each with its reason; never
+  // also among the built ones.
+  const std::size_t absent = version.out.find("\nnot built:");
+  ASSERT_NE(absent, std::string::npos) << version.out;
+  if (listing["missing"].empty()) {
+    EXPECT_NE(version.out.find("not built: none"), std::string::npos) << version.out;
+  }
+  for (const auto& m : listing["missing"]) {
+    const std::string name = m["name"], reason = m["reason"];
+    EXPECT_FALSE(reason.empty()) << name;
+    EXPECT_EQ(std::find(names.begin(), names.end(), name), names.end()) << name;
+    // Its own line: "  NAME  REASON".
+    const std::size_t begin = version.out.find("\n  " + name + " ", absent);
+    ASSERT_NE(begin, std::string::npos) << name << "\n" << version.out;
+    const std::string line =
+        version.out.substr(begin + 1, version.out.find('\n', begin + 1) - begin - 1);
+    EXPECT_GE(line.size(), reason.size());
+    EXPECT_EQ(line.substr(line.size() - reason.size()), reason) << line;
+    EXPECT_NE(table.out.find(reason), std::string::npos) << name;
+    // Choosing it says why it is absent.
+    Write("circle.yaml", kCircle);
+    const Result run = Gesim({"run", "circle.yaml", "--backend", name});
+    EXPECT_EQ(run.rc, 2) << name;
+    EXPECT_NE(run.err.find(reason), std::string::npos) << run.err;
+  }
 }
 
 TEST_F(CliTest, NewWithoutOutputPrintsTheModel) {

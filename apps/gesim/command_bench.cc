@@ -1,11 +1,16 @@
 // gesim bench model FILE: times the time-step loop alone (no recording, no files).
-// gesim bench solvers: arrives with the backend registry (issue #3).
+// gesim bench solvers: the best-library map of this machine (issue #3); the measuring is in
+// gesim/linalg/solver_benchmark.h, this file parses and formats.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "args.h"
+#include "backend_choice.h"
 #include "commands.h"
 #include "exit_codes.h"
 #include "gesim/core/error.h"
@@ -13,6 +18,8 @@
 #include "gesim/core/version.h"
 #include "gesim/kinematics/simulation.h"
 #include "gesim/kinematics/system.h"
+#include "gesim/linalg/backend_registry.h"
+#include "gesim/linalg/solver_benchmark.h"
 #include "model_input.h"
 
 namespace gesim::cli {
@@ -69,6 +76,7 @@ int BenchModel(const Arguments& arguments) {
       .Option("min-time", 0, "SECONDS", "total time to measure for at least (default 0.5)")
       .Option("format", 0, "md|json|csv", "output format (default md)")
       .Option("set", 0, "KEY=VALUE", "override a setting or a parameter, as 'gesim run' does", true)
+      .Option("backend", 0, "SPEC", "linear-algebra backend per group, as 'gesim run' does", true)
       .Positionals(1, 1, "FILE (the model file to time)")
       .Epilog("example:\n  gesim bench model stewart.yaml --format json");
   const Args args = parser.Parse(arguments);
@@ -90,7 +98,10 @@ int BenchModel(const Arguments& arguments) {
   PrintDiagnostics(checked.diagnostics, file);
   if (!checked.coherent()) return kExitIncoherent;
   const kinematics::System system = kinematics::System::Compile(checked.model, file);
-  kinematics::Simulation sim(system);
+  const BackendChoice choice = BackendChoice::Parse(args.Values("backend"));
+  choice.Validate(system);
+  const std::vector<std::string> group_backends = choice.Assign(system);
+  kinematics::Simulation sim(system, choice.Factory());
   const int steps = args.Has("steps") ? ParseInt("--steps", args.Value("steps"), 1)
                                       : std::max(1, sim.step_count());
 
@@ -124,8 +135,8 @@ int BenchModel(const Arguments& arguments) {
                               {"us_per_step", r.us_per_step()}});
     }
     nlohmann::ordered_json backends = nlohmann::ordered_json::array();
-    for (const auto& g : system.groups()) {
-      backends.push_back({{"group", g.name}, {"backend", "dense-small"}});
+    for (std::size_t g = 0; g < system.groups().size(); ++g) {
+      backends.push_back({{"group", system.groups()[g].name}, {"backend", group_backends[g]}});
     }
     const nlohmann::ordered_json out = {
         {"model", {{"name", name}, {"file", file}}},
@@ -153,20 +164,272 @@ int BenchModel(const Arguments& arguments) {
         "model,file,coordinates,groups,steps_per_pass,repeats,us_per_step_median,"
         "us_per_step_min,us_per_step_max,steps_per_second,backend,explicit_threads,"
         "implicit_threads,cpu,logical_cores\n");
-    std::printf("%s,%s,%d,%zu,%d,%d,%.6g,%.6g,%.6g,%.6g,dense-small,1,1,\"%s\",%d\n", name.c_str(),
+    std::printf("%s,%s,%d,%zu,%d,%d,%.6g,%.6g,%.6g,%.6g,%s,1,1,\"%s\",%d\n", name.c_str(),
                 file.c_str(), unknowns, system.groups().size(), steps, repeats, median, lo, hi,
-                per_second, machine.cpu_model.c_str(), machine.logical_cores);
+                per_second, choice.ToString().c_str(), machine.cpu_model.c_str(),
+                machine.logical_cores);
   } else {
     std::printf(
         "| model | coordinates | groups | steps/pass | repeats | us/step (median) | "
         "min | max | steps/s | backend | threads (E x I) |\n");
     std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---|\n");
-    std::printf("| %s | %d | %zu | %d | %d | %.3f | %.3f | %.3f | %.0f | dense-small | 1 x 1 |\n",
+    std::printf("| %s | %d | %zu | %d | %d | %.3f | %.3f | %.3f | %.0f | %s | 1 x 1 |\n",
                 name.c_str(), unknowns, system.groups().size(), steps, repeats, median, lo, hi,
-                per_second);
+                per_second, choice.ToString().c_str());
     std::printf("\nmachine: %s, %d logical cores, %s; gesim %s (%s)\n", machine.cpu_model.c_str(),
                 machine.logical_cores, machine.os.c_str(), kVersion, BuildDescription().c_str());
   }
+  return kExitOk;
+}
+
+std::vector<int> ParseIntList(const std::string& option, const std::string& text, int min) {
+  std::vector<int> values;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) values.push_back(ParseInt(option, item, min));
+  if (values.empty()) throw UsageError("gesim bench solvers: " + option + " needs a list");
+  return values;
+}
+
+std::string Us(double seconds) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, seconds >= 1e-3 ? "%.0f" : "%.2f", seconds * 1e6);
+  return buf;
+}
+
+int BenchSolvers(const Arguments& arguments) {
+  ArgParser parser(
+      "gesim bench solvers",
+      "[--sizes N,...] [--sparsity P,...] [--threads T,...] [--repeat R] [--backends B,...] "
+      "[--peak-size N] [--format md|csv|json]",
+      "Times factorise + solve (one right-hand side, refactorisation after a first untimed "
+      "factorisation) of every registered linear-algebra backend on random matrices with a "
+      "dominant diagonal (sparsity = percentage of zeros), for each size, sparsity and thread "
+      "count, and marks the fastest (the analog of the source paper's Table 2). Also: each "
+      "backend against its library called directly, dense LU against BLIS's dgemm rate, and E "
+      "explicit x I implicit threads. Data on stdout, progress on stderr.");
+  parser.Option("sizes", 0, "N,...", "matrix sizes (default 12,36,60,400,1000)")
+      .Option("sparsity", 0, "P,...", "percentages of zeros (default 10,30,50,85)")
+      .Option("threads", 0, "T,...", "implicit threads per call (default 1,2)")
+      .Option("repeat", 0, "R", "repeats to take the median of (default 5)")
+      .Option("backends", 0, "B,...", "backends to time (default all registered)")
+      .Option("max-call", 0, "SECONDS", "skip a backend predicted slower per call (default 1)")
+      .Option("overhead-size", 0, "N", "size of the overhead case, 0 = none (default 400)")
+      .Option("peak-size", 0, "N", "size of the dgemm-rate case, 0 = none (default 4000)")
+      .Option("nested-size", 0, "N", "size of the E x I case, 0 = none (default 600)")
+      .Option("format", 0, "md|json|csv", "output format (default md)")
+      .Positionals(0, 0, "")
+      .Epilog("example:\n  gesim bench solvers --sizes 12,400 --sparsity 50 --format csv");
+  const Args args = parser.Parse(arguments);
+  if (args.help) {
+    std::fputs(parser.Help().c_str(), stdout);
+    return kExitOk;
+  }
+  const std::string format = args.Value("format", "md");
+  if (format != "md" && format != "json" && format != "csv") {
+    throw UsageError("gesim bench solvers: --format must be md, json or csv, not '" + format + "'");
+  }
+  linalg::SolverBenchOptions o;
+  if (args.Has("sizes")) o.sizes = ParseIntList("--sizes", args.Value("sizes"), 1);
+  if (args.Has("sparsity")) o.sparsity = ParseIntList("--sparsity", args.Value("sparsity"), 0);
+  for (int s : o.sparsity) {
+    if (s > 99) throw UsageError("gesim bench solvers: --sparsity values are 0 to 99");
+  }
+  if (args.Has("threads")) o.threads = ParseIntList("--threads", args.Value("threads"), 1);
+  if (args.Has("repeat")) o.repeat = ParseInt("--repeat", args.Value("repeat"), 1);
+  if (args.Has("max-call")) o.max_call = ParseDouble("--max-call", args.Value("max-call"));
+  if (args.Has("overhead-size")) {
+    o.overhead_size = ParseInt("--overhead-size", args.Value("overhead-size"), 0);
+  }
+  if (args.Has("peak-size")) o.peak_size = ParseInt("--peak-size", args.Value("peak-size"), 0);
+  if (args.Has("nested-size")) {
+    o.nested_size = ParseInt("--nested-size", args.Value("nested-size"), 0);
+  }
+  if (args.Has("backends")) {
+    std::stringstream in(args.Value("backends"));
+    std::string b;
+    while (std::getline(in, b, ',')) {
+      linalg::BackendRegistry::Instance().Get(b);  // unknown names fail before any timing
+      o.backends.push_back(b);
+    }
+  }
+  const linalg::SolverBenchReport r = linalg::RunSolverBenchmark(o, [](const std::string& line) {
+    std::fprintf(stderr, "bench solvers: %s\n", line.c_str());
+  });
+  const MachineInfo& machine = ThisMachine();
+  const int all = *std::max_element(o.threads.begin(), o.threads.end());
+
+  if (format == "json") {
+    nlohmann::ordered_json timings = nlohmann::ordered_json::array();
+    for (const auto& t : r.timings) {
+      timings.push_back({{"size", t.size},
+                         {"sparsity", t.sparsity},
+                         {"nonzeros", t.nonzeros},
+                         {"threads", t.threads},
+                         {"threads_used", t.threads_used},
+                         {"backend", t.backend},
+                         {"seconds", t.seconds},
+                         {"min", t.min},
+                         {"max", t.max},
+                         {"repeats", t.repeats},
+                         {"fastest", t.fastest},
+                         {"skipped", t.skipped}});
+    }
+    nlohmann::ordered_json overheads = nlohmann::ordered_json::array();
+    for (const auto& h : r.overheads) {
+      overheads.push_back({{"backend", h.backend},
+                           {"direct", h.direct},
+                           {"size", h.size},
+                           {"sparsity", h.sparsity},
+                           {"backend_seconds", h.backend_seconds},
+                           {"direct_seconds", h.direct_seconds},
+                           {"overhead", h.overhead()}});
+    }
+    nlohmann::ordered_json peaks = nlohmann::ordered_json::array();
+    for (const auto& p : r.peaks) {
+      peaks.push_back({{"size", p.size},
+                       {"threads", p.threads},
+                       {"dgemm_gflops", p.dgemm_gflops},
+                       {"blis_lu_gflops", p.blis_lu_gflops},
+                       {"lapack_lu_gflops", p.lapack_lu_gflops},
+                       {"ratio", p.ratio()}});
+    }
+    nlohmann::ordered_json nested = nlohmann::ordered_json::array();
+    for (const auto& e : r.nested) {
+      nested.push_back({{"size", e.size},
+                        {"explicit_threads", e.explicit_threads},
+                        {"implicit_threads", e.implicit_threads},
+                        {"calls", e.calls},
+                        {"wall_seconds", e.wall_seconds},
+                        {"calls_per_second", e.calls_per_second()}});
+    }
+    const nlohmann::ordered_json out = {
+        {"timings", timings},
+        {"overheads", overheads},
+        {"dgemm_rate", peaks},
+        {"nested", nested},
+        {"notes", r.notes},
+        {"machine",
+         {{"cpu", machine.cpu_model},
+          {"logical_cores", machine.logical_cores},
+          {"os", machine.os},
+          {"compiler", machine.compiler}}},
+        {"gesim", {{"version", kVersion}, {"build", BuildDescription()}}}};
+    std::printf("%s\n", out.dump(2).c_str());
+    return kExitOk;
+  }
+  if (format == "csv") {
+    std::printf(
+        "table,size,sparsity,nonzeros,threads,threads_used,backend,seconds,min,max,"
+        "repeats,fastest,skipped\n");
+    for (const auto& t : r.timings) {
+      std::printf("timing,%d,%d,%d,%d,%d,%s,%.6g,%.6g,%.6g,%d,%d,\"%s\"\n", t.size, t.sparsity,
+                  t.nonzeros, t.threads, t.threads_used, t.backend.c_str(), t.seconds, t.min, t.max,
+                  t.repeats, t.fastest ? 1 : 0, t.skipped.c_str());
+    }
+    for (const auto& h : r.overheads) {
+      std::printf("overhead,%d,%d,,1,1,%s,%.6g,%.6g,,,,\"direct: %s\"\n", h.size, h.sparsity,
+                  h.backend.c_str(), h.backend_seconds, h.direct_seconds, h.direct.c_str());
+    }
+    for (const auto& p : r.peaks) {
+      std::printf(
+          "dgemm_rate,%d,0,,%d,%d,dense-blis,%.6g,%.6g,,,,\"GFLOP/s: dgemm %.2f, LU %.2f\"\n",
+          p.size, p.threads, p.threads, p.blis_lu_seconds, p.dgemm_seconds, p.dgemm_gflops,
+          p.blis_lu_gflops);
+    }
+    for (const auto& e : r.nested) {
+      std::printf("nested,%d,0,,%d,%d,dense-blis,%.6g,,,%d,,\"E x I\"\n", e.size,
+                  e.explicit_threads * e.implicit_threads, e.implicit_threads, e.wall_seconds,
+                  e.calls);
+    }
+    return kExitOk;
+  }
+  // markdown: the map (fastest per size and sparsity, one thread and all threads), then all
+  std::printf("### Fastest backend (factorise + solve, µs per call)\n\n");
+  for (int threads : {1, all}) {
+    std::printf("\n%d thread(s) per call:\n\n| n |", threads);
+    for (int s : o.sparsity) std::printf(" %d %% zeros |", s);
+    std::printf("\n|---:|");
+    for (std::size_t k = 0; k < o.sparsity.size(); ++k) std::printf("---|");
+    std::printf("\n");
+    for (int n : o.sizes) {
+      std::printf("| %d |", n);
+      for (int s : o.sparsity) {
+        std::string cell = " — ";
+        for (const auto& t : r.timings) {
+          if (t.size == n && t.sparsity == s && t.threads == threads && t.fastest) {
+            cell = " " + t.backend + " (" + Us(t.seconds) + ") ";
+          }
+        }
+        std::printf("%s|", cell.c_str());
+      }
+      std::printf("\n");
+    }
+    if (all == 1) break;
+  }
+  std::printf("\n### All timings (µs per call, median; * = fastest)\n\n| n | zeros %% | threads |");
+  const auto& backends = linalg::BackendRegistry::Instance().backends();
+  std::vector<std::string> names = o.backends;
+  if (names.empty()) {
+    for (const auto& b : backends) names.push_back(b.name);
+  }
+  for (const auto& b : names) std::printf(" %s |", b.c_str());
+  std::printf("\n|---:|---:|---:|");
+  for (std::size_t k = 0; k < names.size(); ++k) std::printf("---:|");
+  std::printf("\n");
+  for (int s : o.sparsity) {
+    for (int n : o.sizes) {
+      for (int threads : o.threads) {
+        std::printf("| %d | %d | %d |", n, s, threads);
+        for (const auto& b : names) {
+          std::string cell = " ";
+          for (const auto& t : r.timings) {
+            if (t.size != n || t.sparsity != s || t.threads != threads || t.backend != b) continue;
+            cell = t.skipped.empty() ? Us(t.seconds) + (t.fastest ? "*" : "") +
+                                           (t.threads_used != threads ? " (1 thr)" : "")
+                                     : "skipped";
+          }
+          std::printf(" %s |", cell.c_str());
+        }
+        std::printf("\n");
+      }
+    }
+  }
+  if (!r.overheads.empty()) {
+    std::printf(
+        "\n### Backend against its library called directly\n\n"
+        "| backend | direct calls | n | zeros %% | backend µs | direct µs | overhead |\n"
+        "|---|---|---:|---:|---:|---:|---:|\n");
+    for (const auto& h : r.overheads) {
+      std::printf("| %s | %s | %d | %d | %s | %s | %+.1f %% |\n", h.backend.c_str(),
+                  h.direct.c_str(), h.size, h.sparsity, Us(h.backend_seconds).c_str(),
+                  Us(h.direct_seconds).c_str(), 100.0 * h.overhead());
+    }
+  }
+  if (!r.peaks.empty()) {
+    std::printf(
+        "\n### Dense LU against BLIS's dgemm rate\n\n"
+        "| n | threads | bli_dgemm GFLOP/s | dense-blis LU GFLOP/s | ratio | dense-lapack "
+        "LU GFLOP/s |\n|---:|---:|---:|---:|---:|---:|\n");
+    for (const auto& p : r.peaks) {
+      std::printf(
+          "| %d | %d | %.2f | %.2f | %.0f %% | %s |\n", p.size, p.threads, p.dgemm_gflops,
+          p.blis_lu_gflops, 100.0 * p.ratio(),
+          p.lapack_lu_gflops > 0.0 ? std::to_string(p.lapack_lu_gflops).substr(0, 5).c_str() : "—");
+    }
+  }
+  if (!r.nested.empty()) {
+    std::printf(
+        "\n### E explicit x I implicit threads (dense-blis)\n\n"
+        "| n | E | I | calls per thread | wall s | calls/s |\n|---:|---:|---:|---:|---:|---:|\n");
+    for (const auto& e : r.nested) {
+      std::printf("| %d | %d | %d | %d | %.3f | %.1f |\n", e.size, e.explicit_threads,
+                  e.implicit_threads, e.calls, e.wall_seconds, e.calls_per_second());
+    }
+  }
+  for (const auto& note : r.notes) std::printf("\nnote: %s\n", note.c_str());
+  std::printf("\nmachine: %s, %d logical cores, %s; gesim %s (%s)\n", machine.cpu_model.c_str(),
+              machine.logical_cores, machine.os.c_str(), kVersion, BuildDescription().c_str());
   return kExitOk;
 }
 
@@ -175,11 +438,12 @@ int BenchModel(const Arguments& arguments) {
 int CommandBench(const Arguments& arguments) {
   const std::string usage =
       "usage: gesim bench model FILE [--steps N] [--repeat R] [--format md|json|csv]\n"
-      "       gesim bench solvers   (arrives with issue #3)\n";
+      "       gesim bench solvers [--sizes N,...] [--sparsity P,...] [--threads T,...] "
+      "[--format md|json|csv]\n";
   if (arguments.empty()) {
     throw UsageError(
-        "gesim bench: say what to time: 'gesim bench model FILE' ('gesim bench "
-        "solvers' arrives with issue #3); see 'gesim bench --help'");
+        "gesim bench: say what to time: 'gesim bench model FILE' or 'gesim bench solvers'; "
+        "see 'gesim bench --help'");
   }
   const std::string what = arguments.front();
   if (what == "-h" || what == "--help") {
@@ -187,13 +451,9 @@ int CommandBench(const Arguments& arguments) {
     return kExitOk;
   }
   if (what == "model") return BenchModel(Arguments(arguments.begin() + 1, arguments.end()));
-  if (what == "solvers") {
-    throw UsageError(
-        "gesim bench solvers: arrives with the backend registry (issue #3); for "
-        "now time a whole model with 'gesim bench model FILE'");
-  }
+  if (what == "solvers") return BenchSolvers(Arguments(arguments.begin() + 1, arguments.end()));
   throw UsageError("gesim bench: unknown benchmark '" + what +
-                   "'; use 'gesim bench model FILE' ('solvers' arrives with issue #3)");
+                   "'; use 'gesim bench model FILE' or 'gesim bench solvers'");
 }
 
 }  // namespace gesim::cli

@@ -42,8 +42,9 @@ int CommandCheck(const Arguments& arguments) {
   int unknowns = 0;
   for (const auto& c : system.coordinates()) unknowns += c.fixed ? 0 : 1;
   const auto levels = system.levels();
-  std::printf("%s: coherent: %d coordinates, %zu groups, DAG depth %zu\n", file.c_str(), unknowns,
-              system.groups().size(), levels.size());
+  const std::size_t groups = system.groups().size();
+  std::printf("%s: coherent: %d coordinate%s, %zu group%s, DAG depth %zu\n", file.c_str(), unknowns,
+              unknowns == 1 ? "" : "s", groups, groups == 1 ? "" : "s", levels.size());
   return kExitOk;
 }
 

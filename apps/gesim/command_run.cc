@@ -5,8 +5,11 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "args.h"
+#include "backend_choice.h"
 #include "commands.h"
 #include "exit_codes.h"
 #include "gesim/core/error.h"
@@ -73,12 +76,19 @@ int CommandRun(const Arguments& arguments) {
               "onFailure setting, else stop)")
       .Option("progress", 0, "bar|jsonl|none",
               "progress on stderr: a bar on a terminal (the default), JSON lines, or nothing")
+      .Option("backend", 0, "NAME|KEY=NAME,...",
+              "the linear-algebra backend of every group, of each group class (terminal: "
+              "groups without predecessors; structural: the others) or of a named group; "
+              "entries combine with commas, a group's own entry first (default dense-small; "
+              "'gesim backends' lists the names)",
+              true)
       .Option("mode", 0, "MODE", "execution mode: simple (normal, training, autotuning: issue #4)")
       .Option("db", 0, "FILE", "results database (arrives with the database module)")
       .Positionals(1, 1, "FILE (the model file to run)")
       .Epilog(
           "example:\n  gesim new stewart -o stewart.yaml\n"
           "  gesim run stewart.yaml --out out/stewart --set tEnd=2\n"
+          "  gesim run stewart.yaml --backend terminal=dense-small,structural=sparse-klu\n"
           "exit codes: 0 done, 1 numerical or I/O failure, 2 usage, 3 incoherent model");
   const Args args = parser.Parse(arguments);
   if (args.help) {
@@ -97,6 +107,7 @@ int CommandRun(const Arguments& arguments) {
     throw UsageError("gesim run: --on-failure must be stop or continue, not '" + on_failure + "'");
   }
   const Overrides overrides = ParseOverrides(args.Values("set"));
+  const BackendChoice backends = BackendChoice::Parse(args.Values("backend"));
   const std::string file = args.positional.front();
 
   // Read and check.
@@ -121,7 +132,18 @@ int CommandRun(const Arguments& arguments) {
   const std::string csv_path = (std::filesystem::path(dir) / "trajectory.csv").string();
   const std::string summary_path = (std::filesystem::path(dir) / "summary.json").string();
 
-  kinematics::Simulation sim(system);
+  backends.Validate(system);
+  // The name of the solver each group actually got, for summary.json.
+  std::vector<std::string> used(system.groups().size());
+  const kinematics::SolverFactory make = backends.Factory();
+  kinematics::Simulation sim(
+      system, [&](const kinematics::GroupInfo& group, const linalg::SparsityPattern& pattern) {
+        auto solver = make(group, pattern);
+        for (std::size_t g = 0; g < used.size(); ++g) {
+          if (system.groups()[g].name == group.name) used[g] = solver->name();
+        }
+        return solver;
+      });
   const int steps = sim.step_count();
   const bool stop = system.settings().stop_on_failure;
   {
@@ -171,7 +193,7 @@ int CommandRun(const Arguments& arguments) {
   }
   const double loop_s = Seconds(loop_start);
 
-  output::RunSummary summary = output::SummarizeRun(system, sim, statistics, file);
+  output::RunSummary summary = output::SummarizeRun(system, sim, statistics, file, used);
   summary.timings.check_s = check_s;
   summary.timings.initialise_s = initialise_s;
   summary.timings.loop_s = loop_s;

@@ -17,16 +17,9 @@ int CommandPlot(const Arguments& args);
 int CommandBench(const Arguments& args);
 int CommandBackends(const Arguments& args);
 
-// The linear-algebra backends built into this gesim (until the registry of issue #3 lands).
-struct BackendInfo {
-  std::string name;
-  std::string kind;     // dense | sparse
-  std::string devices;  // cpu | gpu
-  std::string version;
-  int max_threads = 1;  // threads one call may use (implicit parallelism)
-  std::string description;
-};
-std::vector<BackendInfo> BuiltInBackends();
+// The backends part of `gesim --version`, from the registry: each registered backend with its
+// library and version, then the known backends that are not built, with the reason.
+std::string BackendsVersionText();
 
 // "Release, g++ 12.2.0"
 std::string BuildDescription();

@@ -23,12 +23,12 @@ constexpr const char* kHelp =
     "  new MECHANISM [--PARAM VALUE ...] -o FILE   a built-in mechanism as a model file\n"
     "  check FILE                                  the coherence check (FILE:LINE: error: ...)\n"
     "  run FILE [--out DIR] [--set KEY=VALUE ...]  simulate; writes DIR/trajectory.csv and\n"
-    "                                              DIR/summary.json\n"
+    "      [--backend NAME|CLASS=NAME|GROUP=NAME]  DIR/summary.json\n"
     "  plot DIR [--y NAME ...] -o FILE.svg|png     chart trajectory columns against time\n"
     "  bench model FILE [--format md|json|csv]     time the time-step loop\n"
-    "  backends [--json]                           the linear-algebra backends built in\n"
+    "  backends [--json]                           linear-algebra backends, built and missing\n"
     "\n"
-    "  gesim --version     version, build and backends\n"
+    "  gesim --version     version, build, backends built and missing\n"
     "  gesim COMMAND --help\n"
     "\n"
     "exit codes: 0 success, 1 numerical or I/O failure, 2 usage error, 3 incoherent model\n"
@@ -38,10 +38,8 @@ constexpr const char* kHelp =
     "documentation: docs/cli.md\n";
 
 int Version() {
-  std::string backends;
-  for (const auto& b : BuiltInBackends()) backends += (backends.empty() ? "" : ", ") + b.name;
-  std::printf("gesim %s\nbuild: %s\nbackends: %s\n", kVersion, BuildDescription().c_str(),
-              backends.c_str());
+  std::printf("gesim %s\nbuild: %s\n%s", kVersion, BuildDescription().c_str(),
+              BackendsVersionText().c_str());
   return kExitOk;
 }
 

@@ -8,6 +8,8 @@ gesim_add_test(kinematics_test
                SOURCES motion_law_test.cc system_test.cc simulation_test.cc
                        model_check_numeric_test.cc
                DEPS gesim::kinematics)
+gesim_add_test(kinematics_backends_test SOURCES simulation_backends_test.cc
+               DEPS gesim::kinematics gesim::mechanisms gesim::linalg)
 # Its own binary: it replaces the global operator new to count allocations.
 gesim_add_test(kinematics_allocation_test SOURCES simulation_allocation_test.cc
                DEPS gesim::kinematics)

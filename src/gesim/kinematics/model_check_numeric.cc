@@ -2,8 +2,8 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
@@ -32,10 +32,11 @@ Diagnostic Error(int line, const std::string& element, const std::string& messag
   return d;
 }
 
+// The shortest text that reads back as exactly x.
 std::string Number(double x) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", x);
-  return buffer;
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, r.ptr);
 }
 
 std::string Count(int n, const std::string& noun) {
@@ -115,6 +116,9 @@ Diagnostics CheckNumerics(const model::Model& model) {
   }
 
   int rank = nc;
+  std::vector<std::string> redundant_lines;  // "NAME, line N" of each redundant constraint
+  std::string first_redundant;
+  int first_redundant_line = 0;
   if (!(groups_ok && nu == nc + drivers && AllGroupJacobiansRegular(d, q, slots))) {
     // Jacobian of the constraints (drivers excluded) with respect to the unknowns.
     std::vector<int> column(d.dimension + 1, -1);
@@ -152,6 +156,11 @@ Diagnostics CheckNumerics(const model::Model& model) {
       for (const auto& e : d.equations) {
         if (e.element == el) line = e.line;
       }
+      if (redundant_lines.empty()) {
+        first_redundant = el;
+        first_redundant_line = line;
+      }
+      redundant_lines.push_back(el + (line > 0 ? ", line " + std::to_string(line) : ""));
       const int k = redundant[el];
       out.push_back(Error(line, el,
                           "constraint '" + el + "' is redundant: " +
@@ -174,15 +183,27 @@ Diagnostics CheckNumerics(const model::Model& model) {
       }
     }
     const std::string counts =
-        "the model has " + std::to_string(drivers) + " driver equations but its mobility is " +
+        "the model has " + Count(drivers, "driver equation") + " but its mobility is " +
         std::to_string(mobility) + " (" + std::to_string(nu) +
         " unknown coordinates, constraint Jacobian of rank " + std::to_string(rank) + ")";
-    out.push_back(Error(line, drivers > mobility ? element : "", counts,
-                        drivers > mobility
-                            ? "remove " + Count(drivers - mobility, "driver equation") +
-                                  ", or free as many constrained coordinates"
-                            : "add " + Count(mobility - drivers, "driver equation") +
-                                  " (one per degree of freedom)"));
+    std::string hint;
+    if (!redundant_lines.empty()) {
+      // Each redundant row raises the mobility by one: adding drivers would hide the fault.
+      line = first_redundant_line;
+      element = first_redundant;
+      std::string names;
+      for (const auto& r : redundant_lines) names += (names.empty() ? "" : "; ") + r;
+      hint = "replace the redundant constraint" +
+             std::string(redundant_lines.size() == 1 ? "" : "s") + " first (" + names +
+             "): then count the drivers again";
+    } else if (drivers > mobility) {
+      hint = "remove " + Count(drivers - mobility, "driver equation") + " (" + element +
+             (line > 0 ? ", line " + std::to_string(line) : "") +
+             "), or free as many constrained coordinates";
+    } else {
+      hint = "add " + Count(mobility - drivers, "driver equation") + " (one per degree of freedom)";
+    }
+    out.push_back(Error(line, element, counts, hint));
   }
   if (HasErrors(out)) return out;
   if (!groups_ok) {
@@ -250,7 +271,9 @@ Diagnostics CheckNumerics(const model::Model& model) {
       out.push_back(Error(line, g.name,
                           "the initial configuration does not assemble at t = 0: group '" + g.name +
                               "': " + what + ", residual " + Number(st.residual) + worst_text,
-                          "move the initial guesses (at:) closer to an assembled configuration"));
+                          "move the initial guesses (at:) closer to an assembled configuration, "
+                          "or check the lengths and the drivers' values at t = 0 (the loop may "
+                          "not close at t = 0)"));
     }
   }
   return out;

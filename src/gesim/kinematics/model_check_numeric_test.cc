@@ -36,7 +36,8 @@ TEST(CheckNumerics, TooManyDrivers) {
   EXPECT_EQ(d[0].element, "piston");
   EXPECT_NE(d[0].message.find("2 driver equations"), std::string::npos) << d[0].message;
   EXPECT_NE(d[0].message.find("mobility is 1"), std::string::npos) << d[0].message;
-  EXPECT_NE(d[0].hint.find("remove 1"), std::string::npos) << d[0].hint;
+  EXPECT_NE(d[0].hint.find("remove 1 driver equation (piston, line 31)"), std::string::npos)
+      << d[0].hint;
 }
 
 TEST(CheckNumerics, TooFewDrivers) {
@@ -48,7 +49,30 @@ TEST(CheckNumerics, TooFewDrivers) {
   EXPECT_EQ(d[0].line, 22);  // the last constraint: where drivers would follow
   EXPECT_NE(d[0].message.find("0 driver equations"), std::string::npos) << d[0].message;
   EXPECT_NE(d[0].message.find("mobility is 1"), std::string::npos) << d[0].message;
-  EXPECT_NE(d[0].hint.find("add 1"), std::string::npos) << d[0].hint;
+  EXPECT_EQ(d[0].element, "slider");
+  EXPECT_NE(d[0].hint.find("add 1 driver equation (one"), std::string::npos) << d[0].hint;
+}
+
+TEST(CheckNumerics, ARedundantConstraintIsBlamedBeforeTheDrivers) {
+  // The rod replaced by the slider condition written again: 4 unknowns, 3 constraints of rank
+  // 2, so the mobility is 2 and the one driver looks one short; the fault is the redundancy.
+  testing::SliderCrankParameters p;
+  p.grouped = false;
+  model::Model m = SliderCrank(p);
+  m.constraints[1] = testing::Dot("slider2", testing::Diff("A", "C"), testing::Vec("n"), 0.3, 21);
+  const Diagnostics d = CheckNumerics(m);
+  ASSERT_EQ(d.size(), 2u) << All(d);
+  EXPECT_EQ(d[0].line, 22);  // the later of the two equal rows
+  EXPECT_EQ(d[0].element, "slider");
+  EXPECT_NE(d[0].message.find("redundant"), std::string::npos) << d[0].message;
+  EXPECT_EQ(d[1].line, 22);
+  EXPECT_EQ(d[1].element, "slider");
+  EXPECT_NE(d[1].message.find("1 driver equation but its mobility is 2"), std::string::npos)
+      << d[1].message;
+  EXPECT_NE(d[1].hint.find("replace the redundant constraint first (slider, line 22)"),
+            std::string::npos)
+      << d[1].hint;
+  EXPECT_EQ(d[1].hint.find("add 1"), std::string::npos) << d[1].hint;
 }
 
 TEST(CheckNumerics, ARedundantConstraintIsNamed) {
@@ -77,6 +101,8 @@ TEST(CheckNumerics, AModelThatDoesNotAssembleAtTimeZero) {
   EXPECT_NE(d[0].message.find("does not assemble"), std::string::npos) << d[0].message;
   EXPECT_NE(d[0].message.find("residual"), std::string::npos) << d[0].message;
   EXPECT_NE(d[0].hint.find("move the initial guesses (at:)"), std::string::npos) << d[0].hint;
+  EXPECT_NE(d[0].hint.find("check the lengths"), std::string::npos) << d[0].hint;
+  EXPECT_NE(d[0].hint.find("the loop may not close at t = 0"), std::string::npos) << d[0].hint;
 }
 
 TEST(CheckNumerics, ASingularGroupAtTheAssembledConfiguration) {

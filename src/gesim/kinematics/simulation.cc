@@ -213,8 +213,13 @@ class SimulationState {
 
   StepStatus Fail(StepStatus st, StepStatus::Failure f) {
     st.failure = f;
-    stats[st.group].failures++;
-    stats[st.group].last_iterations = st.iterations;
+    GroupStats& gst = stats[st.group];
+    gst.failures++;
+    // A branch flip is found after convergence, whose iterations are already counted.
+    if (f != StepStatus::Failure::kBranchFlip) {
+      gst.last_iterations = st.iterations;
+      gst.total_iterations += st.iterations;
+    }
     return st;
   }
 

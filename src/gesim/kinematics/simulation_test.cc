@@ -306,6 +306,47 @@ TEST(Simulation, StepToleranceAloneDecidesWhenTheResidualToleranceIsZero) {
   for (const auto& gs : sim.group_stats()) EXPECT_LE(gs.last_iterations, 4);
 }
 
+TEST(Simulation, ResidualToleranceAloneDecidesWhenTheStepTolerancesAreZero) {
+  SliderCrankParameters p;
+  model::Model m = SliderCrank(p);
+  m.settings.residual_tolerance = 1e-10;
+  m.settings.absolute_tolerance = 0.0;
+  m.settings.relative_tolerance = 0.0;
+  const System system = System::Compile(m);
+  Simulation sim(system);
+  ASSERT_TRUE(sim.Initialise().ok());
+  for (int k = 0; k < 100; ++k) {
+    const StepStatus st = sim.Step();
+    ASSERT_TRUE(st.ok()) << st.Describe(system);
+    ASSERT_LE(st.residual, 1e-10);
+  }
+}
+
+TEST(Simulation, IterationCountsIncludeFailedSteps) {
+  // C.x = 0.5 + 2t leaves the unit circle after t = 0.25: steps 3 on fail, the run goes on.
+  const System system =
+      System::Compile(testing::CircleDriven(testing::Linear(0.5, 2.0), {0.5, 0.9}, 1.0, 0.1));
+  Simulation sim(system);
+  StepStatus st = sim.Initialise();
+  ASSERT_TRUE(st.ok());
+  long sum = st.iterations;
+  int failed = 0, failed_iterations = 0;
+  for (int k = 1; k <= 6; ++k) {
+    st = sim.Step();
+    sum += st.iterations;
+    if (!st.ok()) {
+      ++failed;
+      failed_iterations += st.iterations;
+    }
+  }
+  ASSERT_GE(failed, 1);
+  ASSERT_GT(failed_iterations, 0);  // else the check below could not tell
+  const GroupStats& gs = sim.group_stats()[0];
+  EXPECT_EQ(gs.failures, failed);
+  EXPECT_EQ(gs.total_iterations, sum);
+  EXPECT_EQ(gs.last_iterations, st.iterations);
+}
+
 TEST(Simulation, NonFiniteDriverValueIsReported) {
   const System system = System::Compile(
       testing::CircleDriven(testing::Linear(std::nan(""), 0.0), {0.5, 0.8}, 1.0, 0.1));

@@ -13,6 +13,9 @@
 #ifdef GESIM_HAVE_LAPACK
 #include "gesim/linalg/lapack_lu.h"
 #endif
+#ifdef GESIM_HAVE_BLIS
+#include "gesim/linalg/blis_lu.h"
+#endif
 
 namespace gesim::linalg {
 
@@ -45,6 +48,19 @@ BackendRegistry::BackendRegistry() {
             .factory = [] { return std::make_unique<LapackLu>(); }});
 #else
   missing_.push_back({"dense-lapack", GESIM_LAPACK_MISSING});
+#endif
+#ifdef GESIM_HAVE_BLIS
+  Register({.name = "dense-blis",
+            .library = "BLIS typed API (bli_dgemm_ex, bli_dtrsm_ex)",
+            .version = BlisLu::LibraryVersion(),
+            .kind = BackendKind::kDense,
+            .devices = {"cpu"},
+            .thread_control = true,
+            .description = "blocked LU on BLIS with per-call threads that also run inside "
+                           "OpenMP parallel regions (nested E x I), for large dense groups",
+            .factory = [] { return std::make_unique<BlisLu>(); }});
+#else
+  missing_.push_back({"dense-blis", GESIM_BLIS_MISSING});
 #endif
 #ifdef GESIM_HAVE_KLU
   Register({.name = "sparse-klu",

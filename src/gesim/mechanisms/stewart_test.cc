@@ -104,7 +104,8 @@ LegKinematics FromSolver(const kinematics::Simulation& sim, const std::array<int
 }
 
 void ExpectRelative(double actual, double expected, const std::string& what, double t) {
-  ASSERT_NEAR(actual, expected, 1e-9 * std::max(1.0, std::abs(expected)))
+  // Relative to 1e-9; the floor only matters where a rate or acceleration crosses zero.
+  ASSERT_NEAR(actual, expected, std::max(1e-9 * std::abs(expected), 1e-12))
       << what << " at t = " << t;
 }
 

@@ -1,6 +1,7 @@
 #include "gesim/model/model_check.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -15,6 +16,19 @@ namespace {
 
 constexpr double kUnitTolerance = 1e-9;
 constexpr double kMaxSteps = 1e8;
+
+// The shortest text that reads back as exactly x (std::to_string's %f would print -1e-7 as
+// "-0.000000").
+std::string Number(double x) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, r.ptr);
+}
+
+// "1 equation", "2 equations"; `plural` for irregular nouns.
+std::string Count(int n, const std::string& noun, const std::string& plural = "") {
+  return std::to_string(n) + " " + (n == 1 ? noun : plural.empty() ? noun + "s" : plural);
+}
 
 std::string Join(const std::vector<std::string>& items, const std::string& separator = ", ") {
   std::string out;
@@ -136,6 +150,29 @@ class Checker {
   }
 
  private:
+  struct Equation {
+    Location where;
+    int count = 0;
+    bool driver = false;
+  };
+
+  // The coordinates and equations of a group, or of the whole model.
+  struct Census {
+    int unknowns = 0;
+    int coordinates = 0;
+    int constraint_equations = 0;
+    int driver_equations = 0;
+    std::vector<std::string> counts;  // "NAME: equations", in the order given
+    std::vector<std::pair<std::string, Equation>> drivers;
+
+    void Add(const std::string& name, const Equation& e) {
+      (e.driver ? driver_equations : constraint_equations) += e.count;
+      counts.push_back(name + ": " + std::to_string(e.count));
+      if (e.driver) drivers.push_back({name, e});
+    }
+    int equations() const { return constraint_equations + driver_equations; }
+  };
+
   void Add(const Location& where, const std::string& element, const std::string& message,
            const std::string& hint, Diagnostic::Severity severity = Diagnostic::Severity::kError) {
     Diagnostic d;
@@ -237,7 +274,7 @@ class Checker {
           const double norm = std::sqrt(norm2);
           if (std::fabs(norm - 1.0) > kUnitTolerance) {
             Add(p.where, p.name,
-                "a fixed vector must have unit length, but its length is " + std::to_string(norm),
+                "a fixed vector must have unit length, but its length is " + Number(norm),
                 "divide its components by their norm (e.g. [0.6, 0.8, 0])");
           }
         }
@@ -325,7 +362,7 @@ class Checker {
       case K::kDistance:
         Distinct(c.points, 2, "points", w, e, "points");
         if (Finite(c.length, w, e, "length") && c.length.value <= 0.0) {
-          Add(At(c.length, w), e, "length must be positive, not " + std::to_string(c.length.value),
+          Add(At(c.length, w), e, "length must be positive, not " + Number(c.length.value),
               "give the distance between the two points (> 0); to join two points use a "
               "spherical joint");
         }
@@ -337,8 +374,7 @@ class Checker {
         if (Finite(c.value, w, e, "value") && c.a.is_vector() && c.b.is_vector() &&
             std::fabs(c.value.value) > 1.0) {
           Add(At(c.value, w), e,
-              "the dot product of two unit vectors lies in [-1, 1], not " +
-                  std::to_string(c.value.value),
+              "the dot product of two unit vectors lies in [-1, 1], not " + Number(c.value.value),
               "write the cosine of the angle between them, or angle: ANGLE");
         }
         break;
@@ -450,8 +486,8 @@ class Checker {
           if (!(law.times[i].value > law.times[i - 1].value)) {
             Add(At(law.times[i], w), e,
                 "the times of table law '" + key + "' must increase strictly, but t[" +
-                    std::to_string(i) + "] = " + std::to_string(law.times[i].value) + " follows " +
-                    std::to_string(law.times[i - 1].value),
+                    std::to_string(i) + "] = " + Number(law.times[i].value) + " follows " +
+                    Number(law.times[i - 1].value),
                 "sort the knots by time and remove repeated times");
             break;
           }
@@ -509,12 +545,13 @@ class Checker {
 
   void CheckEquationNames() {
     auto add = [&](const std::string& name, const Location& where, const std::string& what,
-                   int count) {
+                   int count, bool driver) {
       if (name.empty()) {
         Add(where, "", "a " + what + " has no name", "give it a name: {name: c1, ...}");
         return;
       }
-      if (auto [it, inserted] = equations_.emplace(name, Equation{where, count}); !inserted) {
+      if (auto [it, inserted] = equations_.emplace(name, Equation{where, count, driver});
+          !inserted) {
         Add(where, name,
             "duplicate name: an equation '" + name + "' is already defined at line " +
                 std::to_string(it->second.where.line),
@@ -523,10 +560,11 @@ class Checker {
     };
     const int dim = m_.dimension;
     for (const Constraint& c : m_.constraints) {
-      add(c.name, c.where, std::string(ToString(c.kind)) + " constraint", EquationCount(c, dim));
+      add(c.name, c.where, std::string(ToString(c.kind)) + " constraint", EquationCount(c, dim),
+          false);
     }
     for (const Driver& d : m_.drivers) {
-      add(d.name, d.where, std::string(ToString(d.kind)) + " driver", EquationCount(d, dim));
+      add(d.name, d.where, std::string(ToString(d.kind)) + " driver", EquationCount(d, dim), true);
     }
   }
 
@@ -554,8 +592,7 @@ class Checker {
     auto positive = [&](const Scalar& v, const std::string& key, const std::string& hint) {
       if (!Finite(v, s.where, "settings", key)) return false;
       if (v.value <= 0.0) {
-        Add(At(v, s.where), "settings", key + " must be positive, not " + std::to_string(v.value),
-            hint);
+        Add(At(v, s.where), "settings", key + " must be positive, not " + Number(v.value), hint);
         return false;
       }
       return true;
@@ -564,13 +601,36 @@ class Checker {
     const bool t_incr = positive(s.t_incr, "tIncr", "give the time step in seconds");
     if (t_end && t_incr && s.t_end.value / s.t_incr.value > kMaxSteps) {
       Add(At(s.t_incr, s.where), "settings",
-          "tEnd / tIncr = " + std::to_string(s.t_end.value / s.t_incr.value) +
+          "tEnd / tIncr = " + Number(s.t_end.value / s.t_incr.value) +
               " steps is more than the limit of 1e8",
           "increase tIncr or shorten tEnd");
     }
-    positive(s.absolute_tolerance, "absoluteTolerance", "give a small positive tolerance (1e-12)");
-    positive(s.relative_tolerance, "relativeTolerance", "give a small positive tolerance (1e-12)");
-    positive(s.residual_tolerance, "residualTolerance", "give a small positive tolerance (1e-10)");
+    // Each tolerance may be 0 (that test never stops Newton-Raphson on its own), but not all:
+    // then only an exact zero would converge.
+    auto non_negative = [&](const Scalar& v, const std::string& key, const std::string& hint) {
+      if (!Finite(v, s.where, "settings", key)) return false;
+      if (v.value < 0.0) {
+        Add(At(v, s.where), "settings", key + " must be 0 or positive, not " + Number(v.value),
+            hint);
+        return false;
+      }
+      return true;
+    };
+    const bool abs_ok = non_negative(s.absolute_tolerance, "absoluteTolerance",
+                                     "give a small tolerance (1e-12), or 0 to rely on the others");
+    const bool rel_ok = non_negative(s.relative_tolerance, "relativeTolerance",
+                                     "give a small tolerance (1e-12), or 0 to rely on the others");
+    const bool res_ok =
+        non_negative(s.residual_tolerance, "residualTolerance",
+                     "give a small tolerance (1e-10), or 0 to rely on the step test");
+    if (abs_ok && rel_ok && res_ok && s.residual_tolerance.value == 0.0 &&
+        s.absolute_tolerance.value + s.relative_tolerance.value == 0.0) {
+      Add(At(s.residual_tolerance, s.where), "settings",
+          "residualTolerance, absoluteTolerance and relativeTolerance are all 0, so Newton-Raphson "
+          "could only stop on an exact solution",
+          "give residualTolerance > 0 (||Phi|| test) or absoluteTolerance + relativeTolerance > 0 "
+          "(step test)");
+    }
     if (s.max_iterations < 1) {
       Add(s.where, "settings",
           "maxIterations must be at least 1, not " + std::to_string(s.max_iterations),
@@ -592,27 +652,80 @@ class Checker {
           "define the groups they connect, or remove the connections");
     }
     if (!DimensionOk()) return;
-    int equations = 0;
-    for (const Constraint& c : m_.constraints) equations += EquationCount(c, m_.dimension);
-    for (const Driver& d : m_.drivers) equations += EquationCount(d, m_.dimension);
-    const int coordinates = UnknownCount() * m_.dimension;
-    if (equations == coordinates) return;
+    Census census;
+    census.unknowns = UnknownCount();
+    census.coordinates = census.unknowns * m_.dimension;
+    for (const Constraint& c : m_.constraints) {
+      census.Add(c.name, {c.where, EquationCount(c, m_.dimension), false});
+    }
+    for (const Driver& d : m_.drivers) {
+      census.Add(d.name, {d.where, EquationCount(d, m_.dimension), true});
+    }
+    if (census.equations() == census.coordinates) return;
     // The drivers set the mobility, so the mismatch is reported where they are.
     Location where;
     if (!m_.drivers.empty()) {
-      where = m_.drivers.front().where;
+      where = m_.drivers.back().where;
     } else if (!m_.constraints.empty()) {
       where = m_.constraints.front().where;
     } else if (!m_.points.empty()) {
       where = m_.points.front().where;
     }
-    Add(where, "",
-        "the model has " + std::to_string(coordinates) + " unknown coordinates but " +
-            std::to_string(equations) + " equations (constraints and drivers)",
-        equations < coordinates ? "add " + std::to_string(coordinates - equations) +
-                                      " driver or constraint equations, or fix more points"
-                                : "remove " + std::to_string(equations - coordinates) +
-                                      " equations (redundant constraints or too many drivers)");
+    NotSquare(where, "", "the model is not square", census, /*list=*/false);
+  }
+
+  // A group (or the model) whose equations do not match its coordinates. With too many
+  // equations and drivers among them, the drivers are the likely surplus: the constraints fix
+  // the mechanism's degrees of freedom (coordinates - constraint equations), the drivers must
+  // not outnumber them.
+  void NotSquare(const Location& where, const std::string& element, const std::string& subject,
+                 const Census& c, bool list) {
+    const int dim = m_.dimension;
+    const int equations = c.equations();
+    const std::string coordinates = Count(c.coordinates, "unknown coordinate") + " (" +
+                                    Count(c.unknowns, "unknown") + " x " + std::to_string(dim) +
+                                    ")";
+    const std::string breakdown =
+        list ? " (" + Join(c.counts) + ")"
+             : " (" + Count(c.constraint_equations, "constraint equation") + ", " +
+                   Count(c.driver_equations, "driver equation") + ")";
+    if (equations < c.coordinates) {
+      Add(where, element,
+          subject + ": " + coordinates + " but " + Count(equations, "equation") + breakdown,
+          "add " + Count(c.coordinates - equations, "driver or constraint equation") +
+              (list ? ", or move unknowns to another group" : ", or fix more points"));
+      return;
+    }
+    const int excess = equations - c.coordinates;
+    std::string message =
+        subject + ": " + Count(equations, "equation") + " for " + coordinates + breakdown;
+    if (c.driver_equations == 0) {
+      Add(where, element, message,
+          "remove " + Count(excess, "constraint equation") +
+              " (redundant constraints), or add unknowns");
+      return;
+    }
+    const int freedom = std::max(c.coordinates - c.constraint_equations, 0);
+    message += ": " + Count(c.driver_equations, "driver equation") + " where the mechanism has " +
+               Count(freedom, "degree of freedom", "degrees of freedom") + " (" +
+               std::to_string(c.coordinates) + " coordinates - " +
+               Count(c.constraint_equations, "constraint equation") + ")";
+    // The last drivers given, enough of them to cover the surplus.
+    const int surplus = std::min(excess, c.driver_equations);
+    std::vector<std::string> names;
+    int covered = 0;
+    for (auto it = c.drivers.rbegin(); it != c.drivers.rend() && covered < surplus; ++it) {
+      names.insert(names.begin(), it->first + ", line " + std::to_string(it->second.where.line));
+      covered += it->second.count;
+    }
+    const int n = static_cast<int>(names.size());
+    std::string hint = "remove " + (n == 1 ? std::string("a driver") : Count(n, "driver")) + " (" +
+                       Join(names, "; ") + ")";
+    if (excess > c.driver_equations) {
+      hint += " and " + Count(excess - c.driver_equations, "constraint equation") +
+              " (redundant constraints)";
+    }
+    Add(where, element, message, hint + ", or add unknowns");
   }
 
   void CheckGroups() {
@@ -630,8 +743,7 @@ class Checker {
                 std::to_string(m_.groups[it->second].where.line) + ")",
             "rename one of the groups");
       }
-      int coordinates = 0;
-      int equations = 0;
+      Census census;
       for (const std::string& u : g.unknowns) {
         const Point* p = Coordinate(u);
         if (p == nullptr) {
@@ -652,9 +764,9 @@ class Checker {
               "list each unknown in exactly one group");
           continue;
         }
-        coordinates += m_.dimension;
+        census.unknowns += 1;
+        census.coordinates += m_.dimension;
       }
-      std::vector<std::string> counts;
       for (const std::string& q : g.equations) {
         auto eq = equations_.find(q);
         if (eq == equations_.end()) {
@@ -669,17 +781,10 @@ class Checker {
               "list each constraint and driver in exactly one group");
           continue;
         }
-        equations += eq->second.count;
-        counts.push_back(q + ": " + std::to_string(eq->second.count));
+        census.Add(q, eq->second);
       }
-      if (DimensionOk() && coordinates != equations) {
-        Add(g.where, g.name,
-            "the group is not square: " + std::to_string(coordinates) + " unknown coordinates (" +
-                std::to_string(coordinates / m_.dimension) + " unknowns x " +
-                std::to_string(m_.dimension) + ") but " + std::to_string(equations) +
-                " equations (" + Join(counts) + ")",
-            "give the group as many scalar equations as unknown coordinates: add or move "
-            "unknowns or equations");
+      if (DimensionOk() && census.coordinates != census.equations()) {
+        NotSquare(g.where, g.name, "the group is not square", census, /*list=*/true);
       }
     }
     group_index_ = std::move(group_index);
@@ -841,11 +946,6 @@ class Checker {
     for (const Constraint& c : m_.constraints) CheckUses(c, "constraint");
     for (const Driver& d : m_.drivers) CheckUses(d, "driver");
   }
-
-  struct Equation {
-    Location where;
-    int count = 0;
-  };
 
   const Model& m_;
   Diagnostics out_;

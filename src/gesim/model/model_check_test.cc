@@ -206,10 +206,42 @@ TEST(ModelCheckTest, SettingsOutOfRange) {
   d = Check(Edit(kFourBar, "{tEnd: 1, tIncr: 0.01}",
                  "{tEnd: 1, tIncr: 0.01, absoluteTolerance: 0, relativeTolerance: -1, "
                  "residualTolerance: 0, maxIterations: 0}"));
-  EXPECT_TRUE(Has(d, 29, "settings", "absoluteTolerance must be positive"));
-  EXPECT_TRUE(Has(d, 29, "settings", "relativeTolerance must be positive"));
-  EXPECT_TRUE(Has(d, 29, "settings", "residualTolerance must be positive"));
+  EXPECT_TRUE(Has(d, 29, "settings", "relativeTolerance must be 0 or positive, not -1"));
   EXPECT_TRUE(Has(d, 29, "settings", "maxIterations must be at least 1"));
+  // 0 is a valid tolerance: only relativeTolerance (negative) and maxIterations are wrong.
+  EXPECT_EQ(d.size(), 2u) << Dump(d);
+}
+
+TEST(ModelCheckTest, NumbersInMessagesReadBackExactly) {
+  // std::to_string would print "-0.000000" and "400000000.000000".
+  auto d = Check(Edit(kFourBar, "{tEnd: 1, tIncr: 0.01}", "{tEnd: 1, tIncr: -1e-7}"));
+  EXPECT_TRUE(Has(d, 29, "settings", "tIncr must be positive, not -1e-07;")) << Dump(d);
+  d = Check(Edit(kFourBar, "{tEnd: 1, tIncr: 0.01}", "{tEnd: 1e8, tIncr: 0.25}"));
+  EXPECT_TRUE(Has(d, 29, "settings", "tEnd / tIncr = 4e+08 steps is more than")) << Dump(d);
+  d = Check(Edit(kFourBar, "length: L2", "length: -0.1"));
+  EXPECT_TRUE(Has(d, 18, "coupler", "length must be positive, not -0.1;")) << Dump(d);
+  d = Check(Edit(kFourBar, "{name: ex, fixed: [1, 0]}", "{name: ex, fixed: [0.5, 0]}"));
+  EXPECT_TRUE(Has(d, 15, "ex", "its length is 0.5;")) << Dump(d);
+}
+
+TEST(ModelCheckTest, EachToleranceMayBeZeroButNotAll) {
+  // Residual test off: the step test decides.
+  auto d = Check(
+      Edit(kFourBar, "{tEnd: 1, tIncr: 0.01}", "{tEnd: 1, tIncr: 0.01, residualTolerance: 0}"));
+  EXPECT_TRUE(d.empty()) << Dump(d);
+  // Step test off: the residual test decides.
+  d = Check(Edit(kFourBar, "{tEnd: 1, tIncr: 0.01}",
+                 "{tEnd: 1, tIncr: 0.01, absoluteTolerance: 0, relativeTolerance: 0}"));
+  EXPECT_TRUE(d.empty()) << Dump(d);
+  // Both off: nothing but an exact zero could converge.
+  d = Check(Edit(kFourBar, "{tEnd: 1, tIncr: 0.01}",
+                 "{tEnd: 1, tIncr: 0.01, absoluteTolerance: 0, relativeTolerance: 0, "
+                 "residualTolerance: 0}"));
+  EXPECT_TRUE(Has(d, 29, "settings", "are all 0")) << Dump(d);
+  EXPECT_EQ(d.size(), 1u) << Dump(d);
+  d = Check(Edit(kFourBar, "{tEnd: 1, tIncr: 0.01}",
+                 "{tEnd: 1, tIncr: 0.01, absoluteTolerance: -1e-12}"));
+  EXPECT_TRUE(Has(d, 29, "settings", "absoluteTolerance must be 0 or positive, not -1e-12"));
 }
 
 TEST(ModelCheckTest, DistanceLengthMustBePositive) {
@@ -338,7 +370,50 @@ TEST(ModelCheckTest, EquationInTwoGroups) {
 TEST(ModelCheckTest, NonSquareGroup) {
   // phi is then in no group as well.
   auto d = Check(Edit(kFourBar, "equations: [crank, phi]", "equations: [crank]"));
-  EXPECT_TRUE(Has(d, 23, "input", "not square: 2 unknown coordinates (1 unknowns x 2) but 1"));
+  EXPECT_TRUE(Has(d, 23, "input",
+                  "not square: 2 unknown coordinates (1 unknown x 2) but 1 equation (crank: 1);"));
+}
+
+TEST(ModelCheckTest, AnExtraDriverInAGroupIsNamed) {
+  // A second driver on B: the input group has 3 equations for 2 coordinates. The lines after
+  // the new driver move down by one.
+  const std::string extra =
+      "  - {name: phi2, kind: coordinate, point: B, axis: y, law: {type: constant, value: 1}}\n";
+  auto d = Check(Edit(Edit(kFourBar, "groups:\n", extra + "groups:\n"), "equations: [crank, phi]",
+                      "equations: [crank, phi, phi2]"));
+  EXPECT_TRUE(Has(d, 24, "input",
+                  "the group is not square: 3 equations for 2 unknown coordinates (1 unknown x 2) "
+                  "(crank: 1, phi: 1, phi2: 1): 2 driver equations where the mechanism has 1 "
+                  "degree of freedom (2 coordinates - 1 constraint equation); remove a driver "
+                  "(phi2, line 22), or add unknowns"))
+      << Dump(d);
+  EXPECT_EQ(d.size(), 1u) << Dump(d);
+}
+
+TEST(ModelCheckTest, AnExtraDriverInAGlobalModelIsNamed) {
+  auto d = Check(Edit(kFrame, "settings:",
+                      "  - {name: px, kind: coordinate, point: P, axis: x, law: {type: constant, "
+                      "value: 0}}\nsettings:"));
+  EXPECT_TRUE(Has(d, 22, "",
+                  "the model is not square: 13 equations for 12 unknown coordinates (4 unknowns "
+                  "x 3) (9 constraint equations, 4 driver equations): 4 driver equations where "
+                  "the mechanism has 3 degrees of freedom (12 coordinates - 9 constraint "
+                  "equations); remove a driver (px, line 22), or add unknowns"))
+      << Dump(d);
+  EXPECT_EQ(d.size(), 1u) << Dump(d);
+}
+
+TEST(ModelCheckTest, TooManyConstraintsAndNoDriverToBlame) {
+  // A fourth constraint in the dyad (line 20; the lines after it move down by one).
+  auto d = Check(Edit(Edit(kFourBar, "drivers:\n",
+                           "  - {name: extra, kind: distance, points: [A, C], length: 3}\n"
+                           "drivers:\n"),
+                      "equations: [coupler, rocker]", "equations: [coupler, rocker, extra]"));
+  EXPECT_TRUE(Has(d, 25, "dyad",
+                  "3 equations for 2 unknown coordinates (1 unknown x 2) (coupler: 1, rocker: 1, "
+                  "extra: 1); remove 1 constraint equation (redundant constraints), or add "
+                  "unknowns"))
+      << Dump(d);
 }
 
 TEST(ModelCheckTest, CycleNamesTheGroupsOnIt) {
@@ -361,7 +436,10 @@ TEST(ModelCheckTest, EquationsUsingUnknownsOfANonAncestorGroup) {
 
 TEST(ModelCheckTest, GlobalModelMustBeSquare) {
   auto d = Check(Edit(kFrame, "  - {name: wu, kind: dot, a: w, b: u, angle: \"pi/2\"}\n", "\n"));
-  EXPECT_TRUE(Has(d, 21, "", "12 unknown coordinates but 11 equations"));
+  EXPECT_TRUE(Has(d, 21, "",
+                  "12 unknown coordinates (4 unknowns x 3) but 11 equations (8 constraint "
+                  "equations, 3 driver equations); add 1 driver or constraint equation"))
+      << Dump(d);
 }
 
 TEST(ModelCheckTest, ConnectionsWithoutGroupsAndRepeatedConnections) {

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gesim/core/atomic_file.h"
+#include "gesim/core/error.h"
 #include "gesim/core/machine.h"
 #include "gesim/core/version.h"
 
@@ -40,7 +41,13 @@ const char* FailureKindName(kinematics::StepStatus::Failure failure) {
 }
 
 RunSummary SummarizeRun(const kinematics::System& system, const kinematics::Simulation& simulation,
-                        const RunStatistics& statistics, const std::string& model_file) {
+                        const RunStatistics& statistics, const std::string& model_file,
+                        const std::vector<std::string>& backends) {
+  if (!backends.empty() && backends.size() != system.groups().size()) {
+    throw InputError("run summary of '" + model_file + "': " + std::to_string(backends.size()) +
+                     " backend names for " + std::to_string(system.groups().size()) +
+                     " groups; give one per group, or none for the default dense-small");
+  }
   RunSummary s;
   const model::Settings& settings = system.settings();
   s.model_name = system.name();
@@ -71,6 +78,7 @@ RunSummary SummarizeRun(const kinematics::System& system, const kinematics::Simu
     gs.level = groups[g].level;
     gs.terminal = groups[g].terminal;
     for (int p : groups[g].predecessors) gs.predecessors.push_back(groups[p].name);
+    if (!backends.empty()) gs.backend = backends[g];
     if (g < stats.size()) {
       gs.iterations_total = stats[g].total_iterations;
       gs.iterations_mean = static_cast<double>(stats[g].total_iterations) / solves;

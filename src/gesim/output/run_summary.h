@@ -20,6 +20,8 @@ struct GroupSummary {
   int level = 0;
   bool terminal = false;
   std::vector<std::string> predecessors;
+  // The linear-algebra backend that solved the group (linalg::BackendRegistry name); a
+  // Simulation built without a SolverFactory gives every group dense-small.
   std::string backend = "dense-small";
   long iterations_total = 0;
   double iterations_mean = 0.0;  // per position solve (the initial assembly included)
@@ -81,9 +83,13 @@ struct RunSummary {
 const char* FailureKindName(kinematics::StepStatus::Failure failure);
 
 // The summary of a run so far: model, settings, groups and failures. Status, timings and the
-// trajectory file are the caller's to set.
+// trajectory file are the caller's to set. `backends` names the backend of each group in
+// System::groups() order (as the Simulation's SolverFactory made them); empty when the
+// Simulation was built without a factory (every group dense-small). Throws InputError when it
+// is neither empty nor one name per group.
 RunSummary SummarizeRun(const kinematics::System& system, const kinematics::Simulation& simulation,
-                        const RunStatistics& statistics, const std::string& model_file);
+                        const RunStatistics& statistics, const std::string& model_file,
+                        const std::vector<std::string>& backends = {});
 
 // The JSON text, with the machine (ThisMachine) and the gesim version. Numbers that are not
 // finite are written as null.

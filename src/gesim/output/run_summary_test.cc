@@ -8,8 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "gesim/core/atomic_file.h"
+#include "gesim/core/error.h"
 #include "gesim/core/machine.h"
 #include "gesim/core/version.h"
+#include "gesim/output/testing_models.h"
 
 namespace gesim::output {
 namespace {
@@ -111,6 +113,20 @@ TEST(RunSummaryTest, FailureKindNames) {
   EXPECT_STREQ(FailureKindName(F::kBranchFlip), "branch-flip");
   EXPECT_STREQ(FailureKindName(F::kNonFinite), "non-finite");
   EXPECT_STREQ(FailureKindName(F::kNone), "none");
+}
+
+TEST(RunSummaryTest, BackendsNameEachGroup) {
+  const auto system = kinematics::System::Compile(testing::SlidingCircle());
+  kinematics::Simulation sim(system);
+  RunStatistics stats(system);
+  stats.Observe(sim, sim.Initialise());
+  // Without names: the Simulation's default solver.
+  EXPECT_EQ(SummarizeRun(system, sim, stats, "circle.yaml").groups.at(0).backend, "dense-small");
+  const RunSummary s = SummarizeRun(system, sim, stats, "circle.yaml", {"sparse-klu"});
+  EXPECT_EQ(s.groups.at(0).backend, "sparse-klu");
+  const auto j = nlohmann::json::parse(SummaryToJson(s));
+  EXPECT_EQ(j["configuration"]["backends"][0]["backend"], "sparse-klu");
+  EXPECT_THROW(SummarizeRun(system, sim, stats, "circle.yaml", {"a", "b"}), InputError);
 }
 
 }  // namespace

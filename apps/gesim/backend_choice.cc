@@ -1,0 +1,129 @@
+#include "backend_choice.h"
+
+#include <memory>
+
+#include "gesim/core/error.h"
+#include "gesim/linalg/backend_registry.h"
+
+namespace gesim::cli {
+
+namespace {
+
+constexpr const char* kSyntax =
+    "; write --backend NAME, --backend terminal=NAME,structural=NAME or --backend GROUP=NAME "
+    "(see 'gesim backends' for the names)";
+
+std::string Trim(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  const auto last = s.find_last_not_of(" \t");
+  return s.substr(first, last - first + 1);
+}
+
+// The registry's name for `name`, or a UsageError listing the registered backends.
+std::string CheckBackend(const std::string& name) {
+  try {
+    return linalg::BackendRegistry::Instance().Get(name).name;
+  } catch (const linalg::UnknownBackendError& e) {
+    throw UsageError(std::string("--backend: ") + e.what());
+  }
+}
+
+}  // namespace
+
+BackendChoice BackendChoice::Parse(const std::vector<std::string>& texts) {
+  BackendChoice choice;
+  bool all_given = false;
+  std::vector<std::string> keys;  // to refuse a key given twice
+  for (const auto& text : texts) {
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t comma = text.find(',', start);
+      const std::string entry =
+          Trim(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+      if (entry.empty()) {
+        throw UsageError("--backend: empty entry in '" + text + "'" + kSyntax);
+      }
+      const std::size_t eq = entry.find('=');
+      if (eq == std::string::npos) {
+        if (all_given) {
+          throw UsageError("--backend: a backend for every group is given twice ('" + text + "')" +
+                           kSyntax);
+        }
+        choice.all_ = CheckBackend(entry);
+        all_given = true;
+      } else {
+        const std::string key = Trim(entry.substr(0, eq));
+        const std::string name = Trim(entry.substr(eq + 1));
+        if (key.empty() || name.empty()) {
+          throw UsageError("--backend: '" + entry + "' needs a key and a backend" + kSyntax);
+        }
+        for (const auto& k : keys) {
+          if (k == key) throw UsageError("--backend: '" + key + "' is given twice" + kSyntax);
+        }
+        keys.push_back(key);
+        const std::string backend = CheckBackend(name);
+        if (key == "terminal") {
+          choice.terminal_ = backend;
+        } else if (key == "structural") {
+          choice.structural_ = backend;
+        } else {
+          choice.by_group_.emplace_back(key, backend);
+        }
+      }
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  }
+  return choice;
+}
+
+void BackendChoice::Validate(const kinematics::System& system) const {
+  for (const auto& [group, backend] : by_group_) {
+    bool found = false;
+    for (const auto& g : system.groups()) found = found || g.name == group;
+    if (found) continue;
+    std::string names;
+    for (const auto& g : system.groups()) names += (names.empty() ? "" : ", ") + g.name;
+    throw UsageError("--backend: the model has no group '" + group + "' (its groups: " + names +
+                     "; or use the classes terminal and structural)");
+  }
+}
+
+const std::string& BackendChoice::BackendFor(const kinematics::GroupInfo& group) const {
+  for (const auto& [name, backend] : by_group_) {
+    if (name == group.name) return backend;
+  }
+  const std::string& by_class = group.terminal ? terminal_ : structural_;
+  return by_class.empty() ? all_ : by_class;
+}
+
+std::vector<std::string> BackendChoice::Assign(const kinematics::System& system) const {
+  std::vector<std::string> out;
+  out.reserve(system.groups().size());
+  for (const auto& g : system.groups()) out.push_back(BackendFor(g));
+  return out;
+}
+
+kinematics::SolverFactory BackendChoice::Factory() const {
+  return [choice = *this](const kinematics::GroupInfo& group, const linalg::SparsityPattern&) {
+    return linalg::BackendRegistry::Instance().Create(choice.BackendFor(group));
+  };
+}
+
+std::string BackendChoice::ToString() const {
+  std::string out = all_;
+  if (!terminal_.empty()) out += ",terminal=" + terminal_;
+  if (!structural_.empty()) out += ",structural=" + structural_;
+  for (const auto& [group, backend] : by_group_) out += "," + group + "=" + backend;
+  return out;
+}
+
+kinematics::SolverFactory MakeSolverFactory(const std::vector<std::string>& texts,
+                                            const kinematics::System& system) {
+  const BackendChoice choice = BackendChoice::Parse(texts);
+  choice.Validate(system);
+  return choice.Factory();
+}
+
+}  // namespace gesim::cli

@@ -1,0 +1,121 @@
+#include "backend_choice.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "gesim/core/error.h"
+#include "gesim/linalg/backend_registry.h"
+#include "gesim/mechanisms/mechanisms.h"
+
+namespace gesim::cli {
+namespace {
+
+std::string UsageMessage(const std::vector<std::string>& texts) {
+  try {
+    BackendChoice::Parse(texts);
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The Stewart platform: one terminal group (the platform) and six structural ones (the legs).
+class BackendChoiceTest : public ::testing::Test {
+ protected:
+  BackendChoiceTest() : system_(kinematics::System::Compile(mechanisms::MakeMechanism("stewart"))) {
+    for (const auto& g : system_.groups()) (g.terminal ? terminal_ : structural_).push_back(g.name);
+  }
+  const kinematics::GroupInfo& Group(const std::string& name) const {
+    for (const auto& g : system_.groups()) {
+      if (g.name == name) return g;
+    }
+    throw std::logic_error("no group " + name);
+  }
+  kinematics::System system_;
+  std::vector<std::string> terminal_, structural_;
+};
+
+TEST_F(BackendChoiceTest, TheStewartPlatformHasBothGroupClasses) {
+  ASSERT_EQ(terminal_.size(), 1u);
+  ASSERT_EQ(structural_.size(), 6u);
+}
+
+TEST_F(BackendChoiceTest, DefaultIsDenseSmallForEveryGroup) {
+  const BackendChoice none = BackendChoice::Parse({});
+  EXPECT_EQ(none.Assign(system_), std::vector<std::string>(7, "dense-small"));
+  EXPECT_EQ(none.ToString(), "dense-small");
+}
+
+#ifdef GESIM_HAVE_KLU
+TEST_F(BackendChoiceTest, OneNameForEveryGroup) {
+  const BackendChoice all = BackendChoice::Parse({"sparse-klu"});
+  EXPECT_EQ(all.Assign(system_), std::vector<std::string>(7, "sparse-klu"));
+}
+
+TEST_F(BackendChoiceTest, GroupBeatsClassBeatsAll) {
+  const std::string leg = structural_.front();
+  const BackendChoice c =
+      BackendChoice::Parse({"structural=sparse-klu, dense-small", leg + "=dense-small"});
+  c.Validate(system_);
+  EXPECT_EQ(c.BackendFor(Group(terminal_.front())), "dense-small");  // the bare name
+  EXPECT_EQ(c.BackendFor(Group(leg)), "dense-small");                // its own entry
+  for (std::size_t i = 1; i < structural_.size(); ++i) {
+    EXPECT_EQ(c.BackendFor(Group(structural_[i])), "sparse-klu") << structural_[i];
+  }
+  const BackendChoice t = BackendChoice::Parse({"terminal=sparse-klu"});
+  EXPECT_EQ(t.BackendFor(Group(terminal_.front())), "sparse-klu");
+  EXPECT_EQ(t.BackendFor(Group(leg)), "dense-small");
+  // The text round-trips.
+  EXPECT_EQ(BackendChoice::Parse({c.ToString()}).Assign(system_), c.Assign(system_));
+}
+
+TEST_F(BackendChoiceTest, FactoryMakesTheChosenSolvers) {
+  const BackendChoice c = BackendChoice::Parse({"terminal=sparse-klu"});
+  const kinematics::SolverFactory factory = c.Factory();
+  const linalg::SparsityPattern pattern;  // the factory does not look at it
+  EXPECT_EQ(factory(Group(terminal_.front()), pattern)->name(), "sparse-klu");
+  EXPECT_EQ(factory(Group(structural_.front()), pattern)->name(), "dense-small");
+  // MakeSolverFactory: the same, in one call.
+  EXPECT_EQ(MakeSolverFactory({"sparse-klu"}, system_)(Group(structural_.back()), pattern)->name(),
+            "sparse-klu");
+}
+#endif
+
+TEST_F(BackendChoiceTest, UnknownBackendIsAUsageErrorListingTheRegisteredOnes) {
+  const std::string message = UsageMessage({"terminal=no-such-lib"});
+  EXPECT_NE(message.find("no-such-lib"), std::string::npos) << message;
+  for (const auto& b : linalg::BackendRegistry::Instance().backends()) {
+    EXPECT_NE(message.find(b.name), std::string::npos) << message;
+  }
+  // A known backend that is not built says why.
+  for (const auto& m : linalg::BackendRegistry::Instance().missing()) {
+    const std::string why = UsageMessage({m.name});
+    EXPECT_NE(why.find(m.reason), std::string::npos) << why;
+  }
+}
+
+TEST_F(BackendChoiceTest, BadSyntaxIsAUsageError) {
+  EXPECT_NE(UsageMessage({""}), "");
+  EXPECT_NE(UsageMessage({"dense-small,"}), "");
+  EXPECT_NE(UsageMessage({"=dense-small"}), "");
+  EXPECT_NE(UsageMessage({"terminal="}), "");
+  EXPECT_NE(UsageMessage({"terminal=dense-small,terminal=dense-small"}), "");
+  EXPECT_NE(UsageMessage({"dense-small", "dense-small"}), "");
+}
+
+TEST_F(BackendChoiceTest, UnknownGroupIsAUsageErrorListingTheGroups) {
+  const BackendChoice c = BackendChoice::Parse({"nowhere=dense-small"});
+  try {
+    c.Validate(system_);
+    FAIL() << "no error";
+  } catch (const UsageError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("nowhere"), std::string::npos) << message;
+    EXPECT_NE(message.find(structural_.front()), std::string::npos) << message;
+  }
+}
+
+}  // namespace
+}  // namespace gesim::cli

@@ -1,0 +1,481 @@
+#include "gesim/linalg/solver_benchmark.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "gesim/linalg/backend_registry.h"
+#include "gesim/linalg/linear_solver.h"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+#ifdef GESIM_HAVE_BLIS
+#include <blis.h>
+#endif
+#ifdef GESIM_HAVE_KLU
+#include <klu.h>
+#endif
+#ifdef GESIM_HAVE_UMFPACK
+#include <umfpack.h>
+#endif
+#ifdef GESIM_HAVE_LAPACK
+extern "C" {
+void dgetrf_(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info);
+void dgetrs_(const char* trans, const int* n, const int* nrhs, const double* a, const int* lda,
+             const int* ipiv, double* b, const int* ldb, int* info, std::size_t trans_length);
+}
+#endif
+
+namespace gesim::linalg {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Seconds per call of `call`, looping until `min_time` has passed (at least once).
+template <class F>
+double TimePerCall(F&& call, double min_time) {
+  long calls = 0;
+  const auto start = Clock::now();
+  double elapsed = 0.0;
+  do {
+    call();
+    ++calls;
+    elapsed = Seconds(start, Clock::now());
+  } while (elapsed < min_time);
+  return elapsed / static_cast<double>(calls);
+}
+
+struct Case {
+  SparsityPattern pattern;
+  std::vector<double> values;
+  std::vector<double> rhs;
+};
+
+Case MakeCase(int n, int sparsity, unsigned seed) {
+  std::mt19937 rng(seed + 7919u * static_cast<unsigned>(n) +
+                   104729u * static_cast<unsigned>(sparsity));
+  Case c;
+  c.pattern = BenchPattern(n, sparsity, rng);
+  c.values = DominantDiagonalValues(c.pattern, rng);
+  c.rhs.assign(n, 1.0);
+  return c;
+}
+
+// One repeat of factorise + solve with `solver` (already analysed and factorised once).
+double TimeSolver(LinearSolver& solver, const Case& c, std::vector<double>& x, double min_time) {
+  return TimePerCall(
+      [&] {
+        solver.Factorise(c.values);
+        std::copy(c.rhs.begin(), c.rhs.end(), x.begin());
+        solver.Solve(x);
+      },
+      min_time);
+}
+
+// The full-pattern case of size n (sparsity 0), for the dense tables.
+Case DenseCase(int n, unsigned seed) { return MakeCase(n, 0, seed); }
+
+void Timings(const SolverBenchOptions& o, SolverBenchReport& report,
+             const std::function<void(const std::string&)>& progress) {
+  const BackendRegistry& registry = BackendRegistry::Instance();
+  std::vector<const BackendInfo*> backends;
+  if (o.backends.empty()) {
+    for (const auto& b : registry.backends()) backends.push_back(&b);
+  } else {
+    for (const auto& name : o.backends) backends.push_back(&registry.Get(name));
+  }
+  const bool has_one = std::find(o.threads.begin(), o.threads.end(), 1) != o.threads.end();
+  // Last time per (backend, sparsity, threads) and its size: predicts the next size (n^3).
+  std::map<std::tuple<std::string, int, int>, std::pair<int, double>> last;
+  for (int sparsity : o.sparsity) {
+    for (int n : o.sizes) {
+      const Case c = MakeCase(n, sparsity, o.seed);
+      std::vector<double> x(n);
+      for (int threads : o.threads) {
+        const std::size_t first = report.timings.size();
+        for (const BackendInfo* b : backends) {
+          SolverTiming t;
+          t.size = n;
+          t.sparsity = sparsity;
+          t.nonzeros = c.pattern.nonzeros();
+          t.threads = threads;
+          t.threads_used = b->thread_control ? threads : 1;
+          t.backend = b->name;
+          if (!b->thread_control && threads != 1 && has_one) {
+            // Same call as with one thread: reuse that measurement rather than time it again.
+            for (std::size_t k = 0; k < first; ++k) {
+              const SolverTiming& prev = report.timings[k];
+              if (prev.backend == t.backend && prev.size == n && prev.sparsity == sparsity &&
+                  prev.threads == 1) {
+                t.seconds = prev.seconds;
+                t.min = prev.min;
+                t.max = prev.max;
+                t.repeats = prev.repeats;
+                t.skipped = prev.skipped;
+              }
+            }
+            report.timings.push_back(t);
+            continue;
+          }
+          const auto key = std::make_tuple(b->name, sparsity, threads);
+          if (const auto it = last.find(key); it != last.end()) {
+            const double ratio = static_cast<double>(n) / it->second.first;
+            const double predicted = it->second.second * ratio * ratio * ratio;
+            if (predicted > o.max_call) {
+              t.skipped = "predicted " + std::to_string(predicted).substr(0, 5) + " s per call";
+              report.timings.push_back(t);
+              continue;
+            }
+          }
+          try {
+            auto solver = b->factory();
+            solver->SetThreads(threads);
+            solver->Analyse(c.pattern);
+            const auto start = Clock::now();
+            solver->Factorise(c.values);  // first, full factorisation: not timed
+            std::copy(c.rhs.begin(), c.rhs.end(), x.begin());
+            solver->Solve(x);
+            const double first_call = Seconds(start, Clock::now());
+            const int repeats = first_call > 0.2 ? std::min(o.repeat, 3) : o.repeat;
+            std::vector<double> per_call;
+            for (int r = 0; r < repeats; ++r)
+              per_call.push_back(TimeSolver(*solver, c, x, o.min_time));
+            t.seconds = Median(per_call);
+            t.min = *std::min_element(per_call.begin(), per_call.end());
+            t.max = *std::max_element(per_call.begin(), per_call.end());
+            t.repeats = repeats;
+            last[key] = {n, t.seconds};
+          } catch (const Error& e) {
+            t.skipped = std::string("error: ") + e.what();
+          }
+          report.timings.push_back(t);
+        }
+        // Mark the fastest of this case.
+        std::size_t best = report.timings.size();
+        for (std::size_t k = first; k < report.timings.size(); ++k) {
+          const SolverTiming& t = report.timings[k];
+          if (!t.skipped.empty() || t.seconds <= 0.0) continue;
+          if (best == report.timings.size() || t.seconds < report.timings[best].seconds) best = k;
+        }
+        if (best < report.timings.size()) {
+          report.timings[best].fastest = true;
+          if (progress) {
+            progress("n " + std::to_string(n) + ", " + std::to_string(sparsity) + " % zeros, " +
+                     std::to_string(threads) + " thread(s): fastest " +
+                     report.timings[best].backend);
+          }
+        }
+      }
+    }
+  }
+}
+
+// Interleaved repeats of a backend and the direct calls, so that load changes hit both alike.
+template <class F, class G>
+void Interleave(F&& backend, G&& direct, const SolverBenchOptions& o, OverheadResult& r) {
+  std::vector<double> a, b;
+  const int repeats = std::max(o.repeat, 5);
+  for (int k = 0; k < repeats; ++k) {
+    a.push_back(TimePerCall(backend, o.min_time));
+    b.push_back(TimePerCall(direct, o.min_time));
+  }
+  r.backend_seconds = Median(a);
+  r.direct_seconds = Median(b);
+}
+
+void Overheads(const SolverBenchOptions& o, SolverBenchReport& report,
+               const std::function<void(const std::string&)>& progress) {
+  const int n = o.overhead_size;
+  const BackendRegistry& registry = BackendRegistry::Instance();
+  [[maybe_unused]] auto backend_call = [&](const std::string& name, const Case& c) {
+    auto solver = registry.Create(name);
+    solver->Analyse(c.pattern);
+    solver->Factorise(c.values);
+    return solver;
+  };
+#if defined(GESIM_HAVE_KLU) || defined(GESIM_HAVE_UMFPACK)
+  {
+    const int sparsity = 85;
+    Case c = MakeCase(n, sparsity, o.seed);
+    std::vector<int> ap = c.pattern.column_starts, ai = c.pattern.row_indices;
+    std::vector<double> x(n);
+#ifdef GESIM_HAVE_KLU
+    if (registry.Find("sparse-klu") != nullptr) {
+      OverheadResult r{"sparse-klu", "klu_refactor + klu_solve", n, sparsity, 0.0, 0.0};
+      auto solver = backend_call("sparse-klu", c);
+      klu_common common;
+      klu_defaults(&common);
+      klu_symbolic* symbolic = klu_analyze(n, ap.data(), ai.data(), &common);
+      klu_numeric* numeric = klu_factor(ap.data(), ai.data(), c.values.data(), symbolic, &common);
+      Interleave(
+          [&] {
+            solver->Factorise(c.values);
+            std::copy(c.rhs.begin(), c.rhs.end(), x.begin());
+            solver->Solve(x);
+          },
+          [&] {
+            klu_refactor(ap.data(), ai.data(), c.values.data(), symbolic, numeric, &common);
+            std::copy(c.rhs.begin(), c.rhs.end(), x.begin());
+            klu_solve(symbolic, numeric, n, 1, x.data(), &common);
+          },
+          o, r);
+      klu_free_numeric(&numeric, &common);
+      klu_free_symbolic(&symbolic, &common);
+      report.overheads.push_back(r);
+      if (progress) progress("overhead: sparse-klu");
+    }
+#endif
+#ifdef GESIM_HAVE_UMFPACK
+    if (registry.Find("sparse-umfpack") != nullptr) {
+      OverheadResult r{
+          "sparse-umfpack", "umfpack_di_numeric + umfpack_di_solve", n, sparsity, 0.0, 0.0};
+      auto solver = backend_call("sparse-umfpack", c);
+      void* symbolic = nullptr;
+      umfpack_di_symbolic(n, n, ap.data(), ai.data(), c.values.data(), &symbolic, nullptr, nullptr);
+      std::vector<double> b = c.rhs;
+      Interleave(
+          [&] {
+            solver->Factorise(c.values);
+            std::copy(c.rhs.begin(), c.rhs.end(), x.begin());
+            solver->Solve(x);
+          },
+          [&] {
+            void* numeric = nullptr;
+            umfpack_di_numeric(ap.data(), ai.data(), c.values.data(), symbolic, &numeric, nullptr,
+                               nullptr);
+            umfpack_di_solve(UMFPACK_A, ap.data(), ai.data(), c.values.data(), x.data(), b.data(),
+                             numeric, nullptr, nullptr);
+            umfpack_di_free_numeric(&numeric);
+          },
+          o, r);
+      umfpack_di_free_symbolic(&symbolic);
+      report.overheads.push_back(r);
+      if (progress) progress("overhead: sparse-umfpack");
+    }
+#endif
+  }
+#endif
+#ifdef GESIM_HAVE_LAPACK
+  if (registry.Find("dense-lapack") != nullptr) {
+    Case c = DenseCase(n, o.seed);
+    OverheadResult r{"dense-lapack", "memcpy + dgetrf + dgetrs", n, 0, 0.0, 0.0};
+    auto solver = backend_call("dense-lapack", c);
+    std::vector<double> a(c.values.size()), x(n);
+    std::vector<int> ipiv(n);
+    Interleave(
+        [&] {
+          solver->Factorise(c.values);
+          std::copy(c.rhs.begin(), c.rhs.end(), x.begin());
+          solver->Solve(x);
+        },
+        [&] {
+          std::memcpy(a.data(), c.values.data(), sizeof(double) * a.size());
+          int info = 0, one = 1;
+          dgetrf_(&n, &n, a.data(), &n, ipiv.data(), &info);
+          std::copy(c.rhs.begin(), c.rhs.end(), x.begin());
+          dgetrs_("N", &n, &one, a.data(), &n, ipiv.data(), x.data(), &n, &info, 1);
+        },
+        o, r);
+    report.overheads.push_back(r);
+    if (progress) progress("overhead: dense-lapack");
+  }
+#endif
+  (void)progress;
+}
+
+void Peaks(const SolverBenchOptions& o, SolverBenchReport& report,
+           const std::function<void(const std::string&)>& progress) {
+#ifdef GESIM_HAVE_BLIS
+  const int n = o.peak_size;
+  const Case c = DenseCase(n, o.seed);
+  const double nd = static_cast<double>(n);
+  const int repeats = 3;
+  std::vector<double> a(c.values), b(c.values), cm(c.values.size(), 0.0);
+  for (int threads : o.threads) {
+    PeakResult p;
+    p.size = n;
+    p.threads = threads;
+    rntm_t rntm;
+    bli_rntm_init(&rntm);
+    bli_rntm_set_num_threads(threads, &rntm);
+    double one = 1.0, zero = 0.0;
+    std::vector<double> t;
+    for (int r = 0; r < repeats; ++r) {
+      const auto start = Clock::now();
+      bli_dgemm_ex(BLIS_NO_TRANSPOSE, BLIS_NO_TRANSPOSE, n, n, n, &one, a.data(), 1, n, b.data(), 1,
+                   n, &zero, cm.data(), 1, n, nullptr, &rntm);
+      t.push_back(Seconds(start, Clock::now()));
+    }
+    p.dgemm_seconds = Median(t);
+    p.dgemm_gflops = 2.0 * nd * nd * nd / p.dgemm_seconds * 1e-9;
+    auto lu_seconds = [&](const std::string& name, int lu_threads) {
+      auto solver = BackendRegistry::Instance().Create(name);
+      solver->SetThreads(lu_threads);
+      solver->Analyse(c.pattern);
+      std::vector<double> s;
+      for (int r = 0; r < repeats; ++r) {
+        const auto start = Clock::now();
+        solver->Factorise(c.values);
+        s.push_back(Seconds(start, Clock::now()));
+      }
+      return Median(s);
+    };
+    p.blis_lu_seconds = lu_seconds("dense-blis", threads);
+    p.blis_lu_gflops = 2.0 / 3.0 * nd * nd * nd / p.blis_lu_seconds * 1e-9;
+    if (threads == 1 && BackendRegistry::Instance().Find("dense-lapack") != nullptr) {
+      p.lapack_lu_seconds = lu_seconds("dense-lapack", 1);
+      p.lapack_lu_gflops = 2.0 / 3.0 * nd * nd * nd / p.lapack_lu_seconds * 1e-9;
+    }
+    report.peaks.push_back(p);
+    if (progress)
+      progress("dgemm rate: n " + std::to_string(n) + ", " + std::to_string(threads) +
+               " thread(s)");
+  }
+#else
+  (void)progress;
+  report.notes.push_back("dense LU against the dgemm rate: not measured (no BLIS in this build)");
+  (void)o;
+#endif
+}
+
+void Nested(const SolverBenchOptions& o, SolverBenchReport& report,
+            const std::function<void(const std::string&)>& progress) {
+  if (BackendRegistry::Instance().Find("dense-blis") == nullptr) {
+    report.notes.push_back("E x I table: not measured (dense-blis is not in this build)");
+    return;
+  }
+  const int n = o.nested_size;
+  const Case c = DenseCase(n, o.seed);
+  // Calls per explicit thread: about 0.3 s of one-thread work.
+  double one_call = 0.0;
+  {
+    auto solver = BackendRegistry::Instance().Create("dense-blis");
+    solver->Analyse(c.pattern);
+    std::vector<double> x(n);
+    solver->Factorise(c.values);
+    one_call = TimeSolver(*solver, c, x, 0.05);
+  }
+  const int calls = std::max(3, static_cast<int>(0.3 / std::max(one_call, 1e-6)));
+  std::vector<int> explicit_list = {1};
+#ifdef _OPENMP
+  const int max_threads = *std::max_element(o.threads.begin(), o.threads.end());
+  if (max_threads > 1) explicit_list.push_back(max_threads);
+#else
+  report.notes.push_back("E x I table: built without OpenMP, one explicit thread only");
+#endif
+  for (int e : explicit_list) {
+    for (int i : o.threads) {
+      NestedResult r{n, e, i, calls, 0.0};
+      std::vector<double> wall;
+      for (int rep = 0; rep < 3; ++rep) {
+        double seconds = 0.0;
+#ifdef _OPENMP
+#pragma omp parallel num_threads(e)
+#endif
+        {
+          auto solver = BackendRegistry::Instance().Create("dense-blis");
+          solver->SetThreads(i);
+          solver->Analyse(c.pattern);
+          std::vector<double> x(n);
+          solver->Factorise(c.values);
+#ifdef _OPENMP
+#pragma omp barrier
+#pragma omp master
+#endif
+          seconds = -std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+          for (int k = 0; k < calls; ++k) {
+            solver->Factorise(c.values);
+            std::copy(c.rhs.begin(), c.rhs.end(), x.begin());
+            solver->Solve(x);
+          }
+#ifdef _OPENMP
+#pragma omp barrier
+#pragma omp master
+#endif
+          seconds += std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+        }
+        wall.push_back(seconds);
+      }
+      r.wall_seconds = Median(wall);
+      report.nested.push_back(r);
+      if (progress) progress("E x I: " + std::to_string(e) + " x " + std::to_string(i));
+    }
+  }
+}
+
+}  // namespace
+
+SparsityPattern BenchPattern(int n, int sparsity_percent, std::mt19937& rng) {
+  const double total = static_cast<double>(n) * n;
+  const double wanted = (1.0 - sparsity_percent / 100.0) * total;  // nonzeros
+  const double off = total - n;
+  const double p = off > 0.0 ? std::clamp((wanted - n) / off, 0.0, 1.0) : 0.0;
+  std::bernoulli_distribution keep(p);
+  SparsityPattern pattern;
+  pattern.rows = pattern.cols = n;
+  pattern.column_starts.push_back(0);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      if (i == j || p >= 1.0 || keep(rng)) pattern.row_indices.push_back(i);
+    }
+    pattern.column_starts.push_back(static_cast<int>(pattern.row_indices.size()));
+  }
+  return pattern;
+}
+
+std::vector<double> DominantDiagonalValues(const SparsityPattern& pattern, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> v(pattern.nonzeros());
+  std::vector<double> row_sum(pattern.rows, 0.0);
+  std::vector<int> diagonal(pattern.rows, -1);
+  for (int j = 0; j < pattern.cols; ++j) {
+    for (int k = pattern.column_starts[j]; k < pattern.column_starts[j + 1]; ++k) {
+      const int i = pattern.row_indices[k];
+      if (i == j) {
+        diagonal[i] = k;
+      } else {
+        v[k] = u(rng);
+        row_sum[i] += std::abs(v[k]);
+      }
+    }
+  }
+  for (int i = 0; i < pattern.rows; ++i) {
+    if (diagonal[i] >= 0) v[diagonal[i]] = (u(rng) < 0.0 ? -1.0 : 1.0) * (1.0 + row_sum[i]);
+  }
+  return v;
+}
+
+SolverBenchReport RunSolverBenchmark(const SolverBenchOptions& options,
+                                     const std::function<void(const std::string&)>& progress) {
+  SolverBenchReport report;
+  report.options = options;
+  if (options.threads.empty()) throw InputError("solver benchmark: no thread counts given");
+  Timings(options, report, progress);
+  if (options.overhead_size > 0) Overheads(options, report, progress);
+  if (options.peak_size > 0) Peaks(options, report, progress);
+  if (options.nested_size > 0) Nested(options, report, progress);
+  return report;
+}
+
+}  // namespace gesim::linalg

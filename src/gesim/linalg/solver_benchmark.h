@@ -1,0 +1,108 @@
+// The solver benchmark behind `gesim bench solvers`: the best-library map of this machine (the
+// analog of the source paper's Table 2), the overhead of each backend against its library
+// called directly, dense LU against the machine's dgemm rate, and E explicit x I implicit
+// threads. It measures and returns numbers; formatting is the caller's.
+#ifndef GESIM_LINALG_SOLVER_BENCHMARK_H_
+#define GESIM_LINALG_SOLVER_BENCHMARK_H_
+
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "gesim/linalg/sparsity_pattern.h"
+
+namespace gesim::linalg {
+
+struct SolverBenchOptions {
+  std::vector<int> sizes = {12, 36, 60, 400, 1000};
+  std::vector<int> sparsity = {10, 30, 50, 85};  // percentage of zeros in the whole matrix
+  std::vector<int> threads = {1, 2};             // implicit threads per call
+  std::vector<std::string> backends;             // empty: every registered backend
+  int repeat = 5;                                // median of this many repeats
+  double min_time = 0.02;   // seconds of back-to-back calls in one repeat (short calls loop)
+  double max_call = 1.0;    // skip a backend whose call is predicted to take longer (seconds)
+  int overhead_size = 400;  // 0: no overhead table
+  int peak_size = 4000;     // 0: no dgemm-rate table
+  int nested_size = 600;    // 0: no E x I table
+  unsigned seed = 1;
+};
+
+// One backend on one case: factorise + solve (one right-hand side), seconds per call.
+struct SolverTiming {
+  int size = 0;
+  int sparsity = 0;
+  int nonzeros = 0;
+  int threads = 1;       // requested
+  int threads_used = 1;  // what the call ran with (1 for a backend without thread control)
+  std::string backend;
+  double seconds = 0.0;  // median over the repeats
+  double min = 0.0;
+  double max = 0.0;
+  int repeats = 0;
+  bool fastest = false;  // the fastest timed backend of this (size, sparsity, threads)
+  std::string skipped;   // why it was not timed (then seconds is 0)
+};
+
+// A backend against the same library called directly on the same matrix (interleaved repeats).
+struct OverheadResult {
+  std::string backend;
+  std::string direct;  // what was called: "klu_refactor + klu_solve"
+  int size = 0;
+  int sparsity = 0;
+  double backend_seconds = 0.0;
+  double direct_seconds = 0.0;
+  double overhead() const {
+    return direct_seconds > 0.0 ? backend_seconds / direct_seconds - 1 : 0;
+  }
+};
+
+// Dense LU (factorisation only, 2n^3/3 flops) against BLIS's dgemm (2n^3 flops) at one size.
+struct PeakResult {
+  int size = 0;
+  int threads = 1;
+  double dgemm_gflops = 0.0;      // bli_dgemm_ex, n x n x n
+  double blis_lu_gflops = 0.0;    // dense-blis Factorise
+  double lapack_lu_gflops = 0.0;  // dense-lapack Factorise (its BLAS threads: process setting)
+  double dgemm_seconds = 0.0;
+  double blis_lu_seconds = 0.0;
+  double lapack_lu_seconds = 0.0;
+  double ratio() const { return dgemm_gflops > 0.0 ? blis_lu_gflops / dgemm_gflops : 0.0; }
+};
+
+// E explicit OpenMP threads, each running `calls` factorise + solve of its own dense matrix
+// with dense-blis set to I implicit threads.
+struct NestedResult {
+  int size = 0;
+  int explicit_threads = 1;
+  int implicit_threads = 1;
+  int calls = 0;              // per explicit thread
+  double wall_seconds = 0.0;  // for all calls of all threads
+  double calls_per_second() const {
+    return wall_seconds > 0.0 ? explicit_threads * calls / wall_seconds : 0.0;
+  }
+};
+
+struct SolverBenchReport {
+  SolverBenchOptions options;
+  std::vector<SolverTiming> timings;
+  std::vector<OverheadResult> overheads;
+  std::vector<PeakResult> peaks;
+  std::vector<NestedResult> nested;
+  std::vector<std::string> notes;  // what was not measured and why
+};
+
+// The paper's random pattern: diagonal always present, the off-diagonal entries present at
+// random so that `sparsity_percent` of all n^2 entries are zero (fewer when the diagonal alone
+// exceeds the budget).
+SparsityPattern BenchPattern(int n, int sparsity_percent, std::mt19937& rng);
+// Values on `pattern` with a dominant diagonal: |a_ii| = 1 + sum of the row's other |a_ij|.
+std::vector<double> DominantDiagonalValues(const SparsityPattern& pattern, std::mt19937& rng);
+
+// Runs every table the options ask for; `progress` (may be empty) hears one line per case.
+SolverBenchReport RunSolverBenchmark(const SolverBenchOptions& options,
+                                     const std::function<void(const std::string&)>& progress = {});
+
+}  // namespace gesim::linalg
+
+#endif  // GESIM_LINALG_SOLVER_BENCHMARK_H_
