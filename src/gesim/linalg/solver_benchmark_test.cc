@@ -52,6 +52,9 @@ TEST(SolverBenchmark, MarksTheFastestBackendOfEachCase) {
   o.overhead_size = 30;
   o.peak_size = 0;
   o.nested_size = 0;
+  // Never skip on a predicted time: on a loaded machine a first call can look slow, and this
+  // test checks the table's bookkeeping, not speed.
+  o.max_call = 60.0;
   const SolverBenchReport r = RunSolverBenchmark(o);
   const std::size_t backends = BackendRegistry::Instance().backends().size();
   ASSERT_EQ(r.timings.size(), 2 * 2 * backends);
