@@ -41,24 +41,10 @@ std::string BlisLu::LibraryVersion() {
 }
 
 void BlisLu::Analyse(const SparsityPattern& pattern) {
-  if (pattern.rows != pattern.cols) {
-    throw DimensionError("dense-blis: the matrix must be square, got " +
-                         std::to_string(pattern.rows) + " x " + std::to_string(pattern.cols));
-  }
-  if (static_cast<int>(pattern.column_starts.size()) != pattern.cols + 1) {
-    throw DimensionError("dense-blis: the pattern needs cols + 1 column starts");
-  }
+  scatter_ = pattern.DenseOffsets("dense-blis");
   n_ = pattern.rows;
   const size_t nn = static_cast<size_t>(n_) * n_;
   dense_ = pattern.nonzeros() == static_cast<int>(nn);
-  scatter_.assign(pattern.nonzeros(), 0);
-  for (int j = 0; j < n_; ++j) {
-    for (int k = pattern.column_starts[j]; k < pattern.column_starts[j + 1]; ++k) {
-      const int i = pattern.row_indices[k];
-      if (i < 0 || i >= n_) throw DimensionError("dense-blis: row index out of range");
-      scatter_[k] = j * n_ + i;
-    }
-  }
   lu_.assign(nn, 0.0);
   ipiv_.assign(n_, 0);
   work_.assign(2 * static_cast<size_t>(n_), 0.0);

@@ -1,6 +1,9 @@
 #include "gesim/linalg/sparsity_pattern.h"
 
 #include <algorithm>
+#include <string>
+
+#include "gesim/linalg/linear_solver.h"
 
 namespace gesim::linalg {
 
@@ -24,6 +27,25 @@ SparsityPattern SparsityPattern::Dense(int n) {
     for (int i = 0; i < n; ++i) p.row_indices[static_cast<size_t>(j) * n + i] = i;
   }
   return p;
+}
+
+std::vector<int> SparsityPattern::DenseOffsets(const std::string& backend) const {
+  if (rows != cols) {
+    throw DimensionError(backend + ": the matrix must be square, got " + std::to_string(rows) +
+                         " x " + std::to_string(cols));
+  }
+  if (static_cast<int>(column_starts.size()) != cols + 1) {
+    throw DimensionError(backend + ": the pattern needs cols + 1 column starts");
+  }
+  std::vector<int> offsets(static_cast<size_t>(nonzeros()), 0);
+  for (int j = 0; j < cols; ++j) {
+    for (int k = column_starts[j]; k < column_starts[j + 1]; ++k) {
+      const int i = row_indices[k];
+      if (i < 0 || i >= rows) throw DimensionError(backend + ": row index out of range");
+      offsets[k] = j * rows + i;
+    }
+  }
+  return offsets;
 }
 
 }  // namespace gesim::linalg

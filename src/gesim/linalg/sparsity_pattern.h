@@ -3,6 +3,7 @@
 #ifndef GESIM_LINALG_SPARSITY_PATTERN_H_
 #define GESIM_LINALG_SPARSITY_PATTERN_H_
 
+#include <string>
 #include <vector>
 
 namespace gesim::linalg {
@@ -18,6 +19,11 @@ struct SparsityPattern {
   int Find(int row, int col) const;
   // A full n x n pattern.
   static SparsityPattern Dense(int n);
+
+  // For a dense backend: checks that the pattern is square and well formed and returns, for
+  // each entry, its offset j * rows + i in a column-major dense matrix. Throws DimensionError
+  // whose message starts with `backend`.
+  std::vector<int> DenseOffsets(const std::string& backend) const;
 };
 
 }  // namespace gesim::linalg

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
+#include "gesim/linalg/linear_solver.h"
+
 namespace gesim::linalg {
 namespace {
 
@@ -40,6 +44,20 @@ TEST(SparsityPattern, EmptyPatternHasNoEntries) {
   const SparsityPattern p;
   EXPECT_EQ(p.nonzeros(), 0);
   EXPECT_EQ(p.Find(0, 0), -1);
+}
+
+TEST(SparsityPatternTest, DenseOffsetsAreColumnMajorAndValidated) {
+  SparsityPattern p;  // [x . ; x x]: (0,0), (1,0), (1,1)
+  p.rows = p.cols = 2;
+  p.column_starts = {0, 2, 3};
+  p.row_indices = {0, 1, 1};
+  EXPECT_EQ(p.DenseOffsets("test"), (std::vector<int>{0, 1, 3}));
+  SparsityPattern wide = p;
+  wide.cols = 3;
+  EXPECT_THROW(wide.DenseOffsets("test"), DimensionError);
+  SparsityPattern bad = p;
+  bad.row_indices[2] = 5;
+  EXPECT_THROW(bad.DenseOffsets("test"), DimensionError);
 }
 
 }  // namespace
