@@ -40,10 +40,12 @@ function(gesim_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} gesim_options GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE GESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  # Every test is labelled "unit" plus its own labels ("gpu", "display", ...); the semicolons
-  # of the list are escaped so that gtest_discover_tests passes it as one property value.
-  set(labels unit ${ARG_LABELS})
-  string(REPLACE ";" "\\;" labels "${labels}")
+  # A test is labelled "unit" unless it names its own label ("threads", "gpu", "display"), so
+  # that `ctest -L threads` finds it (gtest_discover_tests passes one property value).
+  set(labels unit)
+  if(ARG_LABELS)
+    set(labels ${ARG_LABELS})
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
 endfunction()
 

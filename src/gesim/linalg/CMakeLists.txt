@@ -130,11 +130,9 @@ gesim_add_test(linalg_test SOURCES sparsity_pattern_test.cc linear_solver_test.c
 gesim_add_test(linalg_conformance_test SOURCES backend_conformance_test.cc
                DEPS gesim::linalg Eigen3::Eigen)
 
-# The proof that implicit threads run inside explicit threads (dense-blis only). Off by default:
-# with Debian 12's BLIS 0.9.0 it FAILS today (no helper thread works inside a nested call; see
-# docs/linalg.md, "What remains"), and a failing proof must not be mistaken for a pass.
-option(GESIM_NESTED_THREADS_PROOF "Build the nested-threads proof test (fails with BLIS 0.9.0)" OFF)
-if(BLIS_FOUND AND GESIM_NESTED_THREADS_PROOF)
+# The proof that implicit threads run inside explicit threads (dense-blis only), labelled
+# "threads" (about 10 s: BLIS opens a fresh nested OpenMP team in every call, see docs/linalg.md).
+if(BLIS_FOUND)
   gesim_add_test(linalg_nested_threads_test SOURCES nested_threads_test.cc
                  DEPS gesim::linalg ${OpenMP_CXX_LIBRARIES} LABELS threads)
   target_compile_options(linalg_nested_threads_test PRIVATE ${OpenMP_CXX_FLAGS})

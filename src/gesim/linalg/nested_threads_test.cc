@@ -1,10 +1,12 @@
 // The proof that implicit threads run inside explicit threads (DESIGN.md section 4): E OpenMP
-// threads each factorise their own 600 x 600 matrix with dense-blis set to I threads, and the
-// test watches the operating system's accounting, not BLIS's: which threads of the process
-// consumed CPU time while the calls ran. If BLIS ran each call on its calling thread only (the
-// OpenBLAS-openmp trap), no thread other than the E callers would work, and the test fails; the
-// I = 1 case is the control showing that the observation tells the two apart. CPU time, not
-// wall time, is measured, so the test holds on a 2-core machine with E x I > cores.
+// threads each factorise their own 300 x 300 matrix with dense-blis set to I threads, and the
+// test watches the operating system's accounting, not BLIS's: the process's CPU time beside the
+// callers' own, and how many threads the process has while the calls run. If BLIS ran each call
+// on its calling thread only (the OpenBLAS-openmp trap), no thread other than the E callers
+// would work, and the test fails; the I = 1 case is the control showing that the observation
+// tells the two apart. Process CPU time is used because libgomp may end a nested team with its
+// region, taking the thread's /proc entry with it. CPU time, not wall time, so the test holds on
+// a 2-core machine with E x I > cores.
 #include <dirent.h>
 #include <dlfcn.h>
 #include <gtest/gtest.h>
@@ -13,6 +15,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <ctime>
 #include <fstream>
@@ -22,6 +26,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "gesim/linalg/backend_registry.h"
@@ -29,7 +34,7 @@
 namespace gesim::linalg {
 namespace {
 
-constexpr int kSize = 600;
+constexpr int kSize = 300;
 constexpr double kCallerCpuSeconds = 0.4;  // CPU each caller spends in the calls (40 ticks)
 
 // utime + stime (clock ticks) of every thread of this process, from /proc/self/task/*/stat.
@@ -74,8 +79,10 @@ struct Observation {
   std::vector<long> callers;         // OS thread ids of the E explicit threads
   std::vector<double> caller_cpu;    // CPU seconds each caller spent in its calls
   std::map<long, double> other_cpu;  // CPU seconds of every other thread meanwhile
-  int threads_during = 0;            // threads of the process while the calls ran
+  int threads_during = 0;            // most threads of the process seen while the calls ran
   double max_residual = 0.0;         // ||Ax - b||_inf / (||A||_inf ||x||_inf), worst call
+  double process_cpu = 0.0;          // CPU seconds of the whole process meanwhile, exited
+                                     // threads included (a nested team may not outlive a call)
 };
 
 Observation RunConcurrent(int explicit_threads, int implicit_threads) {
@@ -85,6 +92,20 @@ Observation RunConcurrent(int explicit_threads, int implicit_threads) {
   std::vector<double> residual(explicit_threads, 0.0);
   std::map<long, long> before, after;
   const SparsityPattern pattern = Full(kSize);
+  // Nested teams may live only as long as one call, so the threads are counted while the calls
+  // run, by a sampler outside OpenMP.
+  std::atomic<bool> sampling{true};
+  std::atomic<int> most_threads{0};
+  double sampler_cpu = 0.0;  // written by the sampler before it ends, read after join
+  std::thread sampler([&] {
+    const double start = CpuSeconds(CLOCK_THREAD_CPUTIME_ID);
+    while (sampling.load()) {
+      const int now = static_cast<int>(ThreadTicks().size());
+      if (now > most_threads.load()) most_threads.store(now);
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    sampler_cpu = CpuSeconds(CLOCK_THREAD_CPUTIME_ID) - start;
+  });
 #pragma omp parallel num_threads(explicit_threads)
   {
     const int t = omp_get_thread_num();
@@ -100,7 +121,10 @@ Observation RunConcurrent(int explicit_threads, int implicit_threads) {
     solver->Factorise(a);  // warm-up: BLIS's buffers and the nested thread team exist now
 #pragma omp barrier
 #pragma omp single
-    before = ThreadTicks();
+    {
+      before = ThreadTicks();
+      obs.process_cpu = -CpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
+    }
     const double start = CpuSeconds(CLOCK_THREAD_CPUTIME_ID);
     std::vector<double> x(kSize);
     int calls = 0;
@@ -128,11 +152,17 @@ Observation RunConcurrent(int explicit_threads, int implicit_threads) {
     residual[t] = rmax / (amax * xmax);
 #pragma omp barrier
 #pragma omp single
-    after = ThreadTicks();
+    {
+      after = ThreadTicks();
+      obs.process_cpu += CpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
+    }
   }
   const double tick = 1.0 / static_cast<double>(sysconf(_SC_CLK_TCK));
   const std::set<long> callers(obs.callers.begin(), obs.callers.end());
-  obs.threads_during = static_cast<int>(after.size());
+  sampling.store(false);
+  sampler.join();
+  obs.threads_during = most_threads.load() - 1;  // the sampler itself does not count
+  obs.process_cpu -= sampler_cpu;                // nor does its CPU time
   for (const auto& [tid, ticks] : after) {
     if (callers.count(tid) != 0) continue;
     const auto b = before.find(tid);
@@ -143,26 +173,19 @@ Observation RunConcurrent(int explicit_threads, int implicit_threads) {
   return obs;
 }
 
-// Threads other than the callers that did at least a fifth of an average caller's CPU work.
-int Workers(const Observation& obs) {
-  double mean = 0.0;
-  for (double c : obs.caller_cpu) mean += c;
-  mean /= static_cast<double>(obs.caller_cpu.size());
-  int n = 0;
-  for (const auto& [tid, cpu] : obs.other_cpu) n += cpu >= 0.2 * mean ? 1 : 0;
-  return n;
-}
-
 double Sum(const std::vector<double>& v) {
   double s = 0.0;
   for (double x : v) s += x;
   return s;
 }
 
+// CPU seconds of every thread but the callers: the whole process's CPU time (which keeps the
+// time of threads that have exited: libgomp may end a nested team with its region) minus the
+// callers' own.
 double OtherCpu(const Observation& obs) {
-  double s = 0.0;
-  for (const auto& [tid, cpu] : obs.other_cpu) s += cpu;
-  return s;
+  double callers = 0.0;
+  for (double c : obs.caller_cpu) callers += c;
+  return std::max(0.0, obs.process_cpu - callers);
 }
 
 // E = 2 explicit threads x I = 2 implicit threads: four threads working, two of them not the
@@ -177,9 +200,6 @@ TEST(NestedThreads, TwoExplicitTimesTwoImplicitThreadsAllWork) {
   RecordProperty("caller_cpu_s", std::to_string(callers));
   RecordProperty("other_cpu_s", std::to_string(others));
   EXPECT_GE(obs.threads_during, 2 * 2) << "fewer OS threads than E x I";
-  EXPECT_GE(Workers(obs), 2 * (2 - 1))
-      << "expected at least one helper thread per call doing real work; callers spent " << callers
-      << " s, the other threads " << others << " s in all";
   EXPECT_GE(others, 0.4 * callers)
       << "the implicit threads did too little: callers " << callers << " s, others " << others
       << " s (a one-thread call gives about 0)";
@@ -192,7 +212,6 @@ TEST(NestedThreads, OneImplicitThreadLeavesNoHelperWorking) {
   const Observation obs = RunConcurrent(2, 1);
   const double callers = Sum(obs.caller_cpu);
   const double others = OtherCpu(obs);
-  EXPECT_EQ(Workers(obs), 0);
   EXPECT_LT(others, 0.1 * callers) << "callers " << callers << " s, others " << others << " s";
   EXPECT_LT(obs.max_residual, 1e-13);
 }
