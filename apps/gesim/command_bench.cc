@@ -20,6 +20,7 @@
 #include "gesim/kinematics/system.h"
 #include "gesim/linalg/backend_registry.h"
 #include "gesim/linalg/solver_benchmark.h"
+#include "gesim/output/machine_json.h"
 #include "model_input.h"
 
 namespace gesim::cli {
@@ -151,12 +152,7 @@ int BenchModel(const Arguments& arguments) {
           {"explicit_threads", 1},
           {"implicit_threads", 1},
           {"backends", backends}}},
-        {"machine",
-         {{"cpu", machine.cpu_model},
-          {"logical_cores", machine.logical_cores},
-          {"os", machine.os},
-          {"compiler", machine.compiler},
-          {"hostname", machine.hostname}}},
+        {"machine", output::MachineJson(machine)},
         {"gesim", {{"version", kVersion}, {"build", BuildDescription()}}}};
     std::printf("%s\n", out.dump(2).c_str());
   } else if (format == "csv") {
@@ -309,11 +305,7 @@ int BenchSolvers(const Arguments& arguments) {
         {"dgemm_rate", peaks},
         {"nested", nested},
         {"notes", r.notes},
-        {"machine",
-         {{"cpu", machine.cpu_model},
-          {"logical_cores", machine.logical_cores},
-          {"os", machine.os},
-          {"compiler", machine.compiler}}},
+        {"machine", output::MachineJson(machine)},
         {"gesim", {{"version", kVersion}, {"build", BuildDescription()}}}};
     std::printf("%s\n", out.dump(2).c_str());
     return kExitOk;

@@ -6,8 +6,8 @@ gesim_add_library(output
                   SOURCES trajectory_table.cc trajectory_csv.cc trajectory_recorder.cc
                           run_statistics.cc run_summary.cc progress.cc nice_ticks.cc chart.cc
                           svg_plot.cc font_atlas.cc raster_canvas.cc png_writer.cc png_plot.cc
-                  DEPS gesim::kinematics gesim::core
-                  PRIVATE_DEPS nlohmann_json::nlohmann_json ZLIB::ZLIB)
+                  DEPS gesim::kinematics gesim::core nlohmann_json::nlohmann_json
+                  PRIVATE_DEPS ZLIB::ZLIB)
 target_compile_definitions(gesim_output PRIVATE GESIM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 gesim_add_test(output_test

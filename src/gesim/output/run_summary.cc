@@ -8,6 +8,7 @@
 #include "gesim/core/error.h"
 #include "gesim/core/machine.h"
 #include "gesim/core/version.h"
+#include "gesim/output/machine_json.h"
 
 #ifndef GESIM_BUILD_TYPE
 #define GESIM_BUILD_TYPE "unknown"
@@ -171,12 +172,7 @@ std::string SummaryToJson(const RunSummary& s) {
         {"explicit_threads", s.configuration.explicit_threads},
         {"implicit_threads", s.configuration.implicit_threads},
         {"backends", backends}}},
-      {"machine",
-       {{"cpu", machine.cpu_model},
-        {"logical_cores", machine.logical_cores},
-        {"os", machine.os},
-        {"compiler", machine.compiler},
-        {"hostname", machine.hostname}}},
+      {"machine", MachineJson(machine)},
       {"trajectory", s.trajectory.empty() ? json() : json(s.trajectory)},
   };
   return out.dump(2) + "\n";
