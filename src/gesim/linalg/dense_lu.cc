@@ -30,7 +30,8 @@ void DenseLu::Analyse(const SparsityPattern& pattern) {
   factorised_ = false;
   replayed_last_ = false;
   program_valid_ = false;
-  replayed_ = dense_count_ = 0;
+  replayed_ = dense_count_ = recordings_ = 0;
+  failed_recordings_ = 0;
   replay_possible_ = n_ > 0 && n_ <= kMaxReplay;
   if (replay_possible_) {
     // Every buffer Record() fills, at its largest, so that recording never allocates.
@@ -85,7 +86,12 @@ void DenseLu::Factorise(std::span<const double> values) {
   replayed_last_ = false;
   ++dense_count_;
   factorised_ = true;
-  if (replay_enabled_ && replay_possible_) Record(values, tol);
+  if (replay_enabled_ && replay_possible_) {
+    Record(values, tol);
+    ++recordings_;
+    failed_recordings_ = program_valid_ ? 0 : failed_recordings_ + 1;
+    if (failed_recordings_ >= kMaxFailedRecordings) replay_possible_ = false;
+  }
 }
 
 void DenseLu::FactoriseDense(std::span<const double> values, double tol) {

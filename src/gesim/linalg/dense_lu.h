@@ -39,6 +39,8 @@ class DenseLu final : public LinearSolver {
   // since Analyse, for tests and benchmarks).
   long replayed_factorisations() const { return replayed_; }
   long dense_factorisations() const { return dense_count_; }
+  // Pivot sequences recorded since Analyse (each costs more than a dense factorisation).
+  long recordings() const { return recordings_; }
   // Turns the replay off (every factorisation takes the dense path).
   void set_replay(bool enabled) { replay_enabled_ = enabled; }
 
@@ -65,6 +67,12 @@ class DenseLu final : public LinearSolver {
   bool replayed_last_ = false;    // the last factorisation is in the replay storage
   long replayed_ = 0;
   long dense_count_ = 0;
+  long recordings_ = 0;
+  // Recordings in a row that gave no program worth replaying (a pattern too dense, or no
+  // acceptable pivot order); after kMaxFailedRecordings the pattern stays on the dense path
+  // instead of paying for a recording at every factorisation.
+  static constexpr int kMaxFailedRecordings = 2;
+  int failed_recordings_ = 0;
 
   // The recorded elimination program (valid when program_valid_), in the permuted order.
   bool program_valid_ = false;

@@ -333,3 +333,30 @@ TEST(DenseLu, ReplayGivesTheSameSolutionAsTheDensePath) {
 
 }  // namespace
 }  // namespace gesim::linalg
+
+namespace gesim::linalg {
+namespace {
+
+// A full 40 x 40 pattern has no elimination program worth replaying: after at most
+// kMaxFailedRecordings recordings every factorisation takes the dense path alone, instead of
+// paying for a pivot-order search (more costly than the LU itself) at every call.
+TEST(DenseLu, StopsRecordingWhenThePatternIsTooDenseToReplay) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int n = 40;
+  Matrix a(n, n);
+  for (int i = 0; i < a.size(); ++i) a.data()[i] = u(rng);
+  DenseLu lu;
+  lu.Analyse(SparsityPattern::Dense(n));
+  for (int call = 0; call < 10; ++call) {
+    lu.Factorise(Values(a));
+    VectorX x = VectorX::Ones(n);
+    lu.Solve({x.data(), static_cast<size_t>(n)});
+    EXPECT_LE(RelativeResidual(a, x, VectorX::Ones(n)), 1e-12);
+  }
+  EXPECT_EQ(lu.dense_factorisations(), 10);
+  EXPECT_LE(lu.recordings(), 2);
+}
+
+}  // namespace
+}  // namespace gesim::linalg
