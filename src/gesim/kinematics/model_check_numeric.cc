@@ -62,6 +62,11 @@ bool AllGroupJacobiansRegular(const SystemData& d, const std::vector<double>& q,
       jac[t.ja] += c * q[t.b];
       jac[t.jb] += c * q[t.a];
     }
+    for (const Term& t : gd.squares) {
+      const double g2 = 2.0 * t.coef * slots[t.slot].value * (q[t.a] - q[t.b]);
+      jac[t.ja] += g2;
+      jac[t.jb] -= g2;
+    }
     linalg::DenseLu lu;
     lu.Analyse(gd.pattern);
     try {
@@ -127,8 +132,11 @@ Diagnostics CheckNumerics(const model::Model& model) {
     for (int r = 0; r < nc; ++r) {
       for (const RawTerm& t : d.equation_terms[constraints[r]]) {
         const double c = t.coef * slots[t.slot].value;
-        if (column[t.a] >= 0) jac(r, column[t.a]) += c * q[t.b];
-        if (column[t.b] >= 0) jac(r, column[t.b]) += c * q[t.a];
+        // A square c (q_a - q_b)^2 has the derivatives 2 c (q_a - q_b) and its negative.
+        const double da = t.square ? 2.0 * c * (q[t.a] - q[t.b]) : c * q[t.b];
+        const double db = t.square ? -da : c * q[t.a];
+        if (column[t.a] >= 0) jac(r, column[t.a]) += da;
+        if (column[t.b] >= 0) jac(r, column[t.b]) += db;
       }
     }
     // Rows in model order: a row dependent on the rows before it is redundant (Gram-Schmidt,
@@ -232,7 +240,7 @@ Diagnostics CheckNumerics(const model::Model& model) {
     for (int e : g.equations) {
       double phi = 0.0;
       for (const RawTerm& t : sd.equation_terms[e]) {
-        phi += t.coef * s0[t.slot].value * x[t.a] * x[t.b];
+        phi += RawTermValue(t, s0[t.slot].value, x.data());
       }
       if (std::abs(phi) > worst_value) {
         worst_value = std::abs(phi);

@@ -71,6 +71,13 @@ class SimulationState {
       const Term& t = terms[i];
       base[t.row] += t.coef * sl[t.slot].value * x[t.a] * x[t.b];
     }
+    const Term* squares = gd.squares.data();
+    const int square_end = static_cast<int>(gd.squares.size());
+    for (int i = gd.square_own1; i < square_end; ++i) {
+      const Term& t = squares[i];
+      const double dq = x[t.a] - x[t.b];
+      base[t.row] += t.coef * sl[t.slot].value * dq * dq;
+    }
   }
 
   // -Phi (into rhs) and the Jacobian of group g at the current q; returns ||Phi||_inf (NaN when
@@ -102,6 +109,24 @@ class SimulationState {
       phi[t.row] -= c * x[t.a] * xb;
       jac[t.ja] += c * xb;
     }
+    // Squares c (x_a - x_b)^2: dPhi/dx_a = 2 c d, dPhi/dx_b = -2 c d.
+    const Term* squares = gd.squares.data();
+    for (int i = 0; i < gd.square_own2; ++i) {
+      const Term& t = squares[i];
+      const double c = t.coef * sl[t.slot].value;
+      const double dq = x[t.a] - x[t.b];
+      const double g2 = 2.0 * c * dq;
+      phi[t.row] -= c * dq * dq;
+      jac[t.ja] += g2;
+      jac[t.jb] -= g2;
+    }
+    for (int i = gd.square_own2; i < gd.square_own1; ++i) {
+      const Term& t = squares[i];
+      const double c = t.coef * sl[t.slot].value;
+      const double dq = x[t.a] - x[t.b];
+      phi[t.row] -= c * dq * dq;
+      jac[t.ja] += 2.0 * c * dq;
+    }
     // std::max drops NaN, so a sum detects non-finite values.
     double norm = 0.0, sum = 0.0;
     for (int r = 0; r < n; ++r) {
@@ -125,6 +150,11 @@ class SimulationState {
       const double m1 = v[t.a] * x[t.b] + x[t.a] * v[t.b];
       r[t.row] -= t.coef * (s.rate * m + s.value * m1);
     }
+    for (const Term& t : gd.squares) {
+      const Jet& s = sl[t.slot];
+      const double dq = x[t.a] - x[t.b], dv = v[t.a] - v[t.b];
+      r[t.row] -= t.coef * (s.rate * dq * dq + s.value * 2.0 * dq * dv);
+    }
   }
 
   // -(d2Phi/dt2) with the group's own accelerations zero: the acceleration right-hand side.
@@ -141,6 +171,12 @@ class SimulationState {
       const double m = x[t.a] * x[t.b];
       const double m1 = v[t.a] * x[t.b] + x[t.a] * v[t.b];
       const double m2 = a[t.a] * x[t.b] + 2.0 * v[t.a] * v[t.b] + x[t.a] * a[t.b];
+      r[t.row] -= t.coef * (s.accel * m + 2.0 * s.rate * m1 + s.value * m2);
+    }
+    for (const Term& t : gd.squares) {
+      const Jet& s = sl[t.slot];
+      const double dq = x[t.a] - x[t.b], dv = v[t.a] - v[t.b], da = a[t.a] - a[t.b];
+      const double m = dq * dq, m1 = 2.0 * dq * dv, m2 = 2.0 * (dv * dv + dq * da);
       r[t.row] -= t.coef * (s.accel * m + 2.0 * s.rate * m1 + s.value * m2);
     }
   }
@@ -447,7 +483,7 @@ double Simulation::ConstraintResidual() const {
   double worst = 0.0;
   for (const auto& terms : d.equation_terms) {
     double phi = 0.0;
-    for (const RawTerm& t : terms) phi += t.coef * s.slots[t.slot].value * s.q[t.a] * s.q[t.b];
+    for (const RawTerm& t : terms) phi += RawTermValue(t, s.slots[t.slot].value, s.q.data());
     worst = std::max(worst, std::abs(phi));
   }
   return worst;

@@ -149,14 +149,24 @@ class Compiler {
   }
   std::vector<RawTerm>& Eq(int i) { return d_.equation_terms[current_ + i]; }
 
-  void AddConst(int eq, double v, int slot) { Eq(eq).push_back({v, slot, one_, one_}); }
+  void AddConst(int eq, double v, int slot) { Eq(eq).push_back({v, slot, one_, one_, false}); }
   void AddLinear(int eq, const Lin& l, double s, int slot) {
-    for (auto [i, c] : l.c) Eq(eq).push_back({s * c, slot, i, one_});
+    for (auto [i, c] : l.c) Eq(eq).push_back({s * c, slot, i, one_, false});
     if (l.k != 0.0) AddConst(eq, s * l.k, slot);
   }
+  // q_i - q_j with i != j, and no constant.
+  static bool IsDifference(const Lin& l) {
+    return l.c.size() == 2 && l.k == 0.0 && l.c[0].second == 1.0 && l.c[1].second == -1.0 &&
+           l.c[0].first != l.c[1].first;
+  }
   void AddProduct(int eq, const Lin& x, const Lin& y, double s, int slot) {
+    if (IsDifference(x) && x.c == y.c) {
+      // (q_i - q_j)^2 as a square: expanded, it would cancel digits far from the origin.
+      Eq(eq).push_back({s, slot, x.c[0].first, x.c[1].first, true});
+      return;
+    }
     for (auto [i, ci] : x.c) {
-      for (auto [j, cj] : y.c) Eq(eq).push_back({s * ci * cj, slot, i, j});
+      for (auto [j, cj] : y.c) Eq(eq).push_back({s * ci * cj, slot, i, j, false});
     }
     if (y.k != 0.0) AddLinear(eq, Lin{x.c, 0.0}, s * y.k, slot);
     if (x.k != 0.0) AddLinear(eq, Lin{y.c, 0.0}, s * x.k, slot);
@@ -452,11 +462,21 @@ class Compiler {
   int current_ = 0;
 };
 
-// Folds fixed coordinates into the coefficients, orders a <= b, merges equal monomials.
+// Folds fixed coordinates into the coefficients of products (and squares of two fixed
+// coordinates, which become constants), orders a <= b, merges equal monomials and squares.
 void Normalise(SystemData& d) {
   const int one = d.dimension;
   for (auto& terms : d.equation_terms) {
     for (auto& t : terms) {
+      if (t.square) {
+        if (d.coordinates[t.a].fixed && d.coordinates[t.b].fixed) {
+          const double diff = d.coordinates[t.a].initial - d.coordinates[t.b].initial;
+          t = {t.coef * diff * diff, t.slot, one, one, false};
+        } else if (t.a > t.b) {
+          std::swap(t.a, t.b);
+        }
+        continue;
+      }
       for (int* x : {&t.a, &t.b}) {
         if (*x != one && d.coordinates[*x].fixed) {
           t.coef *= d.coordinates[*x].initial;
@@ -466,12 +486,12 @@ void Normalise(SystemData& d) {
       if (t.a > t.b) std::swap(t.a, t.b);
     }
     std::sort(terms.begin(), terms.end(), [](const RawTerm& x, const RawTerm& y) {
-      return std::tie(x.slot, x.a, x.b) < std::tie(y.slot, y.a, y.b);
+      return std::tie(x.square, x.slot, x.a, x.b) < std::tie(y.square, y.slot, y.a, y.b);
     });
     std::vector<RawTerm> merged;
     for (const auto& t : terms) {
-      if (!merged.empty() && merged.back().slot == t.slot && merged.back().a == t.a &&
-          merged.back().b == t.b) {
+      if (!merged.empty() && merged.back().square == t.square && merged.back().slot == t.slot &&
+          merged.back().a == t.a && merged.back().b == t.b) {
         merged.back().coef += t.coef;
       } else {
         merged.push_back(t);
@@ -818,29 +838,31 @@ void CompileGroups(SystemData& d) {
         if (local[term.a] < 0 && local[term.b] >= 0) std::swap(term.a, term.b);
         term.ja = local[term.a] >= 0 ? gd.pattern.Find(term.row, local[term.a]) : dummy;
         term.jb = local[term.b] >= 0 ? gd.pattern.Find(term.row, local[term.b]) : dummy;
-        gd.terms.push_back(term);
+        (t.square ? gd.squares : gd.terms).push_back(term);
       }
     }
     // Order: by class (both own, one own, none), then round-robin over the rows.
-    {
+    auto order_terms = [&](std::vector<Term>& terms, int& own2, int& own1) {
       std::vector<std::tuple<int, int, int, int>> key;  // class, rank in row, row, index
       std::vector<int> seen(3 * n, 0);
-      for (size_t i = 0; i < gd.terms.size(); ++i) {
-        const Term& t = gd.terms[i];
+      for (size_t i = 0; i < terms.size(); ++i) {
+        const Term& t = terms[i];
         const int cls = t.jb != dummy ? 0 : (t.ja != dummy ? 1 : 2);
         key.emplace_back(cls, seen[cls * n + t.row]++, t.row, static_cast<int>(i));
       }
       std::sort(key.begin(), key.end());
       std::vector<Term> sorted;
-      for (const auto& k : key) sorted.push_back(gd.terms[std::get<3>(k)]);
-      gd.own2 = 0;
-      gd.own1 = 0;
+      for (const auto& k : key) sorted.push_back(terms[std::get<3>(k)]);
+      own2 = 0;
+      own1 = 0;
       for (const auto& k : key) {
-        if (std::get<0>(k) == 0) ++gd.own2;
-        if (std::get<0>(k) <= 1) ++gd.own1;
+        if (std::get<0>(k) == 0) ++own2;
+        if (std::get<0>(k) <= 1) ++own1;
       }
-      gd.terms = std::move(sorted);
-    }
+      terms = std::move(sorted);
+    };
+    order_terms(gd.terms, gd.own2, gd.own1);
+    order_terms(gd.squares, gd.square_own2, gd.square_own1);
     d.groups.push_back(std::move(info));
     d.group_data.push_back(std::move(gd));
   }

@@ -29,19 +29,32 @@ struct Frame {
   int roll = -1, pitch = -1, yaw = -1;
 };
 
-// coef * slot(t) * q[a] * q[b]. The coordinate index `dimension` is the sentinel "1" (its
-// position is 1, its velocity and acceleration 0), so constants and linear terms need no branch.
-// Fixed coordinates are folded into coef: a and b are unknowns or the sentinel, a <= b.
+// coef * slot(t) * q[a] * q[b], or with `square` coef * slot(t) * (q[a] - q[b])^2. The
+// coordinate index `dimension` is the sentinel "1" (its position is 1, its velocity and
+// acceleration 0), so constants and linear terms need no branch. In a product, fixed coordinates
+// are folded into coef: a and b are unknowns or the sentinel, a <= b. A square keeps the
+// difference unexpanded, so that it does not lose digits far from the origin: a and b are
+// coordinates (fixed ones included, with q their fixed value), a < b.
 struct RawTerm {
   double coef = 0.0;
   int slot = 0;
   int a = 0;
   int b = 0;
+  bool square = false;
 };
 
-// A term of a group: `row` is the equation's row in the group, ja / jb the positions of
-// d/dq_a and d/dq_b in the group's Jacobian values (CSC), or the dummy position nnz when that
-// coordinate is not one of the group's unknowns.
+// The value of a raw term at positions q (with the sentinel) and slot value s.
+inline double RawTermValue(const RawTerm& t, double s, const double* q) {
+  if (t.square) {
+    const double d = q[t.a] - q[t.b];
+    return t.coef * s * d * d;
+  }
+  return t.coef * s * q[t.a] * q[t.b];
+}
+
+// A term of a group (a product or a square, as in RawTerm): `row` is the equation's row in the
+// group, ja / jb the positions of d/dq_a and d/dq_b in the group's Jacobian values (CSC), or the
+// dummy position nnz when that coordinate is not one of the group's unknowns.
 struct Term {
   double coef;
   int slot;
@@ -55,12 +68,16 @@ struct Term {
 // A group's terms come in three ranges: [0, own2) with both coordinates the group's unknowns,
 // [own2, own1) with only `a` one of them (ja real, jb the dummy), [own1, size) with none (both
 // dummies; constant during the group's Newton iterations). Within a range consecutive terms
-// go to different rows where possible, so that accumulations do not wait on each other.
+// go to different rows where possible, so that accumulations do not wait on each other. The
+// squares (q[a] - q[b])^2 are kept apart in `squares`, with the same three ranges.
 struct GroupData {
   linalg::SparsityPattern pattern;
   std::vector<Term> terms;
   int own2 = 0;
   int own1 = 0;
+  std::vector<Term> squares;
+  int square_own2 = 0;
+  int square_own1 = 0;
 };
 
 // An operand vector: component k is q[to[k]] - q[from[k]] (from[k] = -1 for a vector).

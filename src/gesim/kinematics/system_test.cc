@@ -29,7 +29,7 @@ double Evaluate(const SystemData& d, const std::string& equation, std::vector<do
     if (d.equations[e].name != equation) continue;
     double phi = 0.0;
     for (const RawTerm& term : d.equation_terms[e]) {
-      phi += term.coef * slots[term.slot].value * q[term.a] * q[term.b];
+      phi += RawTermValue(term, slots[term.slot].value, q.data());
     }
     return phi;
   }

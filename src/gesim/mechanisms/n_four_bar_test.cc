@@ -115,10 +115,10 @@ TEST(NFourBar, ThousandLoopsAreParallelograms) {
   Chain c;
   c.n = 1000;
   c.t_end = 0.05;  // 50 steps: the chain's length is the point, not the run's
-  // The solver evaluates each distance equation as a sum of monomials (x_B^2 - 2 x_A x_B + ...),
-  // whose rounding grows with |x|^2: a kilometre from the origin each loop's position carries
-  // ~1e-11 m, and each loop inherits the error of the one before. Measured: 3e-9 m at B864.
-  ExpectParallelograms(c, 1e-8);
+  // A kilometre from the origin: the distance equations are evaluated as squared differences
+  // (x_B - x_A)^2, not as monomials x_B^2 - 2 x_A x_B + x_A^2 whose rounding grows with |x|^2
+  // (that lost 3e-9 m by B864). Passes at 1e-12 (1e-15 relative to the chain's length).
+  ExpectParallelograms(c, 1e-11);
 }
 
 TEST(NFourBar, RefusesMotionsThroughTheSingularPositions) {
