@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -357,6 +358,13 @@ model::Model ModelBuilder::Finish() {
     }
   }
   return model_;
+}
+
+std::string FormatNumber(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
 }
 
 }  // namespace gesim::mechanisms

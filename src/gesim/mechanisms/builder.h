@@ -77,6 +77,9 @@ class ModelBuilder {
   std::map<std::string, bool> point_is_fixed_;  // point/vector -> fixed
 };
 
+// A number as the generators' messages print it (six significant digits).
+std::string FormatNumber(double v);
+
 }  // namespace gesim::mechanisms
 
 #endif  // GESIM_MECHANISMS_BUILDER_H_

@@ -86,3 +86,14 @@ TEST(Builder, FinishRejectsGeneratorBugs) {
 
 }  // namespace
 }  // namespace gesim::mechanisms
+
+namespace gesim::mechanisms {
+namespace {
+
+TEST(FormatNumberTest, SixSignificantDigits) {
+  EXPECT_EQ(FormatNumber(0.123456789), "0.123457");
+  EXPECT_EQ(FormatNumber(1500), "1500");
+}
+
+}  // namespace
+}  // namespace gesim::mechanisms

@@ -17,13 +17,6 @@ namespace {
 // (|sin| of the angle at C between the coupler and the rocker, about 3 degrees).
 constexpr double kMinimumCrossingSine = 0.05;
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
 }  // namespace
 
 MechanismInfo FourBarInfo() {
@@ -60,9 +53,9 @@ model::Model MakeFourBar(const Parameters& p) {
     if (!x.ok || x.crossing_sine < kMinimumCrossingSine) {
       throw ModelError(
           "", 0, "dyad",
-          "four-bar: at t = " + Num(t) + " s (crank angle " + Num(phi * 180.0 / 3.141592653589793) +
-              " deg) the coupler " + p.Text("coupler") + " m and rocker " + p.Text("rocker") +
-              " m " +
+          "four-bar: at t = " + FormatNumber(t) + " s (crank angle " +
+              FormatNumber(phi * 180.0 / 3.141592653589793) + " deg) the coupler " +
+              p.Text("coupler") + " m and rocker " + p.Text("rocker") + " m " +
               (x.ok ? "are nearly aligned (singular position)" : "cannot reach each other") +
               "; choose lengths of a Grashof crank-rocker (shortest link the crank, "
               "shortest + longest < sum of the other two) or limit the crank motion");

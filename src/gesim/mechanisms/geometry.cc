@@ -27,4 +27,17 @@ CircleIntersection IntersectCircles(const Eigen::Vector2d& centre0, double radiu
   return out;
 }
 
+Eigen::Matrix3d Rotation(double roll, double pitch, double yaw) {
+  const double cr = std::cos(roll), sr = std::sin(roll);
+  const double cp = std::cos(pitch), sp = std::sin(pitch);
+  const double cy = std::cos(yaw), sy = std::sin(yaw);
+  Eigen::Matrix3d rx, ry, rz;
+  rx << 1, 0, 0, 0, cr, -sr, 0, sr, cr;
+  ry << cp, 0, sp, 0, 1, 0, -sp, 0, cp;
+  rz << cy, -sy, 0, sy, cy, 0, 0, 0, 1;
+  return rz * ry * rx;
+}
+
+std::vector<double> ToCoordinates(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
 }  // namespace gesim::mechanisms

@@ -1,9 +1,10 @@
-// Closed-form planar geometry the generators use to assemble their mechanisms at t = 0 and to
-// check the prescribed motion: the intersection of two circles.
+// Closed-form geometry the generators use to assemble their mechanisms at t = 0 and to check the
+// prescribed motion: the intersection of two circles, the orientation matrix of the drivers.
 #ifndef GESIM_MECHANISMS_GEOMETRY_H_
 #define GESIM_MECHANISMS_GEOMETRY_H_
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace gesim::mechanisms {
 
@@ -18,6 +19,12 @@ struct CircleIntersection {
 
 CircleIntersection IntersectCircles(const Eigen::Vector2d& centre0, double radius0,
                                     const Eigen::Vector2d& centre1, double radius1);
+
+// R = Rz(yaw) Ry(pitch) Rx(roll), as the orientation driver defines it (angles in radians).
+Eigen::Matrix3d Rotation(double roll, double pitch, double yaw);
+
+// The coordinates of a point or vector, as a model element's `at` or `fixed` list.
+std::vector<double> ToCoordinates(const Eigen::Vector3d& v);
 
 }  // namespace gesim::mechanisms
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 namespace gesim::mechanisms {
@@ -35,6 +36,23 @@ TEST(Geometry, DisjointNestedOrConcentricCirclesDoNotMeet) {
   EXPECT_FALSE(IntersectCircles({0, 0}, 1.0, {3, 0}, 1.0).ok);
   EXPECT_FALSE(IntersectCircles({0, 0}, 3.0, {0.5, 0}, 1.0).ok);
   EXPECT_FALSE(IntersectCircles({0, 0}, 1.0, {0, 0}, 1.0).ok);
+}
+
+}  // namespace
+}  // namespace gesim::mechanisms
+
+namespace gesim::mechanisms {
+namespace {
+
+// Rz(yaw) Ry(pitch) Rx(roll) against Eigen's axis-angle rotations, an independent construction.
+TEST(RotationTest, ComposesYawPitchRollInThatOrder) {
+  const double r = 0.3, p = -0.2, y = 1.1;
+  const Eigen::Matrix3d expected = (Eigen::AngleAxisd(y, Eigen::Vector3d::UnitZ()) *
+                                    Eigen::AngleAxisd(p, Eigen::Vector3d::UnitY()) *
+                                    Eigen::AngleAxisd(r, Eigen::Vector3d::UnitX()))
+                                       .toRotationMatrix();
+  EXPECT_LE((Rotation(r, p, y) - expected).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_EQ(ToCoordinates(Eigen::Vector3d(1, 2, 3)), (std::vector<double>{1, 2, 3}));
 }
 
 }  // namespace

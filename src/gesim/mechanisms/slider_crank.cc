@@ -18,13 +18,6 @@ constexpr double kPi = std::numbers::pi;
 // motions where the rod's component along the line falls below this fraction of its length.
 constexpr double kMinimumAlong = 0.1;
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
 }  // namespace
 
 MechanismInfo SliderCrankInfo() {
@@ -72,8 +65,8 @@ model::Model MakeSliderCrank(const Parameters& p) {
     const double along2 = rod * rod - across2;
     if (!(along2 > kMinimumAlong * kMinimumAlong * rod * rod)) {
       throw ModelError("", 0, "rod",
-                       "slider-crank: at t = " + Num(t) + " s (crank angle " +
-                           Num(phi * 180.0 / kPi) + " deg) the rod " + p.Text("rod") +
+                       "slider-crank: at t = " + FormatNumber(t) + " s (crank angle " +
+                           FormatNumber(phi * 180.0 / kPi) + " deg) the rod " + p.Text("rod") +
                            " m is too short to reach the slider line" +
                            (along2 > 0.0 ? " away from its singular position" : "") +
                            "; lengthen --rod (it must clearly exceed the crank plus the offset)");

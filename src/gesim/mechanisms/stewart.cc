@@ -9,6 +9,7 @@
 
 #include "gesim/core/error.h"
 #include "gesim/mechanisms/builder.h"
+#include "gesim/mechanisms/geometry.h"
 
 namespace gesim::mechanisms {
 
@@ -20,27 +21,6 @@ using Eigen::Vector3d;
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 constexpr int kLegs = 6;
-
-std::vector<double> Std(const Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
-// R = Rz(yaw) Ry(pitch) Rx(roll), as the orientation driver defines it.
-Matrix3d Rotation(double roll, double pitch, double yaw) {
-  const double cr = std::cos(roll), sr = std::sin(roll);
-  const double cp = std::cos(pitch), sp = std::sin(pitch);
-  const double cy = std::cos(yaw), sy = std::sin(yaw);
-  Matrix3d rx, ry, rz;
-  rx << 1, 0, 0, 0, cr, -sr, 0, sr, cr;
-  ry << cp, 0, sp, 0, 1, 0, -sp, 0, cp;
-  rz << cy, -sy, 0, sy, cy, 0, 0, 0, 1;
-  return rz * ry * rx;
-}
 
 struct Geometry {
   std::array<Vector3d, kLegs> base_anchor;      // A_i, world
@@ -178,16 +158,16 @@ model::Model MakeStewart(const Parameters& p) {
         length = d.norm();
         if (std::abs(d.normalized().dot(g.base_axis[i])) > 0.95) {
           throw ModelError("", 0, leg,
-                           "stewart: " + leg + " at t = " + Num(t) +
+                           "stewart: " + leg + " at t = " + FormatNumber(t) +
                                " s lies almost along its base pin (universal joint singular); "
                                "reduce the motion amplitudes");
         }
       }
       if (length < leg_min || length > leg_max) {
         throw ModelError("", 0, leg,
-                         "stewart: " + leg + " length " + Num(length) + " m at t = " + Num(t) +
-                             " s leaves [leg-min " + p.Text("leg-min") + " m, leg-max " +
-                             p.Text("leg-max") +
+                         "stewart: " + leg + " length " + FormatNumber(length) +
+                             " m at t = " + FormatNumber(t) + " s leaves [leg-min " +
+                             p.Text("leg-min") + " m, leg-max " + p.Text("leg-max") +
                              " m]; reduce the motion amplitudes or widen --leg-min/--leg-max");
       }
     }
@@ -198,10 +178,10 @@ model::Model MakeStewart(const Parameters& p) {
   Vector3d p0;
   Matrix3d r0;
   pose_at(0.0, &p0, &r0);
-  b.UnknownPoint("P", Std(p0));
-  b.UnknownVector("u", Std(r0.col(0)));
-  b.UnknownVector("v", Std(r0.col(1)));
-  b.UnknownVector("w", Std(r0.col(2)));
+  b.UnknownPoint("P", ToCoordinates(p0));
+  b.UnknownVector("u", ToCoordinates(r0.col(0)));
+  b.UnknownVector("v", ToCoordinates(r0.col(1)));
+  b.UnknownVector("w", ToCoordinates(r0.col(2)));
   const std::vector<std::string> frame_equations = {"u_unit", "v_unit", "w_unit",
                                                     "u_v",    "u_w",    "v_w"};
   b.Unit("u_unit", "u");
@@ -239,13 +219,13 @@ model::Model MakeStewart(const Parameters& p) {
     const Vector3d n0 = c0.cross(g.base_axis[i]).normalized();
     const Vector3d m0 = c0.cross(n0);
 
-    b.FixedPoint(A, Std(g.base_anchor[i]));
-    b.FixedVector(a, Std(g.base_axis[i]));
-    b.UnknownPoint(B, Std(b0));
-    b.UnknownPoint(D, Std(d0));
-    b.UnknownVector(c, Std(c0));
-    b.UnknownVector(n, Std(n0));
-    b.UnknownVector(m, Std(m0));
+    b.FixedPoint(A, ToCoordinates(g.base_anchor[i]));
+    b.FixedVector(a, ToCoordinates(g.base_axis[i]));
+    b.UnknownPoint(B, ToCoordinates(b0));
+    b.UnknownPoint(D, ToCoordinates(d0));
+    b.UnknownVector(c, ToCoordinates(c0));
+    b.UnknownVector(n, ToCoordinates(n0));
+    b.UnknownVector(m, ToCoordinates(m0));
 
     std::vector<double> coefficients;
     std::vector<model::Operand> terms;
