@@ -821,6 +821,12 @@ TEST_F(CliTest, NormalTrainingAutotuningAndReport) {
   r = run({"run", "s.yaml", "--mode", "training", "--progress", "none"});
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_NE(r.out.find("6 jobs planned, 6 timed now"), std::string::npos) << r.out;
+  // A second pass times the same six points again under their own keys; the first is kept.
+  r = run({"run", "s.yaml", "--mode", "training", "--passes", "2", "--progress", "none"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("12 jobs planned, 6 timed now"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("6 stored already"), std::string::npos) << r.out;
+  EXPECT_EQ(run({"run", "s.yaml", "--mode", "normal", "--passes", "2"}).rc, 2);
   r = run({"run", "s.yaml", "--mode", "autotuning", "--progress", "none"});
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_NE(r.out.find("autotuned: E="), std::string::npos) << r.out;
@@ -870,6 +876,7 @@ TEST_F(CliTest, AutotuningWithoutTrainingAndReportWithoutDatabase) {
   r = Gesim({"run", "s.yaml", "--mode", "autotuning", "--db", "empty.db"});
   EXPECT_EQ(r.rc, 2) << r.err;
   EXPECT_NE(r.err.find("--mode training"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(Path("empty.db")));  // refused before anything was created
   r = Gesim({"report", "--db", "missing.db"});
   EXPECT_EQ(r.rc, 1) << r.err;
   EXPECT_NE(r.err.find("missing.db: no such database"), std::string::npos) << r.err;

@@ -3,7 +3,7 @@
 add_executable(gesim main.cc args.cc settings_override.cc model_input.cc command_new.cc
                      command_check.cc command_run.cc command_plot.cc command_bench.cc
                      command_bench_tuning.cc command_backends.cc command_report.cc interrupt.cc
-                     recorded_mechanism.cc run_simple.cc run_sweeps.cc)
+                     run_simple.cc run_sweeps.cc)
 target_link_libraries(gesim PRIVATE gesim::tuning gesim::exec gesim::store
                                     gesim::output gesim::mechanisms gesim::synthetic
                                     gesim::kinematics gesim::linalg gesim::model gesim::core nlohmann_json::nlohmann_json

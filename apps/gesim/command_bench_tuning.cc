@@ -52,6 +52,8 @@ int BenchTuning(const Arguments& arguments) {
   parser.Option("steps", 0, "N", "time steps per validation run (default 10)")
       .Option("repetitions", 0, "R", "normal-mode runs per configuration (default 3)")
       .Option("training-repetitions", 0, "R", "timed calls per training job (default 3)")
+      .Option("training-passes", 0, "P",
+              "times the training grid is timed; each point keeps its fastest pass (default 2)")
       .Option("training-min-time", 0, "SECONDS",
               "each training job runs at least this long (default 0.3)")
       .Option("train-sizes", 0, "N,...", "training dimT = dimSG (default 100,200,400,800)")
@@ -80,6 +82,9 @@ int BenchTuning(const Arguments& arguments) {
   if (args.Has("steps")) o.steps = ParseInt("--steps", args.Value("steps"), 1);
   if (args.Has("repetitions")) {
     o.repetitions = ParseInt("--repetitions", args.Value("repetitions"), 1);
+  }
+  if (args.Has("training-passes")) {
+    o.training_passes = ParseInt("--training-passes", args.Value("training-passes"), 1);
   }
   if (args.Has("training-repetitions")) {
     o.training_repetitions =

@@ -17,6 +17,7 @@
 #include "gesim/output/progress.h"
 #include "gesim/tuning/configuration_space.h"
 #include "gesim/tuning/runnable_model.h"
+#include "gesim/tuning/simple_run.h"
 #include "model_input.h"
 #include "run_modes.h"
 
@@ -107,6 +108,9 @@ int CommandRun(const Arguments& arguments) {
       .Option("repetitions", 0, "N",
               "normal and training modes: runs (timed calls) per "
               "combination (default: the config's, else 3)")
+      .Option("passes", 0, "P",
+              "training mode: times the whole plan is timed, one pass after the other; each "
+              "point keeps its fastest pass (default 1; 2 on a shared machine)")
       .Option("db", 0, "FILE",
               "results database (default: the config's database, else gesim.db beside the "
               "model file; simple mode stores only when one is given)")
@@ -175,6 +179,10 @@ int CommandRun(const Arguments& arguments) {
   request.repetitions = args.Has("repetitions")
                             ? ParseInt("--repetitions", args.Value("repetitions"), 1)
                             : std::max(1, config.repetitions);
+  if (args.Has("passes")) {
+    if (mode != "training") throw UsageError("gesim run: --passes is for --mode training");
+    request.training_passes = ParseInt("--passes", args.Value("passes"), 1);
+  }
   if (args.Has("db")) {
     request.database = args.Value("db");
   } else if (!config.database.empty()) {
@@ -188,23 +196,14 @@ int CommandRun(const Arguments& arguments) {
   request.compile_seconds = Seconds(compile_start);
 
   if (mode == "simple") {
-    exec::Configuration& c = request.configuration;
     if (threads.size() > 1) throw UsageError("gesim run: simple mode runs one --threads pair");
-    c.explicit_threads =
-        threads.empty() ? std::max(1, config.explicit_threads) : threads.front().first;
-    c.implicit_threads =
-        threads.empty() ? std::max(1, config.implicit_threads) : threads.front().second;
-    const exec::BackendChoice choice =
-        exec::BackendChoice::Parse(!backend_texts.empty() || config.backend.empty()
-                                       ? backend_texts
-                                       : std::vector<std::string>{config.backend});
-    choice.Validate(runnable.groups());  // a group the model lacks: exit 2 before any output
-    c.backend = choice.ToString();
-    c.gpus = args.Has("gpus") ? ParseInt("--gpus", args.Value("gpus"), 0) : config.gpus;
-    if (!args.Has("gpu-interface") && !exec::ParseGpuInterface(config.gpu_interface, &interface)) {
-      interface = exec::GpuInterface::kDevice;
-    }
-    c.gpu_interface = interface;
+    tuning::SimpleChoices choices;
+    if (!threads.empty()) choices.threads = threads.front();
+    choices.backends = backend_texts;
+    if (args.Has("gpus")) choices.gpus = ParseInt("--gpus", args.Value("gpus"), 0);
+    if (args.Has("gpu-interface")) choices.gpu_interface = interface;
+    // A backend naming a group the model lacks: exit 2 before any output.
+    request.configuration = tuning::SimpleConfiguration(runnable, choices);
     request.out_dir = args.Value("out", (std::filesystem::path("out") / runnable.name()).string());
     return RunSimple(runnable, request);
   }

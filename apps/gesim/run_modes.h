@@ -21,13 +21,15 @@ struct RunRequest {
   bool allow_oversubscription = false;
   bool allow_foreign = false;
   int repetitions = 3;
+  int training_passes = 1;
   std::string database;  // "" in simple mode without --db or config.database: nothing stored
   double check_seconds = 0.0;
   double compile_seconds = 0.0;
 };
 
-// One run of request.configuration. A mechanism writes DIR/trajectory.csv and DIR/summary.json,
-// a synthetic scenario DIR/summary.json. Exit code 0, or 1 for a failure that stopped the run.
+// One run of request.configuration through tuning::RunSimple (gesim/tuning/simple_run.h). A
+// mechanism writes DIR/trajectory.csv and DIR/summary.json, a synthetic scenario DIR/summary.json.
+// Exit code 0, or 1 for a failure that stopped the run (or an interrupt: nothing is stored).
 int RunSimple(const tuning::RunnableModel& model, const RunRequest& request);
 
 // The sweeps; they need the database. Results go to stdout as markdown tables.

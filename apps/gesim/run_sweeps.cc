@@ -2,6 +2,7 @@
 // autotuner, with the results database. Progress on stderr (a line per run or job, or JSON
 // lines with --progress=jsonl), results on stdout as markdown tables.
 #include <cstdio>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -36,13 +37,6 @@ int Interrupted(const RunRequest& request, const std::string& what) {
   return kExitFailure;
 }
 
-std::string ConfigurationText(const exec::Configuration& c) {
-  std::string text = "E=" + std::to_string(c.explicit_threads) +
-                     " I=" + std::to_string(c.implicit_threads) + " " + c.backend;
-  if (c.gpus > 0) text += " gpus=" + std::to_string(c.gpus);
-  return text;
-}
-
 }  // namespace
 
 int RunNormal(const tuning::RunnableModel& model, const tuning::ConfigurationSpace& space,
@@ -73,8 +67,8 @@ int RunNormal(const tuning::RunnableModel& model, const tuning::ConfigurationSpa
     }
     Event(request, event,
           "normal [" + std::to_string(p.done) + "/" + std::to_string(p.planned) + "] " +
-              ConfigurationText(*p.configuration) + ", repetition " +
-              std::to_string(p.repetition + 1) + ": " + status);
+              p.configuration->Label() + ", repetition " + std::to_string(p.repetition + 1) + ": " +
+              status);
   };
   const tuning::SweepOutcome outcome = tuning::RunNormalSweep(model, space, db, options);
   Event(request,
@@ -117,6 +111,7 @@ int RunTraining(const tuning::RunnableModel& model, const tuning::ConfigurationS
   store::Database db = store::Database::Open(request.database, tuning::ThisMachineFingerprint());
   tuning::TrainingOptions options;
   options.repetitions = request.repetitions;
+  options.passes = request.training_passes;
   options.cancel = &InterruptFlag();
   options.progress = [&](int done, int planned, const tuning::TrainingJob& job, bool skipped) {
     Event(request,
@@ -155,6 +150,13 @@ int RunTraining(const tuning::RunnableModel& model, const tuning::ConfigurationS
 
 int RunAutotuning(const tuning::RunnableModel& model, const tuning::ConfigurationSpace& space,
                   const RunRequest& request) {
+  // Opening would create an empty database only to find no samples in it.
+  if (!std::filesystem::exists(request.database)) {
+    throw UsageError(request.database +
+                     ": no such database, so no training samples; train first: "
+                     "gesim run " +
+                     request.file + " --mode training --db " + request.database);
+  }
   store::Database db = store::Database::Open(request.database, tuning::ThisMachineFingerprint());
   tuning::AutotuneOptions options;
   options.allow_foreign = request.allow_foreign;
@@ -179,11 +181,11 @@ int RunAutotuning(const tuning::RunnableModel& model, const tuning::Configuratio
   int rank = 0;
   for (const auto& p : outcome.predictions) {
     ++rank;
-    predictions.rows.push_back(
-        {p.ok ? std::to_string(rank) : "", ConfigurationText(p.configuration),
-         p.ok ? tuning::FormatSeconds(p.seconds) : "",
-         p.ok ? tuning::FormatSeconds(p.step_seconds * 1e6) : "",
-         p.ok ? tuning::FormatSeconds(p.overhead_step_seconds * 1e6) : "", p.ok ? "" : p.missing});
+    predictions.rows.push_back({p.ok ? std::to_string(rank) : "", p.configuration.Label(),
+                                p.ok ? tuning::FormatSeconds(p.seconds) : "",
+                                p.ok ? tuning::FormatSeconds(p.step_seconds * 1e6) : "",
+                                p.ok ? tuning::FormatSeconds(p.overhead_step_seconds * 1e6) : "",
+                                p.ok ? "" : p.missing});
   }
   std::string text = tuning::FormatTables({predictions}, tuning::TableFormat::kMarkdown);
   const exec::ExecutionResult& r = outcome.result;
@@ -191,14 +193,14 @@ int RunAutotuning(const tuning::RunnableModel& model, const tuning::Configuratio
   if (!r.ok) {
     std::fputs(text.c_str(), stdout);
     std::fprintf(stderr, "%s: error: the autotuned run (%s) failed: %s\n", request.file.c_str(),
-                 ConfigurationText(outcome.chosen.configuration).c_str(), r.failure.c_str());
+                 outcome.chosen.configuration.Label().c_str(), r.failure.c_str());
     return kExitFailure;
   }
   const double error = 100.0 * (outcome.chosen.seconds - r.wall_seconds) / r.wall_seconds;
   std::snprintf(line, sizeof line,
                 "\nautotuned: %s: predicted %.4g s, measured %.4g s (%+.1f %%), %d steps; "
                 "stored in %s\n",
-                ConfigurationText(outcome.chosen.configuration).c_str(), outcome.chosen.seconds,
+                outcome.chosen.configuration.Label().c_str(), outcome.chosen.seconds,
                 r.wall_seconds, error, r.steps, request.database.c_str());
   text += line;
   std::fputs(text.c_str(), stdout);

@@ -8,11 +8,27 @@ if(NOT Qt6_FOUND)
   return()
 endif()
 message(STATUS "gesim: gesim-studio with Qt ${Qt6_VERSION}")
+# The results browser's charts (Debian 12: qt6-charts-dev, installed by scripts/bootstrap).
+find_package(Qt6 REQUIRED COMPONENTS Charts)
 
 add_library(gesim_studio_widgets STATIC
             dag_layout.cc group_graph.cc model_checker.cc model_edit_command.cc document.cc
             new_model.cc group_tree.cc scripts_form.cc graph_view.cc messages_panel.cc
             main_window.cc)
+# The results browser (docs/studio.md, "Results").
+target_sources(gesim_studio_widgets PRIVATE
+               results_database.cc results_table_model.cc csv_export.cc timing_chart.cc
+               trajectory_chart.cc results_browser.cc)
+target_link_libraries(gesim_studio_widgets PUBLIC Qt6::Charts gesim::store gesim::output)
+# Editing actions, element selection and the view-state file (docs/studio.md, "Editing actions").
+target_sources(gesim_studio_widgets PRIVATE model_actions.cc element_text.cc element_dialog.cc
+                                            view_state.cc)
+# The graph layout's speed on 100- and 400-node DAGs (docs/performance.md; never a test). Its
+# own copy of dag_layout.cc, which is plain C++: the benchmark needs no Qt.
+gesim_add_benchmark(dag_layout_benchmark SOURCES dag_layout_benchmark.cc dag_layout.cc)
+# Execution: runs on a worker thread through the tuning module (docs/studio.md, "Execution").
+target_sources(gesim_studio_widgets PRIVATE run_worker.cc execution_panel.cc)
+target_link_libraries(gesim_studio_widgets PUBLIC gesim::tuning)
 set_target_properties(gesim_studio_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(gesim_studio_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gesim_studio_widgets
@@ -30,9 +46,19 @@ gesim_add_test(studio_test
                SOURCES studio_test_app.cc dag_layout_test.cc group_graph_test.cc document_test.cc
                        scripts_form_test.cc new_model_test.cc
                        main_window_test.cc screenshot_test.cc
+                       results_browser_test.cc
+                       model_actions_test.cc element_text_test.cc edit_actions_test.cc
+                       view_state_test.cc element_selection_test.cc
+                       execution_panel_test.cc
                DEPS gesim_studio_widgets
                LABELS display)
 if(TARGET studio_test)
+  # The results browser's tests fill a real database by running the tuning module.
+  target_link_libraries(studio_test PRIVATE gesim::tuning)
+  # The execution tests check the database file itself (PRAGMA integrity_check).
+  find_package(SQLite3 REQUIRED)
+  target_include_directories(studio_test PRIVATE ${SQLite3_INCLUDE_DIRS})
+  target_link_libraries(studio_test PRIVATE ${SQLite3_LIBRARIES})
   add_dependencies(studio_test gesim_studio)
   target_compile_definitions(studio_test PRIVATE
                              GESIM_STUDIO_EXECUTABLE="$<TARGET_FILE:gesim_studio>")

@@ -5,10 +5,13 @@
 #include <QGraphicsRectItem>
 #include <QGraphicsScene>
 #include <QGraphicsSimpleTextItem>
+#include <QMetaObject>
+#include <QMouseEvent>
 #include <QPainterPath>
 #include <QPen>
 #include <QPolygonF>
 #include <algorithm>
+#include <utility>
 
 #include "dag_layout.h"
 #include "group_graph.h"
@@ -38,6 +41,49 @@ GraphView::GraphView(QWidget* parent) : QGraphicsView(parent), scene_(new QGraph
 GraphView::~GraphView() { scene_->disconnect(this); }
 
 void GraphView::ShowModel(const model::Model& model) {
+  model_ = model;
+  Redraw();
+}
+
+void GraphView::SetNodePositions(std::map<QString, QPointF> positions) {
+  positions_ = std::move(positions);
+  Redraw();
+}
+
+void GraphView::MoveNode(const QString& name, QPointF top_left) {
+  positions_[name] = top_left;
+  Redraw();
+  emit NodeMoved(name);
+}
+
+void GraphView::mouseReleaseEvent(QMouseEvent* event) {
+  QGraphicsView::mouseReleaseEvent(event);
+  CommitDraggedNodes();
+}
+
+bool GraphView::CommitDraggedNodes() {
+  // A dragged node has moved from where it was drawn (its pos() is the offset).
+  std::vector<std::pair<QString, QPointF>> moved;
+  for (QGraphicsItem* item : scene_->items()) {
+    if (!item->data(kNameRole).isValid() || item->pos().isNull()) continue;
+    const auto* box = static_cast<const QGraphicsRectItem*>(item);
+    moved.emplace_back(item->data(kNameRole).toString(), box->rect().topLeft() + item->pos());
+  }
+  if (moved.empty()) return false;
+  for (const auto& [name, at] : moved) positions_[name] = at;
+  // Redrawn after the event: the scene must not delete the items it is still delivering to.
+  QMetaObject::invokeMethod(
+      this,
+      [this, moved] {
+        Redraw();
+        for (const auto& m : moved) emit NodeMoved(m.first);
+      },
+      Qt::QueuedConnection);
+  return true;
+}
+
+void GraphView::Redraw() {
+  const model::Model& model = model_;
   const QString selected = SelectedGroup();
   updating_ = true;
   scene_->clear();
@@ -67,6 +113,10 @@ void GraphView::ShowModel(const model::Model& model) {
       x += widths[v] + kNodeGap;
     }
   }
+  for (size_t i = 0; i < graph.nodes.size(); ++i) {
+    const auto moved = positions_.find(QString::fromStdString(graph.nodes[i].name));
+    if (moved != positions_.end()) rects[i].moveTopLeft(moved->second);
+  }
 
   // Edges under the nodes: bottom centre of `from` to top centre of `to`, with an arrow head;
   // an edge on a cycle (incoherent model) goes in red.
@@ -89,6 +139,7 @@ void GraphView::ShowModel(const model::Model& model) {
         rects[i], QPen(QColor(40, 70, 120), 1.2),
         QBrush(graph.nodes[i].implicit ? QColor(235, 235, 235) : QColor(220, 232, 250)));
     box->setFlag(QGraphicsItem::ItemIsSelectable);
+    box->setFlag(QGraphicsItem::ItemIsMovable);
     box->setData(kNameRole, name);
     box->setToolTip(name);
     auto* text = new QGraphicsSimpleTextItem(labels[i], box);

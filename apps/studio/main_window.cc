@@ -2,6 +2,9 @@
 
 #include <QAction>
 #include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
@@ -13,11 +16,15 @@
 #include <QVBoxLayout>
 #include <exception>
 
+#include "element_dialog.h"
+#include "execution_panel.h"
 #include "graph_view.h"
 #include "group_tree.h"
 #include "messages_panel.h"
 #include "new_model.h"
+#include "results_browser.h"
 #include "scripts_form.h"
+#include "view_state.h"
 
 namespace gesim::studio {
 
@@ -28,17 +35,23 @@ MainWindow::MainWindow(QWidget* parent)
       graph_view_(new GraphView),
       messages_(new MessagesPanel),
       work_area_(new QTabWidget),
+      results_browser_(new ResultsBrowser),
       check_state_(new QLabel) {
   setObjectName("mainWindow");
   work_area_->addTab(group_tree_, tr("Groups"));
   work_area_->addTab(scripts_form_, tr("Scripts && config"));
+  work_area_->addTab(results_browser_, tr("Results"));
+  connect(results_browser_, &ResultsBrowser::Message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 10000); });
 
   auto* top = new QSplitter(Qt::Horizontal);
+  top->setObjectName("topSplitter");  // named: the view-state file keeps its sizes
   top->addWidget(work_area_);
   top->addWidget(graph_view_);
   top->setStretchFactor(0, 2);
   top->setStretchFactor(1, 3);
   auto* main = new QSplitter(Qt::Vertical);
+  main->setObjectName("mainSplitter");
   main->addWidget(top);
   main->addWidget(messages_);
   main->setStretchFactor(0, 4);
@@ -55,8 +68,24 @@ MainWindow::MainWindow(QWidget* parent)
     return QFileDialog::getSaveFileName(this, tr("Save model"), document_.path(),
                                         tr("gesim models (*.yaml *.yml)"));
   };
+  delete_question_ = [this](const QString& path) {
+    return QMessageBox::question(this, tr("gesim-studio"),
+                                 tr("Delete %1 and its view state from the disk?").arg(path),
+                                 QMessageBox::Yes | QMessageBox::Cancel,
+                                 QMessageBox::Cancel) == QMessageBox::Yes;
+  };
 
   BuildActions();
+  // Execution: a bottom dock beside the Messages panel; its Run button is the Execute action.
+  execution_ = new ExecutionPanel;
+  execution_->SetRunAction(execute_);
+  auto* execution_dock = new QDockWidget(tr("Execution"), this);
+  execution_dock->setObjectName("executionDock");
+  execution_dock->setWidget(execution_);
+  addDockWidget(Qt::BottomDockWidgetArea, execution_dock);
+  connect(execution_, &ExecutionPanel::RunningChanged, this,
+          [this](bool running) { execute_->setEnabled(!running && last_check_.coherent()); });
+  connect(execution_, &ExecutionPanel::RunFinished, this, &MainWindow::ShowResults);
   // Selecting a group anywhere selects it everywhere.
   connect(group_tree_, &GroupTree::GroupSelected, graph_view_, &GraphView::SelectGroup);
   connect(graph_view_, &GraphView::GroupSelected, group_tree_, &GroupTree::SelectGroup);
@@ -66,6 +95,11 @@ MainWindow::MainWindow(QWidget* parent)
     work_area_->setCurrentWidget(group_tree_);
     group_tree_->SelectGroup(group);
     graph_view_->SelectGroup(group);
+  });
+  // The element at fault itself; GroupRequested (next) then keeps it, as its group is selected.
+  connect(messages_, &MessagesPanel::ElementRequested, this, [this](const QString& element) {
+    work_area_->setCurrentWidget(group_tree_);
+    group_tree_->SelectElement(element);
   });
   connect(scripts_form_, &ScriptsForm::Problem, this,
           [this](const QString& m) { statusBar()->showMessage(m, 8000); });
@@ -103,6 +137,21 @@ void MainWindow::BuildActions() {
   add(check_, tr("Check"), "actionCheck", QKeySequence::UnknownKey);
   add(execute_, tr("Execute"), "actionExecute", QKeySequence::UnknownKey);
   execute_->setToolTip(tr("Run the model (enabled when it is coherent)"));
+  bar->addSeparator();
+  add(add_, tr("Add\u2026"), "actionAdd", QKeySequence::UnknownKey);
+  add_->setToolTip(
+      tr("Add a parameter, point, vector, constraint, driver, group, connection or "
+         "output"));
+  add(remove_, tr("Remove"), "actionRemove", QKeySequence::UnknownKey);
+  remove_->setToolTip(tr("Remove the element selected in the Groups tab"));
+  add(delete_model_, tr("Delete model"), "actionDeleteModel", QKeySequence::UnknownKey);
+  connect(add_, &QAction::triggered, this, [this] {
+    AddElementDialog dialog(document_.model(), this);
+    dialog.SetGroup(group_tree_->SelectedGroup());
+    if (dialog.exec() == QDialog::Accepted) ApplyEdit(dialog.result());
+  });
+  connect(remove_, &QAction::triggered, this, &MainWindow::RemoveSelected);
+  connect(delete_model_, &QAction::triggered, this, &MainWindow::DeleteModel);
 
   connect(new_, &QAction::triggered, this, [this] {
     NewModelDialog dialog(this);
@@ -119,18 +168,24 @@ void MainWindow::BuildActions() {
     if (!path.isEmpty()) SaveAs(path);
   });
   connect(check_, &QAction::triggered, this, &MainWindow::Check);
-  connect(execute_, &QAction::triggered, this, [this] {
-    statusBar()->showMessage(
-        tr("Execution from the studio comes with the next slice; meanwhile run: gesim run %1")
-            .arg(document_.path().isEmpty() ? tr("FILE") : document_.path()),
-        10000);
-  });
+  connect(execute_, &QAction::triggered, this, &MainWindow::Execute);
+}
+
+bool MainWindow::Execute() {
+  if (!last_check_.coherent() || execution_->running()) return false;
+  // Relative paths (database, out folder) start at the model file: a never-saved model is
+  // saved first. A modified one runs as edited (the worker takes a copy of the model).
+  if (document_.path().isEmpty() && !Save()) return false;
+  if (!execution_->Start(document_.model(), document_.path())) return false;
+  statusBar()->showMessage(tr("Running %1").arg(document_.DisplayName()), 5000);
+  return true;
 }
 
 bool MainWindow::NewModel(const QString& choice) {
   if (!MaybeDiscard()) return false;
   try {
     document_.Reset(MakeNewModel(choice), choice != kEmptyChoice);
+    graph_view_->SetNodePositions({});
   } catch (const std::exception& e) {
     ShowError(QString::fromStdString(e.what()));
     return false;
@@ -145,6 +200,10 @@ bool MainWindow::OpenFile(const QString& path) {
     ShowError(error);
     return false;
   }
+  // The side file never blocks opening: a broken one is reported and the default layout used.
+  ViewState view;
+  if (!LoadViewState(path, &view, &error)) statusBar()->showMessage(error, 15000);
+  ApplyViewState(view, this, graph_view_);
   return true;
 }
 
@@ -163,6 +222,9 @@ bool MainWindow::SaveAs(const QString& path) {
     return false;
   }
   statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
+  if (!SaveViewState(path, CaptureViewState(*this, *graph_view_), &error)) {
+    statusBar()->showMessage(tr("Saved %1, but not its view state: %2").arg(path, error), 15000);
+  }
   return true;
 }
 
@@ -187,7 +249,7 @@ void MainWindow::Check() {
   }
   const bool coherent = last_check_.coherent();
   // The paper's application marks a model ready for execution only when it is coherent.
-  execute_->setEnabled(coherent);
+  execute_->setEnabled(coherent && (execution_ == nullptr || !execution_->running()));
   check_state_->setText(coherent ? tr("coherent: ready for execution")
                                  : tr("incoherent: %1 error(s)").arg(errors));
 }
@@ -207,6 +269,60 @@ void MainWindow::ShowError(const QString& message) {
 }
 
 bool MainWindow::SaveScreenshot(const QString& path) { return grab().save(path, "PNG"); }
+
+void MainWindow::ShowResults(const QString& database_path, const QString& out_dir) {
+  QString error;
+  if (!database_path.isEmpty() && !results_browser_->OpenDatabase(database_path, &error)) {
+    ShowError(error);
+  }
+  const QString trajectory = QDir(out_dir).filePath(QStringLiteral("trajectory.csv"));
+  if (!out_dir.isEmpty() && QFileInfo::exists(trajectory)) {
+    if (!results_browser_->ShowTrajectory(trajectory, &error)) ShowError(error);
+  } else if (!out_dir.isEmpty()) {
+    results_browser_->ClearTrajectory();  // an earlier run's trajectory is not this run's
+  }
+  work_area_->setCurrentWidget(results_browser_);
+}
+
+bool MainWindow::ApplyEdit(const ActionResult& result) {
+  QString error;
+  if (!ApplyAction(&document_, result, &error)) {
+    ShowError(error);
+    return false;
+  }
+  statusBar()->showMessage(QString::fromStdString(result.summary), 5000);
+  return true;
+}
+
+bool MainWindow::RemoveSelected() {
+  const std::optional<ElementRef> element = group_tree_->SelectedElement();
+  if (!element) {
+    ShowError(
+        tr("Remove: select an element (a group, point, constraint, ...) in the Groups tab "
+           "first"));
+    return false;
+  }
+  return ApplyEdit(RemoveElement(document_.model(), *element));
+}
+
+bool MainWindow::DeleteModel() {
+  const QString path = document_.path();
+  if (path.isEmpty()) {
+    ShowError(tr("Delete model: this model was never saved, so there is no file to delete"));
+    return false;
+  }
+  if (!delete_question_(path)) return false;
+  QFile file(path);
+  if (file.exists() && !file.remove()) {
+    ShowError(tr("Delete model: cannot remove %1: %2").arg(path, file.errorString()));
+    return false;
+  }
+  QFile::remove(ViewStatePath(path));
+  document_.Reset(MakeNewModel(kEmptyChoice), false);
+  graph_view_->SetNodePositions({});
+  statusBar()->showMessage(tr("Deleted %1").arg(path), 8000);
+  return true;
+}
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (MaybeDiscard()) {

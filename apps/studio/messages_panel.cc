@@ -17,6 +17,8 @@ MessagesPanel::MessagesPanel(QWidget* parent) : QTreeWidget(parent) {
   header()->setStretchLastSection(true);
   connect(this, &QTreeWidget::itemClicked, this, [this](QTreeWidgetItem* item) {
     const QString group = item->data(kLine, kGroupRole).toString();
+    const QString element = item->text(kElement);
+    if (!element.isEmpty()) emit ElementRequested(element, group);
     if (!group.isEmpty()) emit GroupRequested(group);
   });
 }

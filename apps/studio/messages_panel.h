@@ -1,6 +1,7 @@
 // The Messages panel: every diagnostic of the last coherence check, with its line, severity,
-// element and message (and the hint as a tool tip). Clicking one asks for the group of the
-// element at fault to be selected.
+// element and message (and the hint as a tool tip). Clicking one asks for the element at fault
+// itself to be selected (ElementRequested, with its group for the views that show groups only)
+// and, as before, for its group (GroupRequested).
 #ifndef GESIM_APPS_STUDIO_MESSAGES_PANEL_H_
 #define GESIM_APPS_STUDIO_MESSAGES_PANEL_H_
 
@@ -28,6 +29,8 @@ class MessagesPanel : public QTreeWidget {
 
  signals:
   void GroupRequested(const QString& group);
+  // `element` as the diagnostic names it ("" for the whole model); `group` the group it is in.
+  void ElementRequested(const QString& element, const QString& group);
 };
 
 }  // namespace gesim::studio

@@ -71,6 +71,16 @@ std::string Configuration::Key() const {
   return key;
 }
 
+std::string Configuration::Label() const {
+  std::string label = "E=" + std::to_string(explicit_threads) +
+                      " I=" + std::to_string(implicit_threads) + " " + backend;
+  if (gpus > 0) {
+    label += " gpus=" + std::to_string(gpus);
+    if (gpu_interface != GpuInterface::kDevice) label += std::string(" ") + ToString(gpu_interface);
+  }
+  return label;
+}
+
 Configuration Configuration::FromKey(const std::string& key) {
   Configuration c;
   bool seen_e = false, seen_i = false, seen_backend = false, seen_gpus = false,

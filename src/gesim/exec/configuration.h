@@ -30,6 +30,9 @@ struct Configuration {
   // "E=2 I=1 backend=dense-small gpus=0" (then " interface=host-solve" only when gpus > 0 and
   // not the default). The backend text is written without blanks.
   std::string Key() const;
+  // For people (logs, progress lines): "E=2 I=1 dense-small", then " gpus=G" and the interface
+  // when not the default, as Key() but shorter.
+  std::string Label() const;
   // Inverse of Key(); throws UsageError on bad text.
   static Configuration FromKey(const std::string& key);
 

@@ -92,5 +92,16 @@ TEST(Configuration, GpuInterfaceNamesRoundTrip) {
   EXPECT_EQ(unchanged, GpuInterface::kDevice);
 }
 
+TEST(Configuration, LabelIsTheKeyForPeople) {
+  Configuration c;
+  c.explicit_threads = 2;
+  c.backend = "terminal=dense-blis,structural=dense-small";
+  EXPECT_EQ(c.Label(), "E=2 I=1 terminal=dense-blis,structural=dense-small");
+  c.gpu_interface = GpuInterface::kHostSolve;  // no GPUs: the interface does not matter
+  EXPECT_EQ(c.Label(), "E=2 I=1 terminal=dense-blis,structural=dense-small");
+  c.gpus = 1;
+  EXPECT_EQ(c.Label(), "E=2 I=1 terminal=dense-blis,structural=dense-small gpus=1 host-solve");
+}
+
 }  // namespace
 }  // namespace gesim::exec

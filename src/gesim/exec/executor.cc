@@ -96,16 +96,15 @@ ExecutionResult Execute(Workload& workload, const ExecutionOptions& options) {
     }
   }
   const Schedule schedule = MakeSchedule(groups, on_gpu, config.explicit_threads, config.gpus);
-  // TODO(gpu backends): tell each GPU group's solver its device (schedule.devices()) once
-  // linalg::LinearSolver has a device setter; until then every GPU backend uses device 0.
 
   ExecutionResult result;
   result.configuration = config;
   result.backends = backends;
+  result.devices = schedule.devices();
   result.group_times.assign(groups.size(), RoutineTimes{});
   result.group_wall_seconds.assign(groups.size(), 0.0);
 
-  workload.Prepare(backends, config.implicit_threads);
+  workload.Prepare(backends, config.implicit_threads, schedule.devices());
   const Clock::time_point init_start = Clock::now();
   const bool initialised = workload.Initialise();
   result.initialise_seconds = Seconds(init_start, Clock::now());

@@ -44,6 +44,7 @@ struct ExecutionResult {
   int explicit_threads_used = 1;  // what OpenMP gave the team
   int implicit_threads_used = 1;
   std::vector<std::string> backends;       // per group, as Prepare got them
+  std::vector<int> devices;                // per group: its GPU, or -1 on the CPU
   std::vector<RoutineTimes> group_times;   // per group, summed over the steps
   std::vector<double> group_wall_seconds;  // per group: its SolveGroup calls, summed
 };

@@ -350,9 +350,11 @@ class ProbeWorkload : public Workload {
   std::string name() const override { return "probe"; }
   const std::vector<GroupNode>& groups() const override { return groups_; }
   int step_count() const override { return steps_; }
-  void Prepare(const std::vector<std::string>& backends, int implicit_threads) override {
+  void Prepare(const std::vector<std::string>& backends, int implicit_threads,
+               const std::vector<int>& devices) override {
     backends_ = backends;
     implicit_threads_ = implicit_threads;
+    devices_ = devices;
     ++prepared_;
   }
   bool Initialise() override {
@@ -405,6 +407,7 @@ class ProbeWorkload : public Workload {
   int prepared_ = 0;
   int implicit_threads_ = 0;
   std::vector<std::string> backends_;
+  std::vector<int> devices_;
 
  private:
   std::vector<GroupNode> groups_;
@@ -446,6 +449,9 @@ TEST(Executor, FollowsTheDagAndTheSchedule) {
     EXPECT_EQ(w.prepared_, 1);
     EXPECT_EQ(w.implicit_threads_, 3);
     EXPECT_EQ(w.backends_, std::vector<std::string>(8, "dense-small"));
+    // Every group on the CPU: no device, told to the workload and reported.
+    EXPECT_EQ(w.devices_, std::vector<int>(8, -1));
+    EXPECT_EQ(r.devices, w.devices_);
     // Each group ran on the thread the schedule gives it.
     const Schedule s = MakeSchedule(Dag(), std::vector<bool>(8, false), e, 0);
     for (int g = 0; g < 8; ++g) EXPECT_EQ(w.thread(g), s.threads()[g]) << "E=" << e << " " << g;

@@ -43,7 +43,8 @@ int MechanismWorkload::step_count() const {
   return dt > 0.0 ? static_cast<int>(std::lround(s.t_end.value / dt)) : 0;
 }
 
-void MechanismWorkload::Prepare(const std::vector<std::string>& backends, int implicit_threads) {
+void MechanismWorkload::Prepare(const std::vector<std::string>& backends, int implicit_threads,
+                                const std::vector<int>& devices) {
   if (backends.size() != groups_.size()) {
     throw InputError("model '" + system_.name() + "': " + std::to_string(backends.size()) +
                      " backends given for " + std::to_string(groups_.size()) + " groups");
@@ -57,7 +58,8 @@ void MechanismWorkload::Prepare(const std::vector<std::string>& backends, int im
       system_, [&](const kinematics::GroupInfo& group, const linalg::SparsityPattern&) {
         // The factory is called once per group, in System::groups() order.
         const std::size_t g = static_cast<std::size_t>(&group - infos.data());
-        std::unique_ptr<linalg::LinearSolver> solver = registry.Create(backends.at(g));
+        std::unique_ptr<linalg::LinearSolver> solver =
+            registry.Create(backends.at(g), g < devices.size() ? devices[g] : -1);
         solver->SetThreads(implicit_threads);
         solver_names_.at(g) = solver->name();
         return solver;

@@ -33,7 +33,8 @@ class MechanismWorkload final : public Workload {
   // Creates the Simulation: group g's solver is backends[g] from the registry, with
   // SetThreads(implicit_threads). Throws InputError for a wrong number of backends and
   // UnknownBackendError for an unregistered one.
-  void Prepare(const std::vector<std::string>& backends, int implicit_threads) override;
+  void Prepare(const std::vector<std::string>& backends, int implicit_threads,
+               const std::vector<int>& devices) override;
   bool Initialise() override;
   void BeginStep() override;
   // Simulation::SolveGroup. A branch flip still leaves a solution (as in Step()): it is

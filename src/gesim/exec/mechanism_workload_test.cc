@@ -52,11 +52,11 @@ TEST(MechanismWorkload, PrepareRefusesAWrongBackendList) {
   const kinematics::System system =
       kinematics::System::Compile(mechanisms::MakeMechanism("stewart"));
   MechanismWorkload w(system);
-  EXPECT_THROW(w.Prepare({"dense-small"}, 1), InputError);
-  EXPECT_THROW(w.Prepare(std::vector<std::string>(7, "no-such-lib"), 1),
+  EXPECT_THROW(w.Prepare({"dense-small"}, 1, {}), InputError);
+  EXPECT_THROW(w.Prepare(std::vector<std::string>(7, "no-such-lib"), 1, {}),
                linalg::UnknownBackendError);
   EXPECT_THROW(w.Initialise(), std::logic_error);  // nothing was prepared
-  w.Prepare(std::vector<std::string>(7, "dense-small"), 1);
+  w.Prepare(std::vector<std::string>(7, "dense-small"), 1, {});
   EXPECT_EQ(w.solver_names(), std::vector<std::string>(7, "dense-small"));
 }
 
@@ -68,7 +68,7 @@ TEST(MechanismWorkload, LevelByLevelEqualsStep) {
   kinematics::Simulation reference(system);
   ASSERT_TRUE(reference.Initialise().ok());
   MechanismWorkload w(system);
-  w.Prepare(std::vector<std::string>(7, "dense-small"), 1);
+  w.Prepare(std::vector<std::string>(7, "dense-small"), 1, {});
   ASSERT_TRUE(w.Initialise());
   EXPECT_EQ(w.State().size(), 3 * system.coordinates().size());
   RoutineTimes times;
@@ -94,7 +94,7 @@ TEST(MechanismWorkload, AFailedAssemblyIsReported) {
   const kinematics::System system = kinematics::System::Compile(kinematics::testing::CircleDriven(
       kinematics::testing::Linear(1.0, 0.0), {1.0, 0.0}, 1.0, 0.01));
   MechanismWorkload w(system);
-  w.Prepare({"dense-small"}, 1);
+  w.Prepare({"dense-small"}, 1, {});
   EXPECT_FALSE(w.Initialise());
   EXPECT_NE(w.FailureMessage().find("singular"), std::string::npos) << w.FailureMessage();
   EXPECT_EQ(w.failure().failure, kinematics::StepStatus::Failure::kSingularJacobian);
@@ -105,7 +105,7 @@ TEST(MechanismWorkload, ABranchFlipIsReportedByEndStep) {
   const kinematics::System system = kinematics::System::Compile(kinematics::testing::CircleDriven(
       kinematics::testing::Harmonic(0.0, 1.0, 1.0, M_PI / 2), {0.5, 0.8}, 4.0, 0.01));
   MechanismWorkload w(system);
-  w.Prepare({"dense-small"}, 1);
+  w.Prepare({"dense-small"}, 1, {});
   ASSERT_TRUE(w.Initialise());
   int step = 0;
   bool ended = true;

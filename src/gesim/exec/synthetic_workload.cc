@@ -34,7 +34,8 @@ std::string SyntheticWorkload::name() const { return system_.name(); }
 
 int SyntheticWorkload::step_count() const { return system_.step_count(); }
 
-void SyntheticWorkload::Prepare(const std::vector<std::string>& backends, int implicit_threads) {
+void SyntheticWorkload::Prepare(const std::vector<std::string>& backends, int implicit_threads,
+                                const std::vector<int>& devices) {
   if (backends.size() != groups_.size()) {
     throw InputError("model '" + system_.name() + "': " + std::to_string(backends.size()) +
                      " backends given for " + std::to_string(groups_.size()) + " groups");
@@ -57,7 +58,8 @@ void SyntheticWorkload::Prepare(const std::vector<std::string>& backends, int im
         // Names are unique; the run may hand the factory its own copy of the group.
         std::size_t g = 0;
         while (g < infos.size() && infos[g].name != group.name) ++g;
-        std::unique_ptr<linalg::LinearSolver> solver = registry.Create(backends.at(g));
+        std::unique_ptr<linalg::LinearSolver> solver =
+            registry.Create(backends.at(g), g < devices.size() ? devices[g] : -1);
         solver->SetThreads(implicit_threads);
         solver_names_.at(g) = solver->name();
         return solver;

@@ -32,7 +32,8 @@ class SyntheticWorkload final : public Workload {
   // SetThreads(implicit_threads), and its multiply and add use implicit_threads too. Throws
   // InputError for a wrong number of backends, UnknownBackendError for an unregistered one and
   // InputError for one that cannot run here (a GPU backend without a device).
-  void Prepare(const std::vector<std::string>& backends, int implicit_threads) override;
+  void Prepare(const std::vector<std::string>& backends, int implicit_threads,
+               const std::vector<int>& devices) override;
   bool Initialise() override;
   void BeginStep() override;
   bool SolveGroup(int group, RoutineTimes* times) override;

@@ -51,11 +51,11 @@ TEST(SyntheticWorkload, GroupNodesCarryTheScenariosDag) {
 
 TEST(SyntheticWorkload, PrepareChecksTheBackends) {
   SyntheticWorkload w(Scenario());
-  EXPECT_THROW(w.Prepare({"dense-small"}, 1), InputError);
-  EXPECT_THROW(w.Prepare(std::vector<std::string>(5, "no-such-backend"), 1),
+  EXPECT_THROW(w.Prepare({"dense-small"}, 1, {}), InputError);
+  EXPECT_THROW(w.Prepare(std::vector<std::string>(5, "no-such-backend"), 1, {}),
                linalg::UnknownBackendError);
   EXPECT_THROW(w.Initialise(), std::logic_error);
-  w.Prepare(std::vector<std::string>(5, "dense-small"), 1);
+  w.Prepare(std::vector<std::string>(5, "dense-small"), 1, {});
   EXPECT_EQ(w.solver_names(), std::vector<std::string>(5, "dense-small"));
 }
 
@@ -64,7 +64,7 @@ TEST(SyntheticWorkload, StepsThroughTheInterfaceAsTheRunItselfDoes) {
   SyntheticWorkload w(system);
   std::vector<std::string> backends(5, "dense-small");
   if (linalg::BackendRegistry::Instance().Find("sparse-klu")) backends[2] = "sparse-klu";
-  w.Prepare(backends, 1);
+  w.Prepare(backends, 1, {});
   ASSERT_TRUE(w.Initialise());
   RoutineTimes times;
   for (int s = 0; s < 3; ++s) {

@@ -34,9 +34,12 @@ class Workload {
   virtual int step_count() const = 0;  // external iterations: round(tEnd / tIncr)
 
   // Creates every group's solver: backends[g] is a linalg::BackendRegistry name for group g,
-  // each library call uses `implicit_threads` threads. Allocates; never called inside a run.
+  // each library call uses `implicit_threads` threads, and a GPU backend runs on GPU
+  // devices[g] (exec::Schedule::devices(): -1 for a CPU group; empty: every GPU group on device
+  // 0). Allocates; never called inside a run.
   // Throws UnknownBackendError / InputError for a backend that cannot serve a group.
-  virtual void Prepare(const std::vector<std::string>& backends, int implicit_threads) = 0;
+  virtual void Prepare(const std::vector<std::string>& backends, int implicit_threads,
+                       const std::vector<int>& devices) = 0;
 
   // Back to t = 0 (assembly of a mechanism, step 0 of a scenario); serial. False on failure
   // (FailureMessage says why).

@@ -14,27 +14,20 @@
 #include <vector>
 
 #include "gesim/linalg/backend_registry.h"
+#include "gesim/linalg/linalg_test_support.h"
 #include "gesim/linalg/linear_solver.h"
 
 namespace gesim::linalg {
 namespace {
 
+using testing::FromColumns;
+using testing::Multiply;
+using testing::ToDense;
+
 struct Matrix {
   SparsityPattern pattern;
   std::vector<double> values;
 };
-
-// A pattern from the (row, col) entries of each column.
-SparsityPattern FromColumns(int n, const std::vector<std::set<int>>& columns) {
-  SparsityPattern p;
-  p.rows = p.cols = n;
-  p.column_starts.push_back(0);
-  for (int j = 0; j < n; ++j) {
-    for (int i : columns[j]) p.row_indices.push_back(i);
-    p.column_starts.push_back(static_cast<int>(p.row_indices.size()));
-  }
-  return p;
-}
 
 // Random values on `pattern` with row i dominated by its entry in column (i + shift) % n, which
 // must be in the pattern: |a_dominant| = 1 + sum of the row's other |a_ij|, of random sign. Such
@@ -125,17 +118,6 @@ SparsityPattern WithShiftedDiagonal(const SparsityPattern& p, int shift) {
   return FromColumns(n, columns);
 }
 
-std::vector<double> Multiply(const SparsityPattern& p, const std::vector<double>& v,
-                             const double* x) {
-  std::vector<double> y(p.rows, 0.0);
-  for (int j = 0; j < p.cols; ++j) {
-    for (int k = p.column_starts[j]; k < p.column_starts[j + 1]; ++k) {
-      y[p.row_indices[k]] += v[k] * x[j];
-    }
-  }
-  return y;
-}
-
 double NormInf(const SparsityPattern& p, const std::vector<double>& v) {
   std::vector<double> row(p.rows, 0.0);
   for (int j = 0; j < p.cols; ++j) {
@@ -144,14 +126,6 @@ double NormInf(const SparsityPattern& p, const std::vector<double>& v) {
     }
   }
   return *std::max_element(row.begin(), row.end());
-}
-
-Eigen::MatrixXd ToDense(const SparsityPattern& p, const std::vector<double>& v) {
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(p.rows, p.cols);
-  for (int j = 0; j < p.cols; ++j) {
-    for (int k = p.column_starts[j]; k < p.column_starts[j + 1]; ++k) a(p.row_indices[k], j) = v[k];
-  }
-  return a;
 }
 
 constexpr double kResidualTolerance = 1e-12;

@@ -33,8 +33,8 @@ namespace gesim::linalg {
 namespace {
 // A per-group solver on a batched backend (a batch of one).
 template <class Batched>
-std::unique_ptr<LinearSolver> MakeBatchedLuSolver() {
-  return std::make_unique<BatchedLuSolver>(std::make_unique<Batched>());
+std::unique_ptr<LinearSolver> MakeBatchedLuSolver(int device = 0) {
+  return std::make_unique<BatchedLuSolver>(std::make_unique<Batched>(device));
 }
 }  // namespace
 #endif
@@ -129,26 +129,32 @@ BackendRegistry::BackendRegistry() {
   // (WhyUnavailable), and neither this constructor nor the version string opens a CUDA library.
   const auto no_device = [] { return cuda::NoDeviceReason(); };
   using Interface = CudaDenseLu::Interface;
-  Register({.name = "gpu-dense",
-            .library = "cuSOLVER cusolverDnDgetrf/cusolverDnDgetrs",
-            .version = cuda::BuildToolkitVersion(),
-            .kind = BackendKind::kDense,
-            .devices = {"gpu"},
-            .thread_control = false,
-            .description = "dense LU on an NVIDIA GPU, matrix, factors and right-hand sides kept "
-                           "on the device (the paper's MAGMA role, GPU interface)",
-            .factory = [] { return std::make_unique<CudaDenseLu>(Interface::kDevice); },
-            .unavailable = no_device});
-  Register({.name = "gpu-dense-host",
-            .library = "cuSOLVER cusolverDnDgetrf, gesim triangular solves",
-            .version = cuda::BuildToolkitVersion(),
-            .kind = BackendKind::kDense,
-            .devices = {"gpu"},
-            .thread_control = false,
-            .description = "dense LU factorised on an NVIDIA GPU and solved on the CPU (the "
-                           "paper's MAGMA role, CPU interface)",
-            .factory = [] { return std::make_unique<CudaDenseLu>(Interface::kHostSolve); },
-            .unavailable = no_device});
+  Register(
+      {.name = "gpu-dense",
+       .library = "cuSOLVER cusolverDnDgetrf/cusolverDnDgetrs",
+       .version = cuda::BuildToolkitVersion(),
+       .kind = BackendKind::kDense,
+       .devices = {"gpu"},
+       .thread_control = false,
+       .description = "dense LU on an NVIDIA GPU, matrix, factors and right-hand sides kept "
+                      "on the device (the paper's MAGMA role, GPU interface)",
+       .factory = [] { return std::make_unique<CudaDenseLu>(Interface::kDevice); },
+       .device_factory =
+           [](int device) { return std::make_unique<CudaDenseLu>(Interface::kDevice, device); },
+       .unavailable = no_device});
+  Register(
+      {.name = "gpu-dense-host",
+       .library = "cuSOLVER cusolverDnDgetrf, gesim triangular solves",
+       .version = cuda::BuildToolkitVersion(),
+       .kind = BackendKind::kDense,
+       .devices = {"gpu"},
+       .thread_control = false,
+       .description = "dense LU factorised on an NVIDIA GPU and solved on the CPU (the "
+                      "paper's MAGMA role, CPU interface)",
+       .factory = [] { return std::make_unique<CudaDenseLu>(Interface::kHostSolve); },
+       .device_factory =
+           [](int device) { return std::make_unique<CudaDenseLu>(Interface::kHostSolve, device); },
+       .unavailable = no_device});
   Register({.name = "gpu-batched",
             .library = "cuBLAS cublasDgetrfBatched/cublasDgetrsBatched",
             .version = cuda::BuildToolkitVersion(),
@@ -158,6 +164,7 @@ BackendRegistry::BackendRegistry() {
             .description = "batched LU of many same-size small groups in one GPU call "
                            "(batched_factory); per group, a batch of one",
             .factory = [] { return MakeBatchedLuSolver<CudaBatchedLu>(); },
+            .device_factory = [](int device) { return MakeBatchedLuSolver<CudaBatchedLu>(device); },
             .unavailable = no_device,
             .batched_factory = [] { return std::make_unique<CudaBatchedLu>(); }});
 #else
@@ -196,6 +203,11 @@ const BackendInfo& BackendRegistry::Get(const std::string& name) const {
 
 std::unique_ptr<LinearSolver> BackendRegistry::Create(const std::string& name) const {
   return Get(name).factory();
+}
+
+std::unique_ptr<LinearSolver> BackendRegistry::Create(const std::string& name, int device) const {
+  const BackendInfo& info = Get(name);
+  return device >= 0 && info.device_factory ? info.device_factory(device) : info.factory();
 }
 
 std::string BackendRegistry::Names() const {

@@ -32,6 +32,9 @@ struct BackendInfo {
   bool thread_control = false;
   std::string description;  // what it is for, one line
   std::function<std::unique_ptr<LinearSolver>()> factory;
+  // For GPU backends: makes a solver on GPU `device` (0-based, as the CUDA runtime counts them);
+  // `factory` is this at device 0. Null for CPU backends.
+  std::function<std::unique_ptr<LinearSolver>(int device)> device_factory = {};
   // Why the backend cannot run on this machine now, or empty when it can; null for backends
   // that always can. A GPU backend is registered whenever it was built, and says "no CUDA
   // device: ..." here on a machine without one (its factory then throws InputError). Calling it
@@ -77,6 +80,9 @@ class BackendRegistry {
   // backend that was not built, why).
   const BackendInfo& Get(const std::string& name) const;
   std::unique_ptr<LinearSolver> Create(const std::string& name) const;
+  // On GPU `device` for a backend with a device_factory; the CPU backends ignore it (and
+  // device < 0 means "no GPU", as in exec::Schedule::devices()).
+  std::unique_ptr<LinearSolver> Create(const std::string& name, int device) const;
   // "dense-small, dense-lapack, sparse-klu, sparse-umfpack".
   std::string Names() const;
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "gesim/core/error.h"
+#include "gesim/linalg/backend_registry.h"
 #include "gesim/linalg/cuda_device.h"
 
 namespace gesim::linalg {
@@ -143,6 +144,37 @@ TEST(CudaDenseLu, BothInterfacesGiveTheSameSolution) {
   device.Solve(x);
   host.Solve(y);
   for (int i = 0; i < 200; ++i) EXPECT_NEAR(x[i], y[i], 1e-12 * std::max(1.0, std::abs(x[i])));
+}
+
+// The executor hands each GPU group the device its schedule gives it (Schedule::devices());
+// the registry must build the solver there, on every device, and it must solve there.
+TEST(CudaDenseLu, TheRegistryBuildsOnTheDeviceAsked) {
+  if (const std::string why = cuda::NoDeviceReason(); !why.empty()) GTEST_SKIP() << why;
+  const int devices = cuda::DeviceCount();
+  std::mt19937 rng(5);
+  const auto p = Pattern(50, 0.3, rng);
+  Eigen::MatrixXd a;
+  const auto values = Values(p, rng, &a);
+  for (int d = 0; d < devices; ++d) {
+    for (const char* name : {"gpu-dense", "gpu-dense-host"}) {
+      SCOPED_TRACE(std::string(name) + " on device " + std::to_string(d));
+      auto solver = BackendRegistry::Instance().Create(name, d);
+      auto* lu = dynamic_cast<CudaDenseLu*>(solver.get());
+      ASSERT_NE(lu, nullptr);
+      EXPECT_EQ(lu->device(), d);
+      lu->Analyse(p);
+      lu->Factorise(values);
+      std::vector<double> x(50, 1.0);
+      lu->Solve(x);
+      const Eigen::VectorXd r =
+          a * Eigen::Map<Eigen::VectorXd>(x.data(), 50) - Eigen::VectorXd::Ones(50);
+      EXPECT_LT(r.lpNorm<Eigen::Infinity>(), 1e-10);
+    }
+  }
+  if (devices < 2) {
+    GTEST_SKIP() << "devices 0.." << devices - 1
+                 << " checked; a second CUDA device is needed for the G > 1 split";
+  }
 }
 
 std::string InterfaceName(const ::testing::TestParamInfo<Interface>& param) {

@@ -13,20 +13,14 @@
 #include <thread>
 #include <vector>
 
+#include "gesim/linalg/linalg_test_support.h"
+
 namespace gesim::linalg {
 namespace {
 
-// A pattern from the row indices of each column.
-SparsityPattern FromColumns(int n, const std::vector<std::set<int>>& columns) {
-  SparsityPattern p;
-  p.rows = p.cols = n;
-  p.column_starts.push_back(0);
-  for (int j = 0; j < n; ++j) {
-    for (int i : columns[j]) p.row_indices.push_back(i);
-    p.column_starts.push_back(static_cast<int>(p.row_indices.size()));
-  }
-  return p;
-}
+using testing::FromColumns;
+using testing::Multiply;
+using testing::ToDense;
 
 SparsityPattern Tridiagonal(int n) {
   std::vector<std::set<int>> columns(n);
@@ -34,25 +28,6 @@ SparsityPattern Tridiagonal(int n) {
     for (int i = std::max(0, j - 1); i <= std::min(n - 1, j + 1); ++i) columns[j].insert(i);
   }
   return FromColumns(n, columns);
-}
-
-std::vector<double> Multiply(const SparsityPattern& p, const std::vector<double>& v,
-                             const double* x) {
-  std::vector<double> y(p.rows, 0.0);
-  for (int j = 0; j < p.cols; ++j) {
-    for (int k = p.column_starts[j]; k < p.column_starts[j + 1]; ++k) {
-      y[p.row_indices[k]] += v[k] * x[j];
-    }
-  }
-  return y;
-}
-
-Eigen::MatrixXd ToDense(const SparsityPattern& p, const std::vector<double>& v) {
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(p.rows, p.cols);
-  for (int j = 0; j < p.cols; ++j) {
-    for (int k = p.column_starts[j]; k < p.column_starts[j + 1]; ++k) a(p.row_indices[k], j) = v[k];
-  }
-  return a;
 }
 
 // Random values with a dominant diagonal (the pattern holds it).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace gesim::model {
 
@@ -165,6 +166,39 @@ bool SameModel(const Model& a, const Model& b) {
          Same(a.scripts, b.scripts) && Same(a.config, b.config);
   // has_scripts and has_config are not compared: an empty `scripts:` section and none mean the
   // same defaults.
+}
+
+namespace {
+
+template <typename T>
+void SortByName(std::vector<T>& items) {
+  std::sort(items.begin(), items.end(), [](const T& x, const T& y) { return x.name < y.name; });
+}
+
+// The model with every element list (and every group's members) in one canonical order.
+Model Canonical(Model m) {
+  SortByName(m.parameters);
+  SortByName(m.points);
+  SortByName(m.vectors);
+  SortByName(m.constraints);
+  SortByName(m.drivers);
+  SortByName(m.outputs);
+  for (Group& g : m.groups) {
+    std::sort(g.unknowns.begin(), g.unknowns.end());
+    std::sort(g.equations.begin(), g.equations.end());
+  }
+  SortByName(m.groups);
+  std::sort(m.connections.begin(), m.connections.end(),
+            [](const Connection& x, const Connection& y) {
+              return std::tie(x.from, x.to) < std::tie(y.from, y.to);
+            });
+  return m;
+}
+
+}  // namespace
+
+bool SameModelUpToOrder(const Model& a, const Model& b) {
+  return SameModel(Canonical(a), Canonical(b));
 }
 
 const char* ToString(Constraint::Kind k) {

@@ -279,6 +279,13 @@ int EquationCount(const Driver& d, int dimension);
 // numbers ignored). Used by round-trip tests and by the studio's "modified" flag.
 bool SameModel(const Model& a, const Model& b);
 
+// SameModel up to the order of the elements: the lists of parameters, points, vectors,
+// constraints, drivers, groups, connections and outputs, and the members of each group, compare
+// as sets. The order inside an element (a distance's two points, a linear term list) and the
+// scripts' sweep lists still count. Used to compare a model built element by element (the
+// studio's actions) with a generator's.
+bool SameModelUpToOrder(const Model& a, const Model& b);
+
 }  // namespace gesim::model
 
 #endif  // GESIM_MODEL_MODEL_H_

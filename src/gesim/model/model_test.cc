@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -148,6 +149,57 @@ TEST(ModelTest, SameModelComparesScenarioScriptsAndConfigButNotWhetherTheFileHad
   b = a;
   b.groups[0] = g;
   EXPECT_FALSE(SameModel(a, b));
+}
+
+TEST(ModelTest, SameModelUpToOrderIgnoresTheOrderOfElementsAndMembersOnly) {
+  Model a;
+  a.points.push_back({"A", {0.0, 0.0, 0.0}, true, {}});
+  a.points.push_back({"B", {1.0, 0.0, 0.0}, false, {}});
+  a.vectors.push_back({"u", {1.0, 0.0, 0.0}, false, {}});
+  Constraint ab = Make(Constraint::Kind::kDistance);
+  ab.name = "AB";
+  ab.points = {"A", "B"};
+  ab.length = 1.0;
+  Constraint uu = Make(Constraint::Kind::kUnit);
+  uu.name = "uu";
+  uu.vectors = {"u"};
+  a.constraints = {ab, uu};
+  Group g1;
+  g1.name = "g1";
+  g1.unknowns = {"B", "u"};
+  g1.equations = {"AB", "uu"};
+  Group g2;
+  g2.name = "g2";
+  a.groups = {g1, g2};
+  a.connections.push_back({"g1", "g2", {}});
+  a.parameters.push_back({"L", 1.0, {}});
+  a.parameters.push_back({"M", 2.0, {}});
+
+  Model b = a;
+  std::reverse(b.points.begin(), b.points.end());
+  std::reverse(b.constraints.begin(), b.constraints.end());
+  std::reverse(b.groups.begin(), b.groups.end());
+  std::reverse(b.parameters.begin(), b.parameters.end());
+  std::reverse(b.groups[1].unknowns.begin(), b.groups[1].unknowns.end());
+  EXPECT_FALSE(SameModel(a, b));
+  EXPECT_TRUE(SameModelUpToOrder(a, b));
+
+  // The order inside an element still counts (a distance's points), and so do the values.
+  Model c = b;
+  std::reverse(c.constraints[1].points.begin(), c.constraints[1].points.end());
+  ASSERT_EQ(c.constraints[1].name, "AB");
+  EXPECT_FALSE(SameModelUpToOrder(a, c));
+  Model d = b;
+  d.points[0].at[0] = 2.0;
+  EXPECT_FALSE(SameModelUpToOrder(a, d));
+  // A member moved to another group is a different model.
+  Model e = a;
+  e.groups[0].unknowns.pop_back();
+  e.groups[1].unknowns.push_back("u");
+  EXPECT_FALSE(SameModelUpToOrder(a, e));
+  Model f = a;
+  f.connections[0] = {"g2", "g1", {}};
+  EXPECT_FALSE(SameModelUpToOrder(a, f));
 }
 
 }  // namespace

@@ -40,23 +40,33 @@ double CostModel::NominalExponent(const std::string& routine) {
 }
 
 CostModel CostModel::Fit(const std::vector<store::TrainingSample>& samples) {
-  // Gather the times per key, sparsity and size, then take medians.
+  // The times per key, sparsity and size.
   std::map<Key, std::map<int, std::map<int, std::vector<double>>>> raw;
   CostModel model;
   for (const auto& s : samples) {
     if (!(s.seconds > 0.0) || !std::isfinite(s.seconds) || s.size < 1) continue;
     const std::string pattern = s.pattern.empty() ? "random" : s.pattern;
     raw[{s.routine, s.backend, pattern, std::max(1, s.implicit_threads), std::max(1, s.concurrent)}]
-       [SparsityInvariant(s.routine, s.backend) ? kAnySparsity : s.sparsity][s.size]
+       [s.sparsity][s.size]
            .push_back(s.seconds);
     ++model.sample_count_;
   }
   for (auto& [key, by_sparsity] : raw) {
-    Curves& curves = model.curves_[key];
+    const bool pooled = SparsityInvariant(std::get<0>(key), std::get<1>(key));
+    // One point: the least disturbed of its samples (separate jobs measuring the same call;
+    // a disturbance only ever adds time). A pooled curve then takes the median over sparsities.
+    std::map<int, std::map<int, std::vector<double>>> points;  // curve sparsity -> size -> times
     for (auto& [sparsity, by_size] : by_sparsity) {
-      auto& points = curves[sparsity];
       for (auto& [size, times] : by_size) {
-        points.emplace_back(std::log(static_cast<double>(size)), std::log(Median(times)));
+        points[pooled ? kAnySparsity : sparsity][size].push_back(
+            *std::min_element(times.begin(), times.end()));
+      }
+    }
+    Curves& curves = model.curves_[key];
+    for (auto& [sparsity, by_size] : points) {
+      auto& curve = curves[sparsity];
+      for (auto& [size, times] : by_size) {
+        curve.emplace_back(std::log(static_cast<double>(size)), std::log(Median(times)));
       }
     }
   }

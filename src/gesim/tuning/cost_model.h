@@ -14,7 +14,8 @@
 //    is used for all;
 //    multiply and add, and the factorisation and solve of dense-lapack, dense-blis and the GPU
 //    backends, do not depend on the zeros: their samples of every sparsity make one curve
-//    (median per size), so a disturbed sample is outvoted rather than interpolated;
+//    (median over the sparsities per size), so a disturbed sample is outvoted rather than
+//    interpolated;
 //  - concurrency: linear in log(time) between trained concurrencies, the nearest beyond them;
 //  - pattern: the query's pattern when trained, else any trained pattern ("random" first).
 // An exact power law a * n^p * (b - s) is therefore recovered exactly inside and outside the
@@ -46,8 +47,9 @@ struct RoutineQuery {
 class CostModel {
  public:
   CostModel() = default;
-  // Samples with the same key and point are combined by their median; samples with a
-  // non-positive time or size are ignored.
+  // Samples with the same key and point (size, sparsity) are combined by their minimum (they
+  // come from separate jobs: training passes, or scenarios with other routine mixes); samples
+  // with a non-positive time or size are ignored.
   static CostModel Fit(const std::vector<store::TrainingSample>& samples);
 
   // Seconds per call, or nothing when (routine, backend, I) was never trained.

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
+#include <vector>
 
 namespace gesim::tuning {
 namespace {
@@ -87,18 +89,45 @@ TEST(CostModel, RecoversAPowerLawInsideAndOutsideTheTrainedRange) {
   }
 }
 
-TEST(CostModel, MediansCombineRepeatedSamples) {
+TEST(CostModel, TheLeastDisturbedSampleOfAPointCounts) {
   std::vector<store::TrainingSample> samples = Samples();
-  // Two outliers and the true value three more times at n = 100, s = 50: the median is exact.
-  for (double factor : {10.0, 0.01, 1.0, 1.0, 1.0}) {
+  // The same point timed again by other jobs, each disturbed (slower): the fastest counts.
+  for (double factor : {10.0, 1.5, 3.0}) {
     store::TrainingSample t = samples[3];
     ASSERT_EQ(t.size, 100);
     ASSERT_EQ(t.sparsity, 20);
     t.seconds = Law(100, 20) * factor;
     samples.push_back(t);
   }
+  samples[3].seconds *= 1.2;  // the first job disturbed too, least of all but one
   const CostModel model = CostModel::Fit(samples);
-  EXPECT_NEAR(*model.Predict(Query(100, 20)) / Law(100, 20), 1.0, 1e-12);
+  EXPECT_NEAR(*model.Predict(Query(100, 20)) / Law(100, 20), 1.2, 1e-12);
+}
+
+TEST(CostModel, APooledCurveTakesTheMedianOverSparsitiesOfEachPointsLeast) {
+  // Multiply does not depend on the zeros: three sparsities at one size, two jobs each.
+  std::vector<store::TrainingSample> samples;
+  for (const auto& [sparsity, first, second] : std::vector<std::tuple<int, double, double>>{
+           {50, 1.0, 4.0}, {70, 5.0, 2.0}, {85, 9.0, 8.0}}) {
+    for (double seconds : {first, second}) {
+      store::TrainingSample t;
+      t.routine = "multiply";
+      t.backend = "dense-blis";
+      t.pattern = "random";
+      t.size = 100;
+      t.sparsity = sparsity;
+      t.seconds = seconds;
+      t.calls = 1;
+      samples.push_back(t);
+    }
+  }
+  RoutineQuery q;
+  q.routine = "multiply";
+  q.backend = "dense-blis";
+  q.size = 100;
+  q.sparsity = 60;
+  // Least per sparsity: 1, 2, 8; their median: 2 (the plain median of all six would be 4.5).
+  EXPECT_NEAR(*CostModel::Fit(samples).Predict(q), 2.0, 1e-12);
 }
 
 TEST(CostModel, InterpolatesConcurrencyInLogTimeAndClampsBeyond) {

@@ -9,6 +9,8 @@
 #include <set>
 #include <tuple>
 
+#include "gesim/exec/configuration.h"
+
 namespace gesim::tuning {
 
 namespace {
@@ -75,13 +77,13 @@ std::map<std::string, ConfigurationTimes> ByConfiguration(
 }  // namespace
 
 std::string ConfigurationLabel(const store::RunRecord& run) {
-  std::string label = "E=" + std::to_string(run.explicit_threads) +
-                      " I=" + std::to_string(run.implicit_threads) + " " + run.backend;
-  if (run.gpus > 0) {
-    label += " gpus=" + std::to_string(run.gpus);
-    if (run.gpu_interface != "device") label += " " + run.gpu_interface;
-  }
-  return label;
+  exec::Configuration c;
+  c.explicit_threads = run.explicit_threads;
+  c.implicit_threads = run.implicit_threads;
+  c.backend = run.backend;
+  c.gpus = run.gpus;
+  exec::ParseGpuInterface(run.gpu_interface, &c.gpu_interface);
+  return c.Label();
 }
 
 std::vector<store::RunRecord> RunsOfModel(const std::vector<store::RunRecord>& runs,

@@ -18,8 +18,9 @@ class OverheadWorkload final : public exec::Workload {
   std::string name() const override { return inner_->name(); }
   const std::vector<exec::GroupNode>& groups() const override { return inner_->groups(); }
   int step_count() const override { return inner_->step_count(); }
-  void Prepare(const std::vector<std::string>& backends, int implicit_threads) override {
-    inner_->Prepare(backends, implicit_threads);
+  void Prepare(const std::vector<std::string>& backends, int implicit_threads,
+               const std::vector<int>& devices) override {
+    inner_->Prepare(backends, implicit_threads, devices);
   }
   bool Initialise() override { return inner_->Initialise(); }
   void BeginStep() override { inner_->BeginStep(); }

@@ -79,6 +79,14 @@ std::vector<TrainingJob> PlanTraining(const RunnableModel& model, const Configur
   }
   std::stable_sort(jobs.begin(), jobs.end(),
                    [](const TrainingJob& a, const TrainingJob& b) { return a.size < b.size; });
+  const std::size_t one_pass = jobs.size();
+  for (int pass = 2; pass <= options.passes; ++pass) {
+    for (std::size_t k = 0; k < one_pass; ++k) {
+      TrainingJob j = jobs[k];
+      j.key += " pass=" + std::to_string(pass);
+      jobs.push_back(std::move(j));
+    }
+  }
   return jobs;
 }
 

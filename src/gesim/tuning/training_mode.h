@@ -46,7 +46,11 @@ struct TrainingJob {
 };
 
 struct TrainingOptions {
-  int repetitions = 3;            // timed calls per copy (synthetic), at least
+  int repetitions = 3;  // timed calls per copy (synthetic), at least
+  // Times the whole plan is run, one pass after the other (pass p >= 2 under its own job keys,
+  // "... pass=p"). The cost model keeps each point's least disturbed pass: a disturbance (a
+  // process taking a core for a second) spoils a job of one pass, rarely the same job twice.
+  int passes = 1;
   double min_seconds = 0.02;      // per synthetic job: more calls until it lasts this long
   int mechanism_steps = 50;       // steps per mechanism job (at most the model's)
   double max_call_seconds = 2.0;  // skip a job predicted slower per call than this
@@ -66,7 +70,8 @@ struct TrainingOutcome {
   std::vector<std::string> notes;
 };
 
-// The jobs of `model` over `space`, small sizes first (so that the slow-job guard has samples).
+// The jobs of `model` over `space`, small sizes first (so that the slow-job guard has samples),
+// `options.passes` times over.
 std::vector<TrainingJob> PlanTraining(const RunnableModel& model, const ConfigurationSpace& space,
                                       const TrainingOptions& options);
 

@@ -40,6 +40,28 @@ TEST(TrainingMode, PlansExactlyThePointsTheAutotunerWillAsk) {
   EXPECT_NE(jobs.front().key.find("routines=solve,multiply,add"), std::string::npos);
 }
 
+TEST(TrainingMode, PassesRepeatThePlanUnderTheirOwnKeysAfterTheFirst) {
+  const model::Model m = TinyScenario(2, 8, 6);
+  const RunnableModel model = RunnableModel::Compile(m, "tiny.yaml");
+  TrainingOptions options;
+  options.passes = 3;
+  const auto one = PlanTraining(model, TwoByTwo(m), {});
+  const auto three = PlanTraining(model, TwoByTwo(m), options);
+  ASSERT_EQ(three.size(), 3 * one.size());
+  std::set<std::string> keys;
+  for (std::size_t k = 0; k < three.size(); ++k) {
+    keys.insert(three[k].key);
+    const TrainingJob& first = one[k % one.size()];
+    const std::size_t pass = k / one.size() + 1;
+    // The same point, after the whole previous pass (so a disturbance rarely hits it twice).
+    EXPECT_EQ(three[k].size, first.size);
+    EXPECT_EQ(three[k].concurrent, first.concurrent);
+    EXPECT_EQ(three[k].backend, first.backend);
+    EXPECT_EQ(three[k].key, pass == 1 ? first.key : first.key + " pass=" + std::to_string(pass));
+  }
+  EXPECT_EQ(keys.size(), three.size());
+}
+
 TEST(TrainingMode, StoresOneTransactionPerJobAndResumes) {
   const std::string folder = FreshTestFolder();
   const model::Model m = TinyScenario(2, 8, 6);

@@ -256,6 +256,9 @@ void CheckBenchmarkOptions(const TuningBenchmarkOptions& o) {
   if (o.training_repetitions < 1) {
     throw UsageError("gesim bench tuning: --training-repetitions must be at least 1");
   }
+  if (o.training_passes < 1) {
+    throw UsageError("gesim bench tuning: --training-passes must be at least 1");
+  }
   for (const auto& b : o.backends) {
     for (const auto& name : BackendNames(b)) linalg::BackendRegistry::Instance().Get(name);
   }
@@ -284,47 +287,53 @@ TuningBenchmarkReport RunTuningBenchmark(const TuningBenchmarkOptions& options) 
   report.training =
       ScenarioGrid(options.train_sizes, options.train_sparsities, options.train_groups);
   const auto training_start = Clock::now();
-  int index = 0;
-  for (const auto& scenario : report.training) {
-    ++index;
-    if (cancelled()) {
-      report.cancelled = true;
-      return report;
-    }
-    const model::Model m =
-        BenchmarkModel(scenario, options.steps, report.backends, report.max_threads);
-    const RunnableModel model = RunnableModel::Compile(m, ScenarioName(scenario) + ".yaml");
-    const ConfigurationSpace space = EnumerateConfigurations(m.scripts, context);
-    TrainingOptions t;
-    t.repetitions = options.training_repetitions;
-    t.min_seconds = options.training_min_seconds;
-    t.cancel = options.cancel;
-    const std::string prefix = "training " + std::to_string(index) + "/" +
-                               std::to_string(report.training.size()) + " " +
-                               ScenarioLabel(scenario);
-    t.progress = [&](int done, int planned, const TrainingJob& job, bool skipped) {
-      if (!skipped) {
-        say(prefix + ": job " + std::to_string(done) + "/" + std::to_string(planned) + " " +
-            job.key);
+  // Pass p times the grid's pass-p jobs only (the earlier passes are stored), so the passes of
+  // one job lie a whole grid apart in time.
+  const int passes = std::max(1, options.training_passes);
+  for (int pass = 1; pass <= passes; ++pass) {
+    int index = 0;
+    for (const auto& scenario : report.training) {
+      ++index;
+      if (cancelled()) {
+        report.cancelled = true;
+        return report;
       }
-    };
-    const TrainingOutcome outcome = RunTraining(model, space, db, t);
-    report.training_jobs_planned += outcome.planned;
-    report.training_jobs_ran += outcome.ran;
-    report.training_jobs_too_slow += outcome.too_slow;
-    report.training_samples += outcome.samples;
-    // A job's note names its kernel; scenarios sharing the job would repeat it.
-    for (const auto& note : outcome.notes) {
-      if (std::find(report.notes.begin(), report.notes.end(), note) == report.notes.end()) {
-        report.notes.push_back(note);
+      const model::Model m =
+          BenchmarkModel(scenario, options.steps, report.backends, report.max_threads);
+      const RunnableModel model = RunnableModel::Compile(m, ScenarioName(scenario) + ".yaml");
+      const ConfigurationSpace space = EnumerateConfigurations(m.scripts, context);
+      TrainingOptions t;
+      t.repetitions = options.training_repetitions;
+      t.min_seconds = options.training_min_seconds;
+      t.passes = pass;
+      t.cancel = options.cancel;
+      const std::string prefix =
+          "training pass " + std::to_string(pass) + " " + std::to_string(index) + "/" +
+          std::to_string(report.training.size()) + " " + ScenarioLabel(scenario);
+      t.progress = [&](int done, int planned, const TrainingJob& job, bool skipped) {
+        if (!skipped) {
+          say(prefix + ": job " + std::to_string(done) + "/" + std::to_string(planned) + " " +
+              job.key);
+        }
+      };
+      const TrainingOutcome outcome = RunTraining(model, space, db, t);
+      report.training_jobs_planned += outcome.planned;
+      report.training_jobs_ran += outcome.ran;
+      report.training_jobs_too_slow += outcome.too_slow;
+      report.training_samples += outcome.samples;
+      // A job's note names its kernel; scenarios sharing the job would repeat it.
+      for (const auto& note : outcome.notes) {
+        if (std::find(report.notes.begin(), report.notes.end(), note) == report.notes.end()) {
+          report.notes.push_back(note);
+        }
       }
+      if (outcome.cancelled) {
+        report.cancelled = true;
+        return report;
+      }
+      say(prefix + ": " + std::to_string(outcome.ran) + " jobs timed, " +
+          std::to_string(outcome.skipped) + " shared or stored already");
     }
-    if (outcome.cancelled) {
-      report.cancelled = true;
-      return report;
-    }
-    say(prefix + ": " + std::to_string(outcome.ran) + " jobs timed, " +
-        std::to_string(outcome.skipped) + " shared or stored already");
   }
   const double training_seconds = Since(training_start);
   // A --db used before may hold samples the grid did not time: say so when they touch the
@@ -348,7 +357,7 @@ TuningBenchmarkReport RunTuningBenchmark(const TuningBenchmarkOptions& options) 
   // Validation: the sweep's best, the autotuner's choice, the baseline rule.
   const std::vector<BenchmarkScenario> validation =
       ScenarioGrid(options.validate_sizes, options.validate_sparsities, options.validate_groups);
-  index = 0;
+  int index = 0;
   for (const auto& scenario : validation) {
     ++index;
     const std::string prefix = "validation " + std::to_string(index) + "/" +
@@ -365,7 +374,7 @@ TuningBenchmarkReport RunTuningBenchmark(const TuningBenchmarkOptions& options) 
     sweep.progress = [&](const SweepProgress& p) {
       if (p.run == nullptr) return;
       say(prefix + ": normal " + std::to_string(p.done) + "/" + std::to_string(p.planned) + " " +
-          ShortConfiguration(*p.configuration) + ": " +
+          p.configuration->Label() + ": " +
           (p.run->ok ? FormatSeconds(p.run->wall_seconds) + " s" : "failed: " + p.run->failure));
     };
     const SweepOutcome outcome = RunNormalSweep(model, space, db, sweep);
@@ -412,23 +421,14 @@ TuningBenchmarkReport RunTuningBenchmark(const TuningBenchmarkOptions& options) 
                                                         options.repetitions, options.cancel);
     row.autotuned_slowdown_percent = SlowdownPercent(row.autotuned_seconds, row.best_seconds);
     row.baseline_slowdown_percent = SlowdownPercent(row.baseline_seconds, row.best_seconds);
-    say(prefix + ": best " + ShortConfiguration(row.best) + " " + FormatSeconds(row.best_seconds) +
-        " s; autotuned " + ShortConfiguration(row.autotuned) + " " +
-        FormatSeconds(row.autotuned_seconds) + " s (" +
-        FormatPercent(row.autotuned_slowdown_percent) + " %); baseline " +
-        ShortConfiguration(row.baseline) + " (" + FormatPercent(row.baseline_slowdown_percent) +
-        " %)");
+    say(prefix + ": best " + row.best.Label() + " " + FormatSeconds(row.best_seconds) +
+        " s; autotuned " + row.autotuned.Label() + " " + FormatSeconds(row.autotuned_seconds) +
+        " s (" + FormatPercent(row.autotuned_slowdown_percent) + " %); baseline " +
+        row.baseline.Label() + " (" + FormatPercent(row.baseline_slowdown_percent) + " %)");
     report.rows.push_back(row);
   }
   report.summary = Summarise(report.rows, training_seconds, options.steps);
   return report;
-}
-
-std::string ShortConfiguration(const exec::Configuration& c) {
-  std::string text = "E=" + std::to_string(c.explicit_threads) +
-                     " I=" + std::to_string(c.implicit_threads) + " " + c.backend;
-  if (c.gpus > 0) text += " gpus=" + std::to_string(c.gpus);
-  return text;
 }
 
 std::vector<Table> TuningBenchmarkTables(const TuningBenchmarkReport& report) {
@@ -456,13 +456,12 @@ std::vector<Table> TuningBenchmarkTables(const TuningBenchmarkReport& report) {
   for (const auto& r : report.rows) {
     rows.rows.push_back(
         {std::to_string(r.scenario.size), std::to_string(r.scenario.sparsity),
-         std::to_string(r.scenario.groups), std::to_string(r.configurations),
-         ShortConfiguration(r.best), FormatSeconds(r.best_seconds),
-         FormatPercent(r.best_spread_percent), ShortConfiguration(r.autotuned),
+         std::to_string(r.scenario.groups), std::to_string(r.configurations), r.best.Label(),
+         FormatSeconds(r.best_seconds), FormatPercent(r.best_spread_percent), r.autotuned.Label(),
          FormatSeconds(r.autotuned_predicted_seconds),
          FormatPercent(SlowdownPercent(r.autotuned_predicted_seconds, r.autotuned_seconds)),
          FormatSeconds(r.autotuned_seconds), FormatPercent(r.autotuned_slowdown_percent),
-         r.hit ? "yes" : "no", ShortConfiguration(r.baseline) + (r.baseline_in_space ? "" : " *"),
+         r.hit ? "yes" : "no", r.baseline.Label() + (r.baseline_in_space ? "" : " *"),
          FormatSeconds(r.baseline_seconds), FormatPercent(r.baseline_slowdown_percent)});
   }
   rows.notes.push_back("backends tried: " + [&] {

@@ -44,6 +44,7 @@ struct TuningBenchmarkOptions {
   int steps = 10;                // time steps of every validation run
   int repetitions = 3;           // normal-mode runs per configuration (the lowest counts)
   int training_repetitions = 3;  // timed calls per training job, at least
+  int training_passes = 2;       // times the training grid is timed (TrainingOptions::passes)
   // Per training job: more calls until it lasts this long. Longer than the training mode's
   // default (0.02 s) so that one moment of a shared machine's load cannot set a job's median.
   double training_min_seconds = 0.3;
@@ -140,9 +141,6 @@ TuningBenchmarkReport RunTuningBenchmark(const TuningBenchmarkOptions& options);
 
 // The per-scenario table and the summary table.
 std::vector<Table> TuningBenchmarkTables(const TuningBenchmarkReport& report);
-
-// "E=2 I=1 dense-blis".
-std::string ShortConfiguration(const exec::Configuration& configuration);
 
 }  // namespace gesim::tuning
 

@@ -1,11 +1,11 @@
-// The mechanism workload as `gesim run` drives it in simple mode: exec::MechanismWorkload with
+// The mechanism workload as the simple mode (simple_run.h) drives it: exec::MechanismWorkload with
 // the model's onFailure policy and the hooks the outputs need. With onFailure stop a failed
 // group stops the run (as the executor does); with continue every failure is kept for the
 // step's status and the run goes on from the last iterate. `after_initialise` runs once the
 // assembly at t = 0 is done (the trajectory's first row); step_status() is the status of the
 // step just finished (the first failed group of it, in DAG order), for the statistics.
-#ifndef GESIM_APPS_GESIM_RECORDED_MECHANISM_H_
-#define GESIM_APPS_GESIM_RECORDED_MECHANISM_H_
+#ifndef GESIM_TUNING_RECORDED_MECHANISM_H_
+#define GESIM_TUNING_RECORDED_MECHANISM_H_
 
 #include <functional>
 #include <string>
@@ -15,7 +15,7 @@
 #include "gesim/kinematics/simulation.h"
 #include "gesim/kinematics/system.h"
 
-namespace gesim::cli {
+namespace gesim::tuning {
 
 class RecordedMechanism final : public exec::Workload {
  public:
@@ -24,8 +24,9 @@ class RecordedMechanism final : public exec::Workload {
   std::string name() const override { return inner_.name(); }
   const std::vector<exec::GroupNode>& groups() const override { return inner_.groups(); }
   int step_count() const override { return inner_.step_count(); }
-  void Prepare(const std::vector<std::string>& backends, int implicit_threads) override {
-    inner_.Prepare(backends, implicit_threads);
+  void Prepare(const std::vector<std::string>& backends, int implicit_threads,
+               const std::vector<int>& devices) override {
+    inner_.Prepare(backends, implicit_threads, devices);
   }
   bool Initialise() override;
   void BeginStep() override { inner_.BeginStep(); }
@@ -51,6 +52,6 @@ class RecordedMechanism final : public exec::Workload {
   kinematics::StepStatus stopped_;
 };
 
-}  // namespace gesim::cli
+}  // namespace gesim::tuning
 
-#endif  // GESIM_APPS_GESIM_RECORDED_MECHANISM_H_
+#endif  // GESIM_TUNING_RECORDED_MECHANISM_H_

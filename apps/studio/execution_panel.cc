@@ -1,0 +1,176 @@
+#include "execution_panel.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QDateTime>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMetaObject>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTimer>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <exception>
+
+namespace gesim::studio {
+
+namespace {
+
+// "12.3 s", "4:05", "1:02:03".
+QString Duration(double seconds) {
+  if (seconds < 60.0) return QStringLiteral("%1 s").arg(seconds, 0, 'f', 1);
+  const auto total = static_cast<qint64>(seconds + 0.5);
+  const qint64 h = total / 3600, m = total / 60 % 60, s = total % 60;
+  const QString ms =
+      QStringLiteral("%1:%2").arg(m, h > 0 ? 2 : 1, 10, QChar('0')).arg(s, 2, 10, QChar('0'));
+  return h > 0 ? QStringLiteral("%1:%2").arg(h).arg(ms) : ms;
+}
+
+}  // namespace
+
+ExecutionPanel::ExecutionPanel(QWidget* parent)
+    : QWidget(parent),
+      mode_(new QComboBox),
+      run_(new QToolButton),
+      cancel_(new QPushButton(tr("Cancel"))),
+      progress_(new QProgressBar),
+      elapsed_(new QLabel),
+      remaining_(new QLabel),
+      log_(new QPlainTextEdit),
+      timer_(new QTimer(this)) {
+  setObjectName("executionPanel");
+  mode_->setObjectName("executionMode");
+  mode_->addItem(tr("config's mode"), QString());
+  for (const char* m : {"simple", "normal", "training", "autotuning"}) {
+    mode_->addItem(QString::fromLatin1(m), QString::fromLatin1(m));
+  }
+  mode_->setToolTip(tr("The execution mode (docs/tuning.md); by default the model's config mode"));
+  run_->setObjectName("executionRun");
+  run_->setText(tr("Run"));
+  cancel_->setObjectName("executionCancel");
+  cancel_->setEnabled(false);
+  progress_->setObjectName("executionProgress");
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
+  progress_->setFormat(QStringLiteral("%v / %m"));
+  elapsed_->setObjectName("executionElapsed");
+  remaining_->setObjectName("executionRemaining");
+  elapsed_->setText(tr("elapsed: -"));
+  remaining_->setText(tr("remaining: -"));
+  log_->setObjectName("executionLog");
+  log_->setReadOnly(true);
+  log_->setLineWrapMode(QPlainTextEdit::NoWrap);
+
+  auto* controls = new QHBoxLayout;
+  controls->addWidget(new QLabel(tr("Mode:")));
+  controls->addWidget(mode_);
+  controls->addWidget(run_);
+  controls->addWidget(cancel_);
+  controls->addWidget(progress_, 1);
+  controls->addWidget(elapsed_);
+  controls->addWidget(remaining_);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+  layout->addLayout(controls);
+  layout->addWidget(log_, 1);
+
+  timer_->setInterval(100);
+  connect(timer_, &QTimer::timeout, this, &ExecutionPanel::Poll);
+  connect(cancel_, &QPushButton::clicked, this, &ExecutionPanel::Cancel);
+}
+
+// The worker's destructor (a member) cancels and joins; nothing else may run after the widgets
+// are gone, so stop the timer first.
+ExecutionPanel::~ExecutionPanel() { timer_->stop(); }
+
+void ExecutionPanel::SetRunAction(QAction* action) { run_->setDefaultAction(action); }
+
+QString ExecutionPanel::mode() const { return mode_->currentData().toString(); }
+
+void ExecutionPanel::set_mode(const QString& mode) {
+  const int index = mode_->findData(mode);
+  if (index >= 0) mode_->setCurrentIndex(index);
+}
+
+bool ExecutionPanel::Start(const model::Model& model, const QString& file) {
+  if (running()) {
+    AppendLine(tr("a run is going already; cancel it first"));
+    return false;
+  }
+  RunPlan plan;
+  try {
+    plan = PlanRun(model, file.toStdString(), mode().toStdString());
+  } catch (const std::exception& e) {
+    AppendLine(tr("error: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  plan_database_ = QString::fromStdString(plan.database);
+  plan_out_dir_ = QString::fromStdString(plan.out_dir);
+  AppendLine(tr("--- %1: run started").arg(QDateTime::currentDateTime().toString(Qt::ISODate)));
+  // The worker wakes the panel from its thread with a queued call: the panel outlives the
+  // thread (its member worker_ joins it), and Qt drops calls queued to a deleted object.
+  if (!worker_.Start(model, file.toStdString(), plan, [this] {
+        QMetaObject::invokeMethod(this, &ExecutionPanel::Poll, Qt::QueuedConnection);
+      })) {
+    return false;
+  }
+  running_ = true;
+  clock_.start();
+  progress_->setRange(0, 0);  // busy until the plan is known
+  elapsed_->setText(tr("elapsed: 0.0 s"));
+  remaining_->setText(tr("remaining: -"));
+  cancel_->setEnabled(true);
+  mode_->setEnabled(false);
+  timer_->start();
+  emit RunningChanged(true);
+  return true;
+}
+
+void ExecutionPanel::Cancel() {
+  if (!running()) return;
+  worker_.Cancel();
+  AppendLine(tr("cancel requested"));
+  cancel_->setEnabled(false);
+}
+
+QString ExecutionPanel::LogText() const { return log_->toPlainText(); }
+
+void ExecutionPanel::AppendLine(const QString& line) { log_->appendPlainText(line); }
+
+void ExecutionPanel::Poll() {
+  if (!running_) return;
+  RunWorker::Snapshot s = worker_.Poll();
+  for (const auto& line : s.new_lines) AppendLine(QString::fromStdString(line));
+  const double elapsed = static_cast<double>(clock_.elapsed()) / 1000.0;
+  elapsed_->setText(tr("elapsed: %1").arg(Duration(elapsed)));
+  if (s.planned > 0) {
+    progress_->setRange(0, s.planned);
+    progress_->setValue(std::min(s.done, s.planned));
+    if (s.done > 0 && s.done < s.planned) {
+      remaining_->setText(
+          tr("remaining: %1").arg(Duration(elapsed * (s.planned - s.done) / s.done)));
+    } else if (s.done >= s.planned) {
+      remaining_->setText(tr("remaining: 0.0 s"));
+    }
+  }
+  if (!s.finished) return;
+  running_ = false;
+  timer_->stop();
+  if (progress_->maximum() == 0) progress_->setRange(0, 1);  // never learned its plan
+  last_ok_ = s.ok;
+  last_cancelled_ = s.cancelled;
+  AppendLine(s.cancelled ? tr("--- cancelled after %1").arg(Duration(elapsed))
+             : s.ok      ? tr("--- finished in %1").arg(Duration(elapsed))
+                         : tr("--- failed after %1").arg(Duration(elapsed)));
+  cancel_->setEnabled(false);
+  mode_->setEnabled(true);
+  emit RunningChanged(false);
+  // A run that failed before anything was stored leaves no database to open.
+  emit RunFinished(QFileInfo::exists(plan_database_) ? plan_database_ : QString(), plan_out_dir_);
+}
+
+}  // namespace gesim::studio

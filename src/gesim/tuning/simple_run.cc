@@ -1,0 +1,324 @@
+#include "gesim/tuning/simple_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "gesim/core/atomic_file.h"
+#include "gesim/core/error.h"
+#include "gesim/core/version.h"
+#include "gesim/exec/backend_choice.h"
+#include "gesim/output/machine_json.h"
+#include "gesim/output/run_statistics.h"
+#include "gesim/output/run_summary.h"
+#include "gesim/output/trajectory_recorder.h"
+#include "gesim/store/database.h"
+#include "gesim/tuning/machine_fingerprint.h"
+#include "gesim/tuning/recorded_mechanism.h"
+#include "gesim/tuning/run_record.h"
+
+#ifndef GESIM_BUILD_TYPE
+#define GESIM_BUILD_TYPE "unknown"
+#endif
+
+namespace gesim::tuning {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point from) {
+  return std::chrono::duration<double>(Clock::now() - from).count();
+}
+
+// A trajectory bigger than this is refused before anything is computed.
+constexpr double kMaxTrajectoryBytes = 4.0 * 1024 * 1024 * 1024;
+
+void CreateFolder(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    throw InputError(dir + ": cannot create the output folder: " +
+                     (ec ? ec.message() : std::string("a file of that name exists")) +
+                     "; choose another with --out DIR");
+  }
+}
+
+// Only a run that was not cancelled is stored: the database keeps complete runs.
+bool Store(const RunnableModel& model, const exec::ExecutionResult& result,
+           const SimpleRunOptions& options) {
+  if (options.database.empty() || result.cancelled) return false;
+  store::Database db = store::Database::Open(options.database, ThisMachineFingerprint());
+  db.StoreModel(model.record());
+  db.InsertRun(MakeRunRecord(model, result, "simple", "", 0));
+  return true;
+}
+
+SimpleRunOutcome RunMechanism(const RunnableModel& model, const SimpleRunOptions& options) {
+  const kinematics::System& system = *model.system();
+  const std::string& file = model.file();
+  const std::string& dir = options.out_dir;
+  const std::string csv_path = (std::filesystem::path(dir) / "trajectory.csv").string();
+  const std::string summary_path = (std::filesystem::path(dir) / "summary.json").string();
+  CreateFolder(dir);
+
+  const bool stop = system.settings().stop_on_failure;
+  RecordedMechanism workload(system, stop);
+  const int steps = workload.step_count();
+  {
+    output::TrajectoryRecorder probe(system, 0);
+    const double bytes = 8.0 * (steps + 1.0) * probe.columns();
+    if (bytes > kMaxTrajectoryBytes) {
+      throw Error(file + ": the trajectory would take " + std::to_string(bytes / 1e9) +
+                  " GB of memory; write only the outputs (--set trajectory=outputs), or fewer "
+                  "steps (--set tIncr=...)");
+    }
+  }
+  output::TrajectoryRecorder recorder(system, steps);
+  output::RunStatistics statistics(system);
+  if (options.on_start) {
+    options.on_start(steps, system.settings().t_end.value, system.settings().t_incr.value);
+  }
+
+  bool stopped = false;
+  kinematics::StepStatus stop_status;
+  auto on_failure_step = [&](const kinematics::StepStatus& status) {
+    if (options.on_failure) {
+      SimpleRunFailure f;
+      f.step = status.step;
+      f.time = status.time;
+      f.group =
+          status.group >= 0 ? system.groups()[static_cast<std::size_t>(status.group)].name : "";
+      f.kind = output::FailureKindName(status.failure);
+      f.residual = status.residual;
+      f.message = status.Describe(system);
+      options.on_failure(f);
+    }
+    if (stop) {
+      stopped = true;
+      stop_status = status;
+    }
+  };
+  workload.after_initialise = [&](const kinematics::StepStatus& status) {
+    statistics.Observe(workload.simulation(), status);
+    if (!status.ok()) on_failure_step(status);
+    if (!stopped) recorder.Record(workload.simulation());
+  };
+
+  exec::ExecutionOptions exec_options;
+  exec_options.configuration = options.configuration;
+  exec_options.allow_oversubscription = options.allow_oversubscription;
+  exec_options.cancel = options.cancel;
+  // After every step, on the calling thread: nothing here allocates unless a step fails.
+  exec_options.after_step = [&](int step) {
+    const kinematics::Simulation& sim = workload.simulation();
+    const kinematics::StepStatus& status = workload.step_status();
+    statistics.Observe(sim, status);
+    if (!status.ok()) on_failure_step(status);
+    recorder.Record(sim);
+    if (options.on_step) options.on_step(step, sim.time());
+  };
+  const exec::ExecutionResult result = exec::Execute(workload, exec_options);
+  if (!result.ok && !stopped) {
+    const kinematics::StepStatus status = workload.stop_status();
+    statistics.Observe(workload.simulation(), status);
+    on_failure_step(status);
+    stopped = true;
+    stop_status = status;
+  }
+
+  output::RunSummary summary = output::SummarizeRun(system, workload.simulation(), statistics, file,
+                                                    workload.solver_names());
+  summary.timings.check_s = options.check_seconds;
+  summary.timings.initialise_s = options.compile_seconds + result.initialise_seconds;
+  summary.timings.loop_s = result.wall_seconds;
+  summary.configuration.mode = "simple";
+  summary.configuration.explicit_threads = result.explicit_threads_used;
+  summary.configuration.implicit_threads = result.implicit_threads_used;
+
+  SimpleRunOutcome outcome;
+  outcome.cancelled = result.cancelled;
+  outcome.steps_planned = steps;
+  outcome.summary_path = summary_path;
+  outcome.stored = Store(model, result, options);
+
+  if (stopped || result.cancelled) {
+    summary.status = "stopped";
+    std::error_code ec;
+    std::filesystem::remove(csv_path, ec);  // a stale trajectory must not pass for this run's
+    output::WriteSummaryJson(summary, summary_path);
+    if (stopped && !result.cancelled) outcome.failure = stop_status.Describe(system);
+  } else {
+    const auto write_start = Clock::now();
+    recorder.WriteCsv(csv_path);
+    summary.timings.write_s = Seconds(write_start);
+    summary.trajectory = "trajectory.csv";
+    summary.status = summary.failures_total > 0 ? "failures" : "ok";
+    if (summary.failures_total > 0) outcome.first_failure = summary.failures.front().message;
+    output::WriteSummaryJson(summary, summary_path);
+    outcome.trajectory_path = csv_path;
+  }
+  outcome.status = summary.status;
+  outcome.steps_completed = summary.steps_completed;
+  outcome.failures = summary.failures_total;
+  outcome.result = result;
+  return outcome;
+}
+
+// summary.json of a synthetic run: the scenario, per group its matrices, backend and routine
+// timings, the configuration and the machine (docs/cli.md).
+std::string SyntheticSummary(const RunnableModel& model, const SimpleRunOptions& options,
+                             const exec::ExecutionResult& r, const std::string& status) {
+  using nlohmann::ordered_json;
+  const synthetic::SyntheticSystem& system = *model.synthetic_system();
+  const model::Scenario& s = system.scenario();
+  ordered_json groups = ordered_json::array();
+  const auto& nodes = model.groups();
+  for (std::size_t g = 0; g < nodes.size(); ++g) {
+    ordered_json predecessors = ordered_json::array();
+    for (int p : nodes[g].predecessors) {
+      predecessors.push_back(nodes[static_cast<std::size_t>(p)].name);
+    }
+    ordered_json routines = ordered_json::object();
+    if (g < r.group_times.size()) {
+      for (int k = 0; k < kRoutineCount; ++k) {
+        const auto i = static_cast<std::size_t>(k);
+        if (r.group_times[g].calls[i] == 0) continue;
+        routines[ToString(static_cast<Routine>(k))] = {{"seconds", r.group_times[g].seconds[i]},
+                                                       {"calls", r.group_times[g].calls[i]}};
+      }
+    }
+    groups.push_back({{"name", nodes[g].name},
+                      {"size", nodes[g].size},
+                      {"sparsity", nodes[g].sparsity},
+                      {"level", nodes[g].level},
+                      {"terminal", nodes[g].terminal},
+                      {"predecessors", predecessors},
+                      {"backend", g < r.backends.size() ? r.backends[g] : ""},
+                      {"wall_s", g < r.group_wall_seconds.size() ? r.group_wall_seconds[g] : 0.0},
+                      {"routines", routines}});
+  }
+  ordered_json backends = ordered_json::array();
+  for (std::size_t g = 0; g < nodes.size() && g < r.backends.size(); ++g) {
+    backends.push_back({{"group", nodes[g].name}, {"backend", r.backends[g]}});
+  }
+  const double per_step = r.steps > 0 ? r.wall_seconds / r.steps : 0.0;
+  ordered_json routines = ordered_json::array();
+  for (const auto& name : s.routines) routines.push_back(name);
+  const ordered_json out = {
+      {"gesim", {{"version", kVersion}, {"build_type", GESIM_BUILD_TYPE}}},
+      {"status", status},
+      {"model", {{"name", model.name()}, {"file", model.file()}, {"synthetic", true}}},
+      {"scenario",
+       {{"numSG", s.num_sg},
+        {"dimT", s.dim_t},
+        {"dimSG", s.dim_sg},
+        {"sparsity", s.sparsity},
+        {"nIntIter", s.n_int_iter},
+        {"pattern", synthetic::ToString(s.pattern)},
+        {"routines", routines},
+        {"seed", s.seed}}},
+      {"steps", model.step_count()},
+      {"steps_completed", r.steps},
+      {"t_end", system.settings().t_end.value},
+      {"t_incr", system.settings().t_incr.value},
+      {"groups", groups},
+      {"failure", r.ok ? nullptr : ordered_json(r.failure)},
+      {"timings",
+       {{"check_s", options.check_seconds},
+        {"initialise_s", options.compile_seconds + r.initialise_seconds},
+        {"loop_s", r.wall_seconds},
+        {"us_per_step", per_step * 1e6},
+        {"steps_per_second", per_step > 0.0 ? 1.0 / per_step : 0.0}}},
+      {"configuration",
+       {{"mode", "simple"},
+        {"key", r.configuration.Key()},
+        {"explicit_threads", r.configuration.explicit_threads},
+        {"implicit_threads", r.configuration.implicit_threads},
+        {"explicit_threads_used", r.explicit_threads_used},
+        {"implicit_threads_used", r.implicit_threads_used},
+        {"backend", r.configuration.backend},
+        {"gpus", r.configuration.gpus},
+        {"backends", backends}}},
+      {"machine", output::MachineJson()},
+      {"trajectory", nullptr}};
+  return out.dump(2) + "\n";
+}
+
+SimpleRunOutcome RunSynthetic(const RunnableModel& model, const SimpleRunOptions& options) {
+  const std::string summary_path =
+      (std::filesystem::path(options.out_dir) / "summary.json").string();
+  CreateFolder(options.out_dir);
+  const synthetic::SyntheticSystem& system = *model.synthetic_system();
+  const int steps = model.step_count();
+  const double t_incr = system.settings().t_incr.value;
+  if (options.on_start) options.on_start(steps, system.settings().t_end.value, t_incr);
+
+  const auto workload = model.MakeWorkload();
+  exec::ExecutionOptions exec_options;
+  exec_options.configuration = options.configuration;
+  exec_options.allow_oversubscription = options.allow_oversubscription;
+  exec_options.cancel = options.cancel;
+  exec_options.after_step = [&](int step) {
+    if (options.on_step) options.on_step(step, step * t_incr);
+  };
+  const exec::ExecutionResult result = exec::Execute(*workload, exec_options);
+  const std::string status = result.ok && !result.cancelled ? "ok" : "stopped";
+  if (!result.ok && options.on_failure) {
+    SimpleRunFailure f;
+    f.step = result.steps + 1;
+    f.time = (result.steps + 1) * t_incr;
+    f.kind = "failure";
+    f.message = result.failure;
+    options.on_failure(f);
+  }
+  WriteFileAtomically(summary_path, SyntheticSummary(model, options, result, status));
+
+  SimpleRunOutcome outcome;
+  outcome.status = status;
+  outcome.cancelled = result.cancelled;
+  if (!result.ok) outcome.failure = result.failure;
+  outcome.steps_planned = steps;
+  outcome.steps_completed = result.steps;
+  outcome.failures = result.ok ? 0 : 1;
+  outcome.summary_path = summary_path;
+  outcome.stored = Store(model, result, options);
+  outcome.result = result;
+  return outcome;
+}
+
+}  // namespace
+
+exec::Configuration SimpleConfiguration(const RunnableModel& model, const SimpleChoices& choices) {
+  const model::RunConfig& config = model.model().config;
+  exec::Configuration c;
+  c.explicit_threads =
+      choices.threads ? choices.threads->first : std::max(1, config.explicit_threads);
+  c.implicit_threads =
+      choices.threads ? choices.threads->second : std::max(1, config.implicit_threads);
+  const exec::BackendChoice choice =
+      exec::BackendChoice::Parse(!choices.backends.empty() || config.backend.empty()
+                                     ? choices.backends
+                                     : std::vector<std::string>{config.backend});
+  choice.Validate(model.groups());
+  c.backend = choice.ToString();
+  c.gpus = choices.gpus ? *choices.gpus : config.gpus;
+  exec::GpuInterface interface = exec::GpuInterface::kDevice;
+  if (choices.gpu_interface) {
+    interface = *choices.gpu_interface;
+  } else if (!exec::ParseGpuInterface(config.gpu_interface, &interface)) {
+    interface = exec::GpuInterface::kDevice;
+  }
+  c.gpu_interface = interface;
+  return c;
+}
+
+SimpleRunOutcome RunSimple(const RunnableModel& model, const SimpleRunOptions& options) {
+  return model.synthetic() ? RunSynthetic(model, options) : RunMechanism(model, options);
+}
+
+}  // namespace gesim::tuning

@@ -1,0 +1,89 @@
+// The simple mode (docs/tuning.md): one run of one configuration through the executor, with
+// its results folder. A mechanism keeps its trajectory (DIR/trajectory.csv) and
+// DIR/summary.json; a synthetic scenario writes DIR/summary.json (its timings). With a
+// database a finished run is stored (one transaction); a cancelled one is not, so the database
+// holds only complete runs. `gesim run --mode simple` and gesim-studio's Execute both call
+// RunSimple; what they print or show comes from the callbacks and the outcome.
+#ifndef GESIM_TUNING_SIMPLE_RUN_H_
+#define GESIM_TUNING_SIMPLE_RUN_H_
+
+#include <atomic>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gesim/exec/configuration.h"
+#include "gesim/exec/executor.h"
+#include "gesim/tuning/runnable_model.h"
+
+namespace gesim::tuning {
+
+// A failed step, as the progress reporter writes it.
+struct SimpleRunFailure {
+  int step = 0;
+  double time = 0.0;
+  std::string group;  // "" when no group is known (a synthetic failure)
+  std::string kind;   // output::FailureKindName, or "failure"
+  double residual = 0.0;
+  std::string message;
+};
+
+struct SimpleRunOptions {
+  exec::Configuration configuration;
+  bool allow_oversubscription = false;
+  std::string out_dir;           // the results folder (created when missing)
+  std::string database;          // "" : nothing stored
+  double check_seconds = 0.0;    // recorded in summary.json
+  double compile_seconds = 0.0;  // recorded in summary.json (with the initialisation)
+  // Checked between steps; a cancelled run is not stored and writes no trajectory.
+  const std::atomic<bool>* cancel = nullptr;
+  // Once, before the first step: the steps planned, tEnd and tIncr.
+  std::function<void(int steps, double t_end, double t_incr)> on_start;
+  // After every step, on the calling thread (keep it cheap: it runs inside the step loop).
+  std::function<void(int step, double time)> on_step;
+  // Every failed step (the one that stops the run too).
+  std::function<void(const SimpleRunFailure&)> on_failure;
+};
+
+struct SimpleRunOutcome {
+  // "ok", "failures" (continued past failed steps) or "stopped" (a failure that stopped the
+  // run, or a cancel).
+  std::string status;
+  bool cancelled = false;
+  std::string failure;        // why a stopped (not cancelled) run stopped
+  std::string first_failure;  // the first failed step's message when status is "failures"
+  int steps_planned = 0;
+  int steps_completed = 0;
+  long failures = 0;  // failed steps
+  exec::ExecutionResult result;
+  std::string summary_path;     // DIR/summary.json (always written)
+  std::string trajectory_path;  // DIR/trajectory.csv; "" when none was written
+  bool stored = false;          // in `database`
+  bool ok() const { return status == "ok" || status == "failures"; }
+};
+
+// What the caller chooses over the model's config section (the CLI's --threads, --backend,
+// --gpus, --gpu-interface); unset or empty: the config's.
+struct SimpleChoices {
+  std::optional<std::pair<int, int>> threads;  // explicit x implicit
+  std::vector<std::string> backends;           // BackendChoice::Parse texts
+  std::optional<int> gpus;
+  std::optional<exec::GpuInterface> gpu_interface;
+};
+
+// The configuration of a simple run: `choices`, else the config section's threads, backend,
+// GPUs and GPU interface (1x1, dense-small, 0 and device when unset). Throws UsageError for a
+// backend that names a group the model lacks.
+exec::Configuration SimpleConfiguration(const RunnableModel& model,
+                                        const SimpleChoices& choices = {});
+
+// Runs `model` once. Throws InputError when the folder cannot be made, Error when the
+// trajectory would not fit in memory, UsageError for a configuration this machine cannot run;
+// numerical failures and cancels come back in the outcome.
+SimpleRunOutcome RunSimple(const RunnableModel& model, const SimpleRunOptions& options);
+
+}  // namespace gesim::tuning
+
+#endif  // GESIM_TUNING_SIMPLE_RUN_H_

@@ -1,0 +1,133 @@
+#include "gesim/tuning/simple_run.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "gesim/core/error.h"
+#include "gesim/tuning/machine_fingerprint.h"
+#include "gesim/tuning/tuning_test_support.h"
+
+namespace gesim::tuning {
+namespace {
+
+std::size_t StoredRuns(const std::string& path) {
+  store::Database db = store::Database::Open(path, ThisMachineFingerprint());
+  return db.Runs({}).size();
+}
+
+// The slider-crank over 10 steps (milliseconds).
+model::Model SmallMechanism() {
+  model::Model m = mechanisms::MakeMechanism("slider-crank");
+  m.settings.t_incr = 0.01;
+  m.settings.t_end = 0.1;
+  return m;
+}
+
+int LineCount(const std::string& path) {
+  std::ifstream in(path);
+  int lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  return lines;
+}
+
+TEST(SimpleRun, AScenarioRunsEveryStepWritesItsSummaryAndIsStoredOnce) {
+  const std::string folder = FreshTestFolder();
+  const RunnableModel model = RunnableModel::Compile(TinyScenario(2, 8, 6, 5), folder + "/t.yaml");
+  SimpleRunOptions options;
+  options.out_dir = folder + "/out";
+  options.database = folder + "/gesim.db";
+  int planned = 0;
+  int last_step = 0;
+  int calls = 0;
+  options.on_start = [&](int steps, double, double) { planned = steps; };
+  options.on_step = [&](int step, double) {
+    last_step = step;
+    ++calls;
+  };
+  const SimpleRunOutcome outcome = RunSimple(model, options);
+  EXPECT_EQ(outcome.status, "ok");
+  EXPECT_TRUE(outcome.ok());
+  EXPECT_FALSE(outcome.cancelled);
+  EXPECT_EQ(planned, 5);
+  EXPECT_EQ(outcome.steps_planned, 5);
+  EXPECT_EQ(outcome.steps_completed, 5);
+  EXPECT_EQ(last_step, 5);
+  EXPECT_EQ(calls, 5);
+  EXPECT_TRUE(std::filesystem::exists(outcome.summary_path));
+  EXPECT_TRUE(outcome.trajectory_path.empty());  // a scenario has no trajectory
+  EXPECT_TRUE(outcome.stored);
+  EXPECT_EQ(StoredRuns(options.database), 1u);
+}
+
+TEST(SimpleRun, AMechanismWritesOneTrajectoryRowPerStepAndTheStart) {
+  const std::string folder = FreshTestFolder();
+  const RunnableModel model = RunnableModel::Compile(SmallMechanism(), folder + "/m.yaml");
+  SimpleRunOptions options;
+  options.out_dir = folder + "/out";
+  const SimpleRunOutcome outcome = RunSimple(model, options);
+  ASSERT_EQ(outcome.status, "ok") << outcome.failure;
+  EXPECT_FALSE(outcome.stored);  // no database given
+  ASSERT_EQ(outcome.trajectory_path, options.out_dir + "/trajectory.csv");
+  // A header, t = 0, then one row per step.
+  EXPECT_EQ(LineCount(outcome.trajectory_path), outcome.steps_planned + 2);
+  EXPECT_EQ(outcome.steps_completed, model.step_count());
+}
+
+TEST(SimpleRun, ACancelledRunIsNotStoredAndLeavesNoTrajectory) {
+  const std::string folder = FreshTestFolder();
+  const RunnableModel model = RunnableModel::Compile(SmallMechanism(), folder + "/m.yaml");
+  SimpleRunOptions options;
+  options.out_dir = folder + "/out";
+  options.database = folder + "/gesim.db";
+  // A first, finished run leaves a trajectory that the cancelled one must remove.
+  ASSERT_EQ(RunSimple(model, options).status, "ok");
+  std::atomic<bool> cancel{false};
+  options.cancel = &cancel;
+  options.on_step = [&](int step, double) {
+    if (step == 2) cancel = true;
+  };
+  const SimpleRunOutcome outcome = RunSimple(model, options);
+  EXPECT_TRUE(outcome.cancelled);
+  EXPECT_EQ(outcome.status, "stopped");
+  EXPECT_FALSE(outcome.ok());
+  EXPECT_EQ(outcome.steps_completed, 2);
+  EXPECT_FALSE(outcome.stored);
+  EXPECT_TRUE(outcome.trajectory_path.empty());
+  EXPECT_FALSE(std::filesystem::exists(options.out_dir + "/trajectory.csv"));
+  EXPECT_TRUE(std::filesystem::exists(outcome.summary_path));
+  EXPECT_EQ(StoredRuns(options.database), 1u);  // the first run only
+}
+
+TEST(SimpleRun, TheConfigurationIsTheConfigSectionsUnlessTheCallerChooses) {
+  model::Model m = TinyScenario();
+  m.config.explicit_threads = 2;
+  m.config.backend = "terminal=sparse-klu";
+  m.config.gpu_interface = "host-solve";
+  const RunnableModel model = RunnableModel::Compile(m, "t.yaml");
+  const exec::Configuration configured = SimpleConfiguration(model);
+  EXPECT_EQ(configured.explicit_threads, 2);
+  EXPECT_EQ(configured.implicit_threads, 1);
+  EXPECT_EQ(configured.backend, "dense-small,terminal=sparse-klu");  // the canonical text
+  EXPECT_EQ(configured.gpus, 0);
+  EXPECT_EQ(configured.gpu_interface, exec::GpuInterface::kHostSolve);
+
+  SimpleChoices choices;
+  choices.threads = std::pair<int, int>{1, 2};
+  choices.backends = {"dense-lapack"};
+  choices.gpu_interface = exec::GpuInterface::kDevice;
+  const exec::Configuration chosen = SimpleConfiguration(model, choices);
+  EXPECT_EQ(chosen.explicit_threads, 1);
+  EXPECT_EQ(chosen.implicit_threads, 2);
+  EXPECT_EQ(chosen.backend, "dense-lapack");
+  EXPECT_EQ(chosen.gpu_interface, exec::GpuInterface::kDevice);
+
+  choices.backends = {"nosuchgroup=dense-small"};
+  EXPECT_THROW(SimpleConfiguration(model, choices), UsageError);
+}
+
+}  // namespace
+}  // namespace gesim::tuning
