@@ -13,7 +13,8 @@ find_package(Qt6 REQUIRED COMPONENTS Charts)
 
 add_library(gesim_studio_widgets STATIC
             dag_layout.cc group_graph.cc model_checker.cc model_edit_command.cc document.cc
-            new_model.cc group_tree.cc scripts_form.cc graph_view.cc messages_panel.cc
+            new_model.cc group_tree.cc scripts_form.cc scenario_form.cc graph_view.cc
+            messages_panel.cc
             main_window.cc)
 # The results browser (docs/studio.md, "Results").
 target_sources(gesim_studio_widgets PRIVATE
@@ -44,7 +45,7 @@ install(TARGETS gesim_studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The tests set QT_QPA_PLATFORM=offscreen themselves (studio_test_app.h), so they need no display.
 gesim_add_test(studio_test
                SOURCES studio_test_app.cc dag_layout_test.cc group_graph_test.cc document_test.cc
-                       scripts_form_test.cc new_model_test.cc
+                       scripts_form_test.cc scenario_form_test.cc new_model_test.cc
                        main_window_test.cc screenshot_test.cc
                        results_browser_test.cc
                        model_actions_test.cc element_text_test.cc edit_actions_test.cc

@@ -23,6 +23,7 @@
 #include "messages_panel.h"
 #include "new_model.h"
 #include "results_browser.h"
+#include "scenario_form.h"
 #include "scripts_form.h"
 #include "view_state.h"
 
@@ -40,6 +41,7 @@ MainWindow::MainWindow(QWidget* parent)
   setObjectName("mainWindow");
   work_area_->addTab(group_tree_, tr("Groups"));
   work_area_->addTab(scripts_form_, tr("Scripts && config"));
+  work_area_->addTab(new ScenarioForm(&document_), tr("Scenario"));
   work_area_->addTab(results_browser_, tr("Results"));
   connect(results_browser_, &ResultsBrowser::Message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 10000); });

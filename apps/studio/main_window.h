@@ -1,8 +1,8 @@
 // The main window of gesim-studio: the toolbar (New, Open, Save, Save As, Undo, Redo, Check,
 // Execute, Add, Remove, Delete model), the work area (groups with their elements; scripts and
-// config; results), the graph view, the Messages panel and the Execution dock, all showing one
-// Document. The coherence check runs after every change; Execute is enabled only while the
-// model is coherent and nothing runs: it runs a copy of the model on a worker thread in the
+// config; scenario; results), the graph view, the Messages panel and the Execution dock, all
+// showing one Document. The coherence check runs after every change; Execute is enabled only while
+// the model is coherent and nothing runs: it runs a copy of the model on a worker thread in the
 // Execution dock (execution_panel.h), whose finished runs open in the Results tab.
 #ifndef GESIM_APPS_STUDIO_MAIN_WINDOW_H_
 #define GESIM_APPS_STUDIO_MAIN_WINDOW_H_
