@@ -282,9 +282,10 @@ void ResultsBrowser::Reload() {
                    std::move(config_rows));
 
     QList<ResultsTableModel::Row> sample_rows;
-    for (const TrainingSampleRow& s : db_->TrainingSamples()) {
-      sample_rows.append({Q(s.machine), Q(s.job), Q(s.routine), s.size, s.sparsity, Q(s.pattern),
-                          Q(s.backend), s.implicit_threads, s.concurrent, s.calls,
+    for (const TrainingSampleRow& row : db_->TrainingSamples()) {
+      const store::TrainingSample& s = row.sample;
+      sample_rows.append({Q(row.machine), Q(row.job), Q(s.routine), s.size, s.sparsity,
+                          Q(s.pattern), Q(s.backend), s.implicit_threads, s.concurrent, s.calls,
                           NumberCell(s.seconds)});
     }
     table(Table::kTrainingSamples)

@@ -201,15 +201,16 @@ std::vector<TrainingSampleRow> ResultsDatabase::TrainingSamples() const {
     TrainingSampleRow t;
     t.machine = query.Text(0);
     t.job = query.Text(1);
-    t.routine = query.Text(2);
-    t.size = query.Int(3);
-    t.sparsity = query.Int(4);
-    t.pattern = query.Text(5);
-    t.backend = query.Text(6);
-    t.implicit_threads = query.Int(7);
-    t.concurrent = query.Int(8);
-    t.calls = query.Int(9);
-    t.seconds = query.Double(10);
+    store::TrainingSample& s = t.sample;
+    s.routine = query.Text(2);
+    s.size = query.Int(3);
+    s.sparsity = query.Int(4);
+    s.pattern = query.Text(5);
+    s.backend = query.Text(6);
+    s.implicit_threads = query.Int(7);
+    s.concurrent = query.Int(8);
+    s.calls = query.Int(9);
+    s.seconds = query.Double(10);
     rows.push_back(std::move(t));
   }
   return rows;

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "gesim/store/database.h"
+
 namespace gesim::store {
 class SqliteConnection;
 }
@@ -61,15 +63,7 @@ struct GroupTimingRow {
 struct TrainingSampleRow {
   std::string machine;  // hostname
   std::string job;
-  std::string routine;
-  int size = 0;
-  int sparsity = 0;
-  std::string pattern;
-  std::string backend;
-  int implicit_threads = 1;
-  int concurrent = 1;
-  int calls = 0;
-  double seconds = 0.0;  // per call
+  store::TrainingSample sample;
 };
 
 // Unset fields select everything; scenario "" selects the mechanism runs (no scenario).
