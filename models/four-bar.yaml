@@ -24,4 +24,4 @@ outputs:
   - {name: rocker_angle, kind: angle, a: ex, b: [D, C]}
   - {name: C_x, kind: coordinate, point: C, axis: x}
   - {name: C_y, kind: coordinate, point: C, axis: y}
-settings: {tEnd: 1, tIncr: 0.001, absoluteTolerance: 1e-12, relativeTolerance: 1e-12, residualTolerance: 1e-10, maxIterations: 25, onFailure: stop, trajectory: coordinates}
+settings: {tEnd: 1, tIncr: 0.001, absoluteTolerance: 0, relativeTolerance: 1e-13, residualTolerance: 0, maxIterations: 25, onFailure: stop, trajectory: coordinates}

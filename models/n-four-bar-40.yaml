@@ -258,4 +258,4 @@ outputs:
   - {name: crank_angle, kind: angle, a: ex, b: [A0, B0]}
   - {name: tip_x, kind: coordinate, point: B40, axis: x}
   - {name: tip_y, kind: coordinate, point: B40, axis: y}
-settings: {tEnd: 1, tIncr: 0.001, absoluteTolerance: 1e-12, relativeTolerance: 1e-12, residualTolerance: 1e-10, maxIterations: 25, onFailure: stop, trajectory: coordinates}
+settings: {tEnd: 1, tIncr: 0.001, absoluteTolerance: 0, relativeTolerance: 1e-13, residualTolerance: 0, maxIterations: 25, onFailure: stop, trajectory: coordinates}

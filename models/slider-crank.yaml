@@ -23,4 +23,4 @@ connections:
   - {from: crank, to: rod}
 outputs:
   - {name: piston, kind: coordinate, point: C, axis: x}
-settings: {tEnd: 1, tIncr: 0.001, absoluteTolerance: 1e-12, relativeTolerance: 1e-12, residualTolerance: 1e-10, maxIterations: 25, onFailure: stop, trajectory: coordinates}
+settings: {tEnd: 1, tIncr: 0.001, absoluteTolerance: 0, relativeTolerance: 1e-13, residualTolerance: 0, maxIterations: 25, onFailure: stop, trajectory: coordinates}

@@ -150,4 +150,4 @@ outputs:
   - {name: leg4_length, kind: distance, points: [A4, B4]}
   - {name: leg5_length, kind: distance, points: [A5, B5]}
   - {name: leg6_length, kind: distance, points: [A6, B6]}
-settings: {tEnd: 1, tIncr: 0.001, absoluteTolerance: 1e-12, relativeTolerance: 1e-12, residualTolerance: 1e-10, maxIterations: 25, onFailure: stop, trajectory: coordinates}
+settings: {tEnd: 1, tIncr: 0.001, absoluteTolerance: 0, relativeTolerance: 1e-13, residualTolerance: 0, maxIterations: 25, onFailure: stop, trajectory: coordinates}

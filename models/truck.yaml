@@ -90,4 +90,4 @@ outputs:
   - {name: axle2_right_deflection, kind: distance, points: [SR2, R2]}
   - {name: axle3_left_deflection, kind: distance, points: [SL3, L3]}
   - {name: axle3_right_deflection, kind: distance, points: [SR3, R3]}
-settings: {tEnd: 1, tIncr: 0.001, absoluteTolerance: 1e-12, relativeTolerance: 1e-12, residualTolerance: 1e-10, maxIterations: 25, onFailure: stop, trajectory: coordinates}
+settings: {tEnd: 1, tIncr: 0.001, absoluteTolerance: 0, relativeTolerance: 1e-13, residualTolerance: 0, maxIterations: 25, onFailure: stop, trajectory: coordinates}

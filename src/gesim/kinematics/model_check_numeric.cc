@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,7 @@ bool AllGroupJacobiansRegular(const SystemData& d, const std::vector<double>& q,
                               const std::vector<Jet>& slots) {
   for (size_t g = 0; g < d.groups.size(); ++g) {
     const GroupData& gd = d.group_data[g];
+    if (gd.pattern.rows != gd.pattern.cols) return false;  // redundant equations
     std::vector<double> jac(gd.pattern.nonzeros() + 1, 0.0);
     for (const Term& t : gd.terms) {
       const double c = t.coef * slots[t.slot].value;
@@ -76,6 +78,156 @@ bool AllGroupJacobiansRegular(const SystemData& d, const std::vector<double>& q,
     }
   }
   return true;
+}
+
+Diagnostic Warning(int line, const std::string& element, const std::string& message,
+                   const std::string& hint) {
+  Diagnostic d = Error(line, element, message, hint);
+  d.severity = Diagnostic::Severity::kWarning;
+  return d;
+}
+
+// An assembled configuration this far from the guesses (relative to the mechanism's size for a
+// point, to the vector's length for a vector) may be another assembly mode than the one drawn.
+constexpr double kFarFromGuess = 0.1;
+
+// Absolute tolerances that would stop Newton-Raphson this far short of full precision, relative
+// to the model's sizes, are worth a warning.
+constexpr double kLooseTolerance = 1e-13;
+
+// The diagonal of the box around every point (fixed ones and initial guesses); 1 without points.
+double MechanismSize(const SystemData& d) {
+  std::map<std::string, bool> is_point;
+  for (const model::Point& p : d.model.points) is_point[p.name] = true;
+  double low[3] = {1e300, 1e300, 1e300}, high[3] = {-1e300, -1e300, -1e300};
+  for (const Coordinate& c : d.coordinates) {
+    if (!is_point[c.element] || !std::isfinite(c.initial)) continue;
+    const int k = std::clamp(c.axis, 0, 2);
+    low[k] = std::min(low[k], c.initial);
+    high[k] = std::max(high[k], c.initial);
+  }
+  double size2 = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    if (high[k] >= low[k]) size2 += (high[k] - low[k]) * (high[k] - low[k]);
+  }
+  return size2 > 0.0 ? std::sqrt(size2) : 1.0;
+}
+
+// The equations of group g that do not hold at x (residual beyond rounding relative to the
+// size of their terms), as "NAME (line N), ...", with the largest residual.
+std::string UnsatisfiedEquations(const SystemData& d, const GroupInfo& g,
+                                 const std::vector<double>& x, const std::vector<Jet>& slots) {
+  // Each term's size at q, or at the coordinates' scales (the mechanism's size for points, 1 for
+  // vectors) when that is larger, as the simulation measures it.
+  const double size_of_points = MechanismSize(d);
+  std::map<std::string, bool> is_point;
+  for (const model::Point& p : d.model.points) is_point[p.name] = true;
+  const auto scale = [&](int c) {
+    return c < d.dimension && is_point[d.coordinates[c].element] ? size_of_points : 1.0;
+  };
+  std::string names;
+  double largest = 0.0;
+  for (int e : g.equations) {
+    double phi = 0.0, size = 0.0;
+    for (const RawTerm& t : d.equation_terms[e]) {
+      const double v = RawTermValue(t, slots[t.slot].value, x.data());
+      phi += v;
+      const double c = std::abs(t.coef * slots[t.slot].value);
+      size +=
+          std::max(std::abs(v), c * (t.square ? scale(t.a) * scale(t.a) : scale(t.a) * scale(t.b)));
+    }
+    largest = std::max(largest, std::abs(phi));
+    if (size > 0.0 && std::abs(phi) > 1e-8 * size) {
+      names += (names.empty() ? "" : ", ") + d.equations[e].name +
+               (d.equations[e].line > 0 ? " (line " + std::to_string(d.equations[e].line) + ")"
+                                        : std::string());
+    }
+  }
+  return "unsatisfied: " + (names.empty() ? std::string("none beyond rounding") : names) +
+         "; largest residual " + Number(largest);
+}
+
+// Warnings for an explicit residualTolerance or absoluteTolerance that is loose for the model's
+// sizes: both are absolute, so they mean a different accuracy for every choice of units.
+void CheckAbsoluteTolerances(const SystemData& d, Diagnostics& out) {
+  const model::Settings& s = d.model.settings;
+  double shortest = MechanismSize(d);  // the smallest length the model is built from
+  for (const model::Constraint& c : d.model.constraints) {
+    if (c.kind == model::Constraint::Kind::kDistance && c.length.value > 0.0) {
+      shortest = std::min(shortest, c.length.value);
+    }
+  }
+  const int line = s.where.line;
+  if (s.residual_tolerance.value > 0.0) {
+    // A distance equation |PQ|^2 - L^2 is of size L^2, a unit vector's of size 1.
+    const double size = std::min(1.0, shortest * shortest);
+    const double relative = s.residual_tolerance.value / size;
+    if (relative > kLooseTolerance) {
+      out.push_back(
+          Warning(line, "settings",
+                  "residualTolerance " + Number(s.residual_tolerance.value) +
+                      " is an absolute bound on ||Phi||; this model has equations of size " +
+                      Number(size) + " (its shortest length is " + Number(shortest) +
+                      "), so Newton-Raphson may stop at a relative accuracy of " + Number(relative),
+                  "remove residualTolerance (0, the default, relies on the unit-free step test and "
+                  "gives full double precision)"));
+    }
+  }
+  if (s.absolute_tolerance.value > 0.0 &&
+      s.absolute_tolerance.value / shortest > 1e3 * kLooseTolerance) {
+    out.push_back(
+        Warning(line, "settings",
+                "absoluteTolerance " + Number(s.absolute_tolerance.value) +
+                    " is a length; this model's shortest length is " + Number(shortest) +
+                    ", so velocities may be accurate to only " +
+                    Number(s.absolute_tolerance.value / shortest) + " relative",
+                "remove absoluteTolerance (0, the default: relativeTolerance measures the step "
+                "against the mechanism's own sizes)"));
+  }
+}
+
+// A warning when the assembled configuration lies far from the initial guesses of some point
+// or vector: it may be another assembly mode than the one the user drew.
+void CheckAssemblyDistance(const System& system, std::span<const double> q, Diagnostics& out) {
+  const SystemData& d = system.data();
+  const double size = MechanismSize(d);
+  std::map<std::string, bool> is_point;
+  for (const model::Point& p : d.model.points) is_point[p.name] = true;
+  std::map<std::string, double> moved2, length2;
+  std::vector<std::string> order;
+  for (int c = 0; c < d.dimension; ++c) {
+    const Coordinate& co = d.coordinates[c];
+    if (co.fixed) continue;
+    if (!moved2.count(co.element)) order.push_back(co.element);
+    moved2[co.element] += (q[c] - co.initial) * (q[c] - co.initial);
+    length2[co.element] += co.initial * co.initial;
+  }
+  std::string far;
+  double farthest = kFarFromGuess, distance = 0.0;
+  for (const std::string& element : order) {
+    const double scale = is_point[element] ? size : std::max(std::sqrt(length2[element]), 1e-300);
+    const double relative = std::sqrt(moved2[element]) / scale;
+    if (relative > farthest) {
+      farthest = relative;
+      far = element;
+      distance = std::sqrt(moved2[element]);
+    }
+  }
+  if (far.empty()) return;
+  int line = 0;
+  for (const auto* list : {&d.model.points, &d.model.vectors}) {
+    for (const model::Point& p : *list) {
+      if (p.name == far) line = p.where.line;
+    }
+  }
+  const bool point = is_point[far];
+  out.push_back(Warning(
+      line, far,
+      "the configuration assembled at t = 0 lies " + Number(distance) +
+          " from the initial guess of " + (point ? "point '" : "vector '") + far + "' (" +
+          std::to_string(static_cast<int>(std::lround(100.0 * farthest))) + " % of " +
+          (point ? "the mechanism's size" : "its length") + ")",
+      "check the assembly mode: give initial guesses (at:) nearer the configuration you mean"));
 }
 
 }  // namespace
@@ -125,6 +277,16 @@ Diagnostics CheckNumerics(const model::Model& model) {
   std::string first_redundant;
   int first_redundant_line = 0;
   if (!(groups_ok && nu == nc + drivers && AllGroupJacobiansRegular(d, q, slots))) {
+    // The rank where it matters: at the assembled configuration when the model assembles
+    // (guesses are rough, and near a special position they may have any rank), else at the guess.
+    std::vector<double> at = q;
+    if (groups_ok) {
+      const System system = System::Compile(model, "");
+      Simulation sim(system);
+      if (sim.Initialise().ok()) {
+        for (int c = 0; c < d.dimension; ++c) at[c] = sim.positions()[c];
+      }
+    }
     // Jacobian of the constraints (drivers excluded) with respect to the unknowns.
     std::vector<int> column(d.dimension + 1, -1);
     for (int k = 0; k < nu; ++k) column[unknowns[k]] = k;
@@ -133,8 +295,8 @@ Diagnostics CheckNumerics(const model::Model& model) {
       for (const RawTerm& t : d.equation_terms[constraints[r]]) {
         const double c = t.coef * slots[t.slot].value;
         // A square c (q_a - q_b)^2 has the derivatives 2 c (q_a - q_b) and its negative.
-        const double da = t.square ? 2.0 * c * (q[t.a] - q[t.b]) : c * q[t.b];
-        const double db = t.square ? -da : c * q[t.a];
+        const double da = t.square ? 2.0 * c * (at[t.a] - at[t.b]) : c * at[t.b];
+        const double db = t.square ? -da : c * at[t.a];
         if (column[t.a] >= 0) jac(r, column[t.a]) += da;
         if (column[t.b] >= 0) jac(r, column[t.b]) += db;
       }
@@ -159,6 +321,10 @@ Diagnostics CheckNumerics(const model::Model& model) {
       basis.push_back(row / left);
     }
     rank = static_cast<int>(basis.size());
+    // Consistent redundancy (the drivers match the true mobility, and the model assembles) is a
+    // warning: the mechanism runs, its groups solved in the least-squares sense. Otherwise the
+    // redundant constraints are the first thing to fix.
+    const bool runs = groups_ok && drivers == nu - rank;
     for (const auto& el : order) {
       int line = 0;
       for (const auto& e : d.equations) {
@@ -170,13 +336,24 @@ Diagnostics CheckNumerics(const model::Model& model) {
       }
       redundant_lines.push_back(el + (line > 0 ? ", line " + std::to_string(line) : ""));
       const int k = redundant[el];
-      out.push_back(Error(line, el,
-                          "constraint '" + el + "' is redundant: " +
-                              (k == 1 ? std::string("its equation depends")
-                                      : std::to_string(k) + " of its equations depend") +
-                              " linearly on the constraints before it (at the initial guess)",
-                          "remove it, or replace it by a condition the other constraints do not "
-                          "already impose"));
+      const std::string what = "constraint '" + el + "' is redundant: " +
+                               (k == 1 ? std::string("its equation depends")
+                                       : std::to_string(k) + " of its equations depend") +
+                               " linearly on the constraints before it (at the " +
+                               (at == q ? "initial guess" : "assembled configuration") + ")";
+      if (runs) {
+        out.push_back(Warning(line, el,
+                              what + "; the mechanism still has mobility " +
+                                  std::to_string(nu - rank) +
+                                  ", so its group is solved in the least-squares sense and the "
+                                  "dependent equations are checked at every step",
+                              "nothing to do for a mechanism over-constrained by design; "
+                              "removing the constraint saves work"));
+      } else {
+        out.push_back(Error(line, el, what,
+                            "remove it, or replace it by a condition the other constraints do "
+                            "not already impose"));
+      }
     }
   }
   const int mobility = nu - rank;
@@ -195,7 +372,7 @@ Diagnostics CheckNumerics(const model::Model& model) {
         std::to_string(mobility) + " (" + std::to_string(nu) +
         " unknown coordinates, constraint Jacobian of rank " + std::to_string(rank) + ")";
     std::string hint;
-    if (!redundant_lines.empty()) {
+    if (!redundant_lines.empty() && drivers < mobility) {
       // Each redundant row raises the mobility by one: adding drivers would hide the fault.
       line = first_redundant_line;
       element = first_redundant;
@@ -223,11 +400,15 @@ Diagnostics CheckNumerics(const model::Model& model) {
     }
   }
 
+  CheckAbsoluteTolerances(d, out);
+
   // Assembly at t = 0 from the initial guesses.
   System system = System::Compile(model, "");
   Simulation sim(system);
   const StepStatus st = sim.Initialise();
-  if (!st.ok()) {
+  if (st.ok() || st.failure == StepStatus::Failure::kBranchFlip) {
+    CheckAssemblyDistance(system, sim.positions(), out);
+  } else {
     const SystemData& sd = system.data();
     const GroupInfo& g = sd.groups[st.group];
     // The group's equation farthest from zero at the last iterate.
@@ -272,16 +453,24 @@ Diagnostics CheckNumerics(const model::Model& model) {
         case StepStatus::Failure::kNonFinite:
           what = "NaN or Inf after " + std::to_string(st.iterations) + " iterations";
           break;
+        case StepStatus::Failure::kInconsistent:
+          what = "its redundant equations conflict, they cannot all hold at once (" +
+                 UnsatisfiedEquations(sd, g, x, s0) + ")";
+          break;
         default:
           what = "no convergence after " + std::to_string(st.iterations) + " iterations";
           break;
       }
+      const bool conflict = st.failure == StepStatus::Failure::kInconsistent;
       out.push_back(Error(line, g.name,
                           "the initial configuration does not assemble at t = 0: group '" + g.name +
                               "': " + what + ", residual " + Number(st.residual) + worst_text,
-                          "move the initial guesses (at:) closer to an assembled configuration, "
-                          "or check the lengths and the drivers' values at t = 0 (the loop may "
-                          "not close at t = 0)"));
+                          conflict ? "the over-constrained structure cannot assemble: make the "
+                                     "conflicting constraints agree (lengths, axes), or remove "
+                                     "the redundant ones"
+                                   : "move the initial guesses (at:) closer to an assembled "
+                                     "configuration, or check the lengths and the drivers' values "
+                                     "at t = 0 (the loop may not close at t = 0)"));
     }
   }
   return out;

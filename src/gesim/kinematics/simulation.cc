@@ -4,17 +4,40 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 #include <type_traits>
+#include <unordered_map>
 
 #include "gesim/kinematics/system_data.h"
 #include "gesim/linalg/dense_lu.h"
+#include "gesim/linalg/dense_qr.h"
 
 namespace gesim::kinematics {
 
 namespace {
 
-// Newton iterations allowed when assembling from the initial guesses, which may be rough.
-constexpr int kMinInitialIterations = 50;
+// Newton iterations allowed when assembling from the initial guesses, which may be rough and
+// whose steps are limited (below).
+constexpr int kMinInitialIterations = 100;
+
+// A Newton step's rounding floor relative to the coordinate it changes: steps this small cannot be
+// told from the rounding of q itself, whatever the tolerances.
+constexpr double kRoundingFloor = 8.0 * std::numeric_limits<double>::epsilon();
+
+// A step that stopped shrinking (more than half the previous one) at this size relative to the
+// coordinate scales is rounding noise of the solve, not progress: the group has converged as far
+// as its conditioning allows.
+constexpr double kStagnationStep = 1e-11;
+
+// Assembly from the initial guesses: the longest step, relative to the coordinate scales (a tenth
+// of the mechanism's size for points, of the vector's length for vectors), and the smallest
+// damping factor tried before giving up.
+constexpr double kMaxAssemblyStep = 0.1;
+
+// A group with redundant equations whose residual, relative to the size of each equation's
+// terms, exceeds this after convergence has equations that are no longer consistent.
+constexpr double kInconsistent = 1e-8;
+constexpr double kMinDamping = 1.0 / 65536.0;
 
 // The untimed twin of RoutineTimer: SolveGroup is compiled twice, so the untimed path (Step,
 // the benchmarks) carries no clock reads and no branches for timing.
@@ -30,8 +53,11 @@ struct GroupState {
   std::unique_ptr<linalg::LinearSolver> solver;
   std::vector<double> jacobian;  // nnz + 1: the last entry absorbs terms of non-own coordinates
   std::vector<double> rhs;
-  std::vector<double> base;  // ConstantPart
-  int sign = 0;              // determinant sign at the last converged step; 0 before the first
+  std::vector<double> base;   // ConstantPart
+  std::vector<double> delta;  // the Newton step while a damped assembly tries fractions of it
+  std::vector<double> start;  // the own unknowns where that step starts
+  std::vector<double> row_value, row_size;  // redundant groups: Phi_r and the size of its terms
+  int sign = 0;  // determinant sign at the last converged step; 0 before the first
 };
 
 class SimulationState {
@@ -47,23 +73,112 @@ class SimulationState {
     stats.assign(d.groups.size(), GroupStats{});
     for (size_t g = 0; g < d.groups.size(); ++g) {
       GroupState& gs = groups[g];
-      if (solvers) {
-        gs.solver = solvers(d.groups[g], d.group_data[g].pattern);
+      const linalg::SparsityPattern& pattern = d.group_data[g].pattern;
+      if (pattern.rows != pattern.cols) {
+        // Redundant constraints: only a rank-revealing least-squares solver applies.
+        gs.solver = std::make_unique<linalg::DenseQr>();
+      } else if (solvers) {
+        gs.solver = solvers(d.groups[g], pattern);
       } else {
         gs.solver = std::make_unique<linalg::DenseLu>();
       }
-      gs.solver->Analyse(d.group_data[g].pattern);
-      gs.jacobian.assign(d.group_data[g].pattern.nonzeros() + 1, 0.0);
-      gs.rhs.assign(d.groups[g].unknowns.size(), 0.0);
-      gs.base.assign(d.groups[g].unknowns.size(), 0.0);
+      gs.solver->Analyse(pattern);
+      gs.jacobian.assign(pattern.nonzeros() + 1, 0.0);
+      gs.rhs.assign(d.groups[g].equations.size(), 0.0);
+      gs.base.assign(d.groups[g].equations.size(), 0.0);
+      if (pattern.rows != pattern.cols) {
+        gs.row_value.assign(pattern.rows, 0.0);
+        gs.row_size.assign(pattern.rows, 0.0);
+      }
+      gs.delta.assign(d.groups[g].unknowns.size(), 0.0);
+      gs.start.assign(d.groups[g].unknowns.size(), 0.0);
     }
     const model::Settings& s = d.model.settings;
     dt = s.t_incr.value;
     steps = dt > 0.0 ? static_cast<int>(std::lround(s.t_end.value / dt)) : 0;
-    abs_tol = s.absolute_tolerance.value;
-    rel_tol = s.relative_tolerance.value;
     res_tol = s.residual_tolerance.value;
     max_iterations = s.max_iterations;
+    scale = CoordinateScales(d);
+    inverse_scale.resize(scale.size());
+    step_threshold.resize(scale.size());
+    for (size_t c = 0; c < scale.size(); ++c) {
+      inverse_scale[c] = 1.0 / scale[c];
+      step_threshold[c] = s.relative_tolerance.value * scale[c] + s.absolute_tolerance.value;
+    }
+  }
+
+  // The size each coordinate is measured against, so that the step test means the same whatever
+  // the model's units. A point coordinate: the size of its group's part of the mechanism (the
+  // diagonal of the box around the points its group's equations use: its own, its predecessors'
+  // and fixed ones), or of the whole mechanism when that box is empty (a group of one point
+  // driven alone). Local, not global, so that one loop of a long chain is not measured against the
+  // whole chain's length. A vector coordinate: the vector's length at its initial guess. Index
+  // `dimension` (the sentinel) has scale 1.
+  static std::vector<double> CoordinateScales(const SystemData& d) {
+    std::vector<char> is_point(d.coordinates.size() + 1, 0);
+    {
+      std::unordered_map<std::string, bool> point;
+      for (const model::Point& p : d.model.points) point[p.name] = true;
+      for (size_t c = 0; c < d.coordinates.size(); ++c) {
+        is_point[c] = point.count(d.coordinates[c].element) ? 1 : 0;
+      }
+    }
+    const auto box_diagonal = [&](const auto& coordinates) {
+      constexpr double kInf = std::numeric_limits<double>::infinity();
+      double low[3] = {kInf, kInf, kInf}, high[3] = {-kInf, -kInf, -kInf};
+      for (int c : coordinates) {
+        if (c < 0 || c >= d.dimension || !is_point[c]) continue;
+        const double x = d.coordinates[c].initial;
+        if (!std::isfinite(x)) continue;
+        const int k = std::clamp(d.coordinates[c].axis, 0, 2);
+        low[k] = std::min(low[k], x);
+        high[k] = std::max(high[k], x);
+      }
+      double size2 = 0.0;
+      for (int i = 0; i < 3; ++i) {
+        if (high[i] >= low[i]) size2 += (high[i] - low[i]) * (high[i] - low[i]);
+      }
+      return std::sqrt(size2);
+    };
+    std::vector<int> all(d.coordinates.size());
+    for (size_t c = 0; c < all.size(); ++c) all[c] = static_cast<int>(c);
+    double mechanism = box_diagonal(all);
+    if (!(mechanism > 0.0)) {
+      for (size_t c = 0; c < d.coordinates.size(); ++c) {
+        if (is_point[c]) mechanism = std::max(mechanism, std::abs(d.coordinates[c].initial));
+      }
+    }
+    if (!(mechanism > 0.0) || !std::isfinite(mechanism)) mechanism = 1.0;
+
+    std::vector<double> scales(d.coordinates.size() + 1, 1.0);
+    std::unordered_map<std::string, double> vector_length2;
+    for (const Coordinate& c : d.coordinates) {
+      if (std::isfinite(c.initial)) vector_length2[c.element] += c.initial * c.initial;
+    }
+    for (size_t c = 0; c < d.coordinates.size(); ++c) {
+      if (!is_point[c]) {
+        const double length = std::sqrt(vector_length2[d.coordinates[c].element]);
+        scales[c] = length > 0.0 && std::isfinite(length) ? length : 1.0;
+      } else {
+        scales[c] = mechanism;  // fixed point coordinates, and groups' below
+      }
+    }
+    std::vector<int> used;
+    for (size_t g = 0; g < d.groups.size(); ++g) {
+      used.clear();
+      for (const auto* terms : {&d.group_data[g].terms, &d.group_data[g].squares}) {
+        for (const Term& t : *terms) {
+          used.push_back(t.a);
+          used.push_back(t.b);
+        }
+      }
+      const double size = box_diagonal(used);
+      if (!(size > 0.0) || !std::isfinite(size)) continue;
+      for (int c : d.groups[g].unknowns) {
+        if (is_point[c]) scales[c] = size;
+      }
+    }
+    return scales;
   }
 
   // The terms of group g that use none of its unknowns, summed (constant during its Newton
@@ -145,6 +260,43 @@ class SimulationState {
     return std::isfinite(sum) ? norm : std::numeric_limits<double>::quiet_NaN();
   }
 
+  // ||Phi_g||_inf at the current q (returned), and in `relative` the largest |Phi_r| relative to
+  // the sum of the magnitudes of row r's terms (at q or at the coordinates' scales, whichever is
+  // larger): what rounding alone leaves is a few epsilon.
+  double RedundantResidual(int g, double* relative) {
+    const GroupData& gd = d_.group_data[g];
+    GroupState& gs = groups[g];
+    const int m = static_cast<int>(gs.rhs.size());
+    const double* x = q.data();
+    std::vector<double>& residual_value = gs.row_value;
+    std::vector<double>& residual_size = gs.row_size;
+    std::fill(residual_value.begin(), residual_value.end(), 0.0);
+    std::fill(residual_size.begin(), residual_size.end(), 0.0);
+    for (const auto* list : {&gd.terms, &gd.squares}) {
+      const bool square = list == &gd.squares;
+      for (const Term& t : *list) {
+        const double c = t.coef * slots[t.slot].value;
+        const double dq = x[t.a] - x[t.b];
+        const double v = c * (square ? dq * dq : x[t.a] * x[t.b]);
+        residual_value[t.row] += v;
+        // The term's size at the coordinates' scales too: a term that vanishes at the solution
+        // (u.x = 0) still has the rounding of its scale.
+        const double sized =
+            std::abs(c) * (square ? scale[t.a] * scale[t.a] : scale[t.a] * scale[t.b]);
+        residual_size[t.row] += std::max(std::abs(v), sized);
+      }
+    }
+    double norm = 0.0;
+    *relative = 0.0;
+    for (int r = 0; r < m; ++r) {
+      norm = std::max(norm, std::abs(residual_value[r]));
+      if (residual_size[r] > 0.0) {
+        *relative = std::max(*relative, std::abs(residual_value[r]) / residual_size[r]);
+      }
+    }
+    return norm;
+  }
+
   // -(dPhi/dt) with the group's own velocities zero: the velocity right-hand side.
   void VelocityRhs(int g) {
     const GroupData& gd = d_.group_data[g];
@@ -191,8 +343,10 @@ class SimulationState {
   }
 
   // Positions (Newton-Raphson), then velocities and accelerations of group g; with kTimed, each
-  // basic routine is timed into `times` (not null).
-  template <bool kTimed>
+  // basic routine is timed into `times` (not null). With kDamped (the assembly from the initial
+  // guesses), each Newton step is limited and damped so that the group assembles into the
+  // configuration nearest its guesses rather than wherever an undamped step lands.
+  template <bool kTimed, bool kDamped = false>
   StepStatus SolveGroup(int g, int iteration_limit, RoutineTimes* times) {
     using Timer = SectionTimer<kTimed>;
     const GroupInfo& info = d_.groups[g];
@@ -203,11 +357,11 @@ class SimulationState {
     st.step = step;
     const int n = static_cast<int>(info.unknowns.size());
     const int* own = info.unknowns.data();
-    bool small_step = false;
     {
       Timer timer(times, Routine::kAssembly);
       ConstantPart(g);
     }
+    double previous_step = std::numeric_limits<double>::infinity();
     for (int iter = 0;; ++iter) {
       double residual;
       {
@@ -225,23 +379,74 @@ class SimulationState {
       } catch (const linalg::NonFiniteInputError&) {
         return Fail(st, StepStatus::Failure::kNonFinite);
       }
-      // The factorisation now belongs to the current q: if it is the solution, velocities and
-      // accelerations below use the Jacobian at the converged position.
-      if (residual <= res_tol || small_step) break;
+      // An exact solution (or one within an absolute residual tolerance the model asks for)
+      // needs no step: the factorisation belongs to the solution.
+      if (residual <= res_tol) break;
       if (iter >= iteration_limit) return Fail(st, StepStatus::Failure::kNoConvergence);
       {
         Timer timer(times, Routine::kSolve);
         gs.solver->Solve(gs.rhs);
       }
-      double step_norm = 0.0, q_norm = 0.0, sum = 0.0;
-      for (int k = 0; k < n; ++k) {
-        q[own[k]] += gs.rhs[k];
-        step_norm = std::max(step_norm, std::abs(gs.rhs[k]));
-        q_norm = std::max(q_norm, std::abs(q[own[k]]));
-        sum += gs.rhs[k];
+      // Converged when the step is below the tolerance of every coordinate (relative to its
+      // scale: the criterion does not depend on the model's units) or at the rounding of q.
+      // The step is still taken, so that the result is one quadratic step past the tolerance;
+      // the factorisation at the point it starts from serves the velocity and acceleration
+      // solves, whose Jacobian then differs from the one at the result by that tiny step only.
+      bool small = true;
+      double scaled = 0.0, sum = 0.0;
+      if constexpr (kDamped) {
+        for (int k = 0; k < n; ++k) {
+          const double dq = gs.rhs[k];
+          const int c = own[k];
+          small = small && std::abs(dq) <= step_threshold[c] + kRoundingFloor * std::abs(q[c]);
+          scaled = std::max(scaled, std::abs(dq) * inverse_scale[c]);
+          sum += dq;
+        }
+        if (!std::isfinite(sum)) return Fail(st, StepStatus::Failure::kNonFinite);
+        if (!small && !DampedStep(g, scaled)) {
+          return Fail(st, StepStatus::Failure::kNoConvergence);
+        }
+        if (small) {
+          for (int k = 0; k < n; ++k) q[own[k]] += gs.rhs[k];
+        }
+      } else {
+        for (int k = 0; k < n; ++k) {
+          const double dq = gs.rhs[k];
+          const int c = own[k];
+          const double x = q[c] + dq;
+          q[c] = x;
+          small = small && std::abs(dq) <= step_threshold[c] + kRoundingFloor * std::abs(x);
+          scaled = std::max(scaled, std::abs(dq) * inverse_scale[c]);
+          sum += dq;
+        }
+        if (!std::isfinite(sum)) return Fail(st, StepStatus::Failure::kNonFinite);
       }
-      if (!std::isfinite(sum)) return Fail(st, StepStatus::Failure::kNonFinite);
-      small_step = step_norm <= abs_tol + rel_tol * q_norm;
+      st.iterations = iter + 1;
+      const bool converged = small || (scaled <= kStagnationStep && scaled > 0.5 * previous_step);
+      if (converged) {
+        // The assembly (once per run) refactorises at the result itself, so that the initial
+        // velocities and accelerations owe nothing to the last step.
+        if constexpr (kDamped) {
+          st.residual = Assemble(g);
+          if (!std::isfinite(st.residual)) return Fail(st, StepStatus::Failure::kNonFinite);
+          try {
+            gs.solver->Factorise({gs.jacobian.data(), gs.jacobian.size() - 1});
+          } catch (const linalg::SingularMatrixError&) {
+            return Fail(st, StepStatus::Failure::kSingularJacobian);
+          } catch (const linalg::NonFiniteInputError&) {
+            return Fail(st, StepStatus::Failure::kNonFinite);
+          }
+        }
+        break;
+      }
+      previous_step = scaled;
+    }
+    if (gs.rhs.size() > static_cast<size_t>(n)) {
+      // Redundant equations are satisfied by the least-squares solution only while they stay
+      // dependent: a residual that is not rounding means the mechanism left that family.
+      double worst = 0.0;
+      st.residual = RedundantResidual(g, &worst);
+      if (worst > kInconsistent) return Fail(st, StepStatus::Failure::kInconsistent);
     }
     GroupStats& gst = stats[g];
     gst.last_iterations = st.iterations;
@@ -282,6 +487,35 @@ class SimulationState {
     return st;
   }
 
+  // Takes a fraction of the Newton step gs.rhs (whose largest entry relative to its coordinate's
+  // scale is `scaled`) from the own unknowns of group g: at most kMaxAssemblyStep, and halved until
+  // the natural monotonicity test holds, i.e. the simplified Newton step at the new point (with
+  // the Jacobian factorised at the old one) is shorter than the step itself (Deuflhard's
+  // affine-invariant damping: it does not depend on how the equations are scaled). Returns false
+  // when no fraction down to kMinDamping passes; q is then where the step started.
+  bool DampedStep(int g, double scaled) {
+    GroupState& gs = groups[g];
+    const std::vector<int>& own = d_.groups[g].unknowns;
+    const int n = static_cast<int>(own.size());
+    for (int k = 0; k < n; ++k) {
+      gs.delta[k] = gs.rhs[k];
+      gs.start[k] = q[own[k]];
+    }
+    for (double lambda = std::min(1.0, kMaxAssemblyStep / scaled); lambda >= kMinDamping;
+         lambda *= 0.5) {
+      for (int k = 0; k < n; ++k) q[own[k]] = gs.start[k] + lambda * gs.delta[k];
+      if (!std::isfinite(Assemble(g))) continue;
+      gs.solver->Solve(gs.rhs);
+      double simplified = 0.0;
+      for (int k = 0; k < n; ++k) {
+        simplified = std::max(simplified, std::abs(gs.rhs[k]) * inverse_scale[own[k]]);
+      }
+      if (simplified <= (1.0 - 0.25 * lambda) * scaled) return true;
+    }
+    for (int k = 0; k < n; ++k) q[own[k]] = gs.start[k];
+    return false;
+  }
+
   StepStatus Fail(StepStatus st, StepStatus::Failure f) {
     st.failure = f;
     GroupStats& gst = stats[st.group];
@@ -294,14 +528,16 @@ class SimulationState {
     return st;
   }
 
-  // Solves every group in topological order at the current time.
-  StepStatus SolveAll(int iteration_limit, bool evaluate_slots) {
+  // Solves every group in topological order at the current time; `assembly` damps the steps
+  // (the assembly from the initial guesses).
+  StepStatus SolveAll(int iteration_limit, bool evaluate_slots, bool assembly = false) {
     if (evaluate_slots) d_.EvaluateSlots(time, slots.data());
     StepStatus first;  // on success: the largest iteration count and residual over the groups
     first.time = time;
     first.step = step;
     for (int g = 0; g < static_cast<int>(groups.size()); ++g) {
-      StepStatus st = SolveGroup<false>(g, iteration_limit, nullptr);
+      StepStatus st = assembly ? SolveGroup<false, true>(g, iteration_limit, nullptr)
+                               : SolveGroup<false>(g, iteration_limit, nullptr);
       if (st.ok()) {
         if (first.ok()) {
           first.iterations = std::max(first.iterations, st.iterations);
@@ -325,7 +561,10 @@ class SimulationState {
   int step = 0;
   double dt = 0.0;
   int steps = 0;
-  double abs_tol = 0.0, rel_tol = 0.0, res_tol = 0.0;
+  double res_tol = 0.0;
+  std::vector<double> scale;           // per coordinate (and the sentinel): CoordinateScales
+  std::vector<double> inverse_scale;   // 1 / scale
+  std::vector<double> step_threshold;  // relativeTolerance * scale + absoluteTolerance
   int max_iterations = 0;
 };
 
@@ -362,6 +601,13 @@ std::string StepStatus::Describe(const System& system) const {
       std::snprintf(buffer, sizeof buffer, "NaN or Inf after %d iterations, residual %.3g",
                     iterations, residual);
       break;
+    case Failure::kInconsistent:
+      std::snprintf(buffer, sizeof buffer,
+                    "its redundant equations cannot all hold (least-squares residual %.3g after "
+                    "%d iterations): the mechanism left the configurations where they are "
+                    "dependent, or they conflict",
+                    residual, iterations);
+      break;
   }
   return where + buffer;
 }
@@ -385,7 +631,8 @@ StepStatus Simulation::Initialise() {
   s.step = 0;
   for (auto& g : s.groups) g.sign = 0;
   for (auto& st : s.stats) st = GroupStats{};
-  return s.SolveAll(std::max(s.max_iterations, kMinInitialIterations), /*evaluate_slots=*/true);
+  return s.SolveAll(std::max(s.max_iterations, kMinInitialIterations), /*evaluate_slots=*/true,
+                    /*assembly=*/true);
 }
 
 void Simulation::BeginStep() {

@@ -27,7 +27,16 @@ namespace gesim::kinematics {
 // acceleration solves. A branch flip (the sign of det J_g changed since the previous step) is
 // reported after the whole step is solved; other failures stop the step at their group.
 struct StepStatus {
-  enum class Failure { kNone, kSingularJacobian, kNoConvergence, kBranchFlip, kNonFinite };
+  // kInconsistent: a group with redundant equations converged in the least-squares sense but
+  // they do not all hold (the residual is not rounding).
+  enum class Failure {
+    kNone,
+    kSingularJacobian,
+    kNoConvergence,
+    kBranchFlip,
+    kNonFinite,
+    kInconsistent
+  };
   Failure failure = Failure::kNone;
   int group = -1;  // group index (System::groups order)
   double time = 0.0;

@@ -261,10 +261,12 @@ TEST(Simulation, NoConvergenceWhenThePrescribedCoordinateLeavesTheCircle) {
 }
 
 TEST(Simulation, BranchFlipThroughTheDeadPointIsDetected) {
-  // C.x = cos t on the unit circle: the smooth solution C = (cos t, sin t) crosses y = 0 at
-  // t = pi, where det J = -2 y changes sign: the step after the crossing reports it.
-  const System system = System::Compile(
-      testing::CircleDriven(testing::Harmonic(0.0, 1.0, 1.0, M_PI / 2), {0.5, 0.8}, 4.0, 0.01));
+  // C.x = cos(t + pi/4) on the unit circle: the smooth solution C = (cos, sin)(t + pi/4) crosses
+  // y = 0 at t = 3 pi / 4, where det J = -2 y changes sign: the step after the crossing (t = 2.36)
+  // reports it. (It starts away from the dead point: there the Jacobian is singular, and the
+  // assembly's velocities and accelerations with it.)
+  const System system = System::Compile(testing::CircleDriven(
+      testing::Harmonic(0.0, 1.0, 1.0, 3.0 * M_PI / 4.0), {0.7, 0.7}, 4.0, 0.01));
   Simulation sim(system);
   ASSERT_TRUE(sim.Initialise().ok());
   StepStatus st;
@@ -273,11 +275,11 @@ TEST(Simulation, BranchFlipThroughTheDeadPointIsDetected) {
     if (!st.ok()) break;
   }
   ASSERT_EQ(st.failure, StepStatus::Failure::kBranchFlip) << st.Describe(system);
-  EXPECT_NEAR(st.time, 3.15, 1e-9);
-  EXPECT_EQ(st.step, 315);
+  EXPECT_NEAR(st.time, 2.36, 1e-9);
+  EXPECT_EQ(st.step, 236);
   EXPECT_EQ(st.group, 0);
   // The step still produced the solution on the new branch, and the run can go on.
-  EXPECT_NEAR(sim.positions()[system.FindCoordinate("C.y")], std::sin(3.15), 1e-10);
+  EXPECT_NEAR(sim.positions()[system.FindCoordinate("C.y")], std::sin(2.36 + M_PI / 4.0), 1e-10);
   EXPECT_TRUE(sim.Step().ok());
   const std::string text = st.Describe(system);
   EXPECT_NE(text.find("branch"), std::string::npos) << text;
@@ -380,9 +382,10 @@ TEST(Simulation, BeginStepAndSolveGroupByLevelEqualStep) {
 }
 
 // The timing hook changes nothing numerically, and its call counts follow the Newton
-// iterations: per group and step, iterations + 1 factorisations, iterations + 2 solves (Newton
-// steps, velocity, acceleration) and iterations + 4 assembly sections (constant part, each
-// Phi/J evaluation, the two right-hand sides).
+// iterations: per group and step, one factorisation per Phi/J evaluation, one more of those than
+// Newton steps only when the residual is exactly zero (no step needed), iterations + 2 solves
+// (Newton steps, velocity, acceleration) and 3 more assembly sections than factorisations
+// (constant part, the two right-hand sides).
 TEST(Simulation, TimedSolveGroupIsBitIdenticalAndCountsTheRoutines) {
   const System system = System::Compile(testing::SpatialBody());
   Simulation a(system), b(system);
@@ -411,9 +414,10 @@ TEST(Simulation, TimedSolveGroupIsBitIdenticalAndCountsTheRoutines) {
   for (size_t g = 0; g < times.size(); ++g) {
     const RoutineTimes& t = times[g];
     const auto calls = [&](Routine r) { return t.calls[static_cast<int>(r)]; };
-    EXPECT_EQ(calls(Routine::kFactorisation), iterations[g] + kSteps) << g;
+    EXPECT_GE(calls(Routine::kFactorisation), iterations[g]) << g;
+    EXPECT_LE(calls(Routine::kFactorisation), iterations[g] + kSteps) << g;
     EXPECT_EQ(calls(Routine::kSolve), iterations[g] + 2 * kSteps) << g;
-    EXPECT_EQ(calls(Routine::kAssembly), iterations[g] + 4 * kSteps) << g;
+    EXPECT_EQ(calls(Routine::kAssembly), calls(Routine::kFactorisation) + 3 * kSteps) << g;
     EXPECT_EQ(calls(Routine::kMultiply), 0) << g;
     EXPECT_EQ(calls(Routine::kAdd), 0) << g;
     EXPECT_GT(t.seconds[static_cast<int>(Routine::kFactorisation)], 0.0) << g;

@@ -711,11 +711,13 @@ void CompileGroups(SystemData& d) {
     }
   }
   for (const auto& g : raw) {
-    if (g.unknowns.size() != g.equations.size()) {
+    // More equations than unknowns is a group with redundant constraints (solved in the
+    // least-squares sense, docs/kinematics.md); fewer leaves unknowns undetermined.
+    if (g.unknowns.size() > g.equations.size()) {
       fail(g.line, g.name,
            "group '" + g.name + "' has " + std::to_string(g.unknowns.size()) +
-               " unknown coordinates and " + std::to_string(g.equations.size()) +
-               " equations; a group must be square");
+               " unknown coordinates and only " + std::to_string(g.equations.size()) +
+               " equations; a group needs an equation per unknown");
     }
   }
 
@@ -819,7 +821,9 @@ void CompileGroups(SystemData& d) {
     }
     GroupData gd;
     const int n = static_cast<int>(g.unknowns.size());
-    gd.pattern.rows = gd.pattern.cols = n;
+    const int rows = static_cast<int>(g.equations.size());  // > n with redundant constraints
+    gd.pattern.rows = rows;
+    gd.pattern.cols = n;
     gd.pattern.column_starts.assign(n + 1, 0);
     for (const auto& [col, row] : entries) {
       gd.pattern.column_starts[col + 1]++;
@@ -844,11 +848,11 @@ void CompileGroups(SystemData& d) {
     // Order: by class (both own, one own, none), then round-robin over the rows.
     auto order_terms = [&](std::vector<Term>& terms, int& own2, int& own1) {
       std::vector<std::tuple<int, int, int, int>> key;  // class, rank in row, row, index
-      std::vector<int> seen(3 * n, 0);
+      std::vector<int> seen(3 * rows, 0);
       for (size_t i = 0; i < terms.size(); ++i) {
         const Term& t = terms[i];
         const int cls = t.jb != dummy ? 0 : (t.ja != dummy ? 1 : 2);
-        key.emplace_back(cls, seen[cls * n + t.row]++, t.row, static_cast<int>(i));
+        key.emplace_back(cls, seen[cls * rows + t.row]++, t.row, static_cast<int>(i));
       }
       std::sort(key.begin(), key.end());
       std::vector<Term> sorted;

@@ -32,7 +32,8 @@ struct Equation {
 struct GroupInfo {
   std::string name;
   std::vector<int> unknowns;      // coordinate indices this group solves for
-  std::vector<int> equations;     // equation indices, as many as unknowns
+  std::vector<int> equations;     // equation indices, as many as unknowns, or more when some
+                                  // are redundant (a least-squares group)
   std::vector<int> predecessors;  // group indices (topological order), direct DAG parents
   int level = 0;                  // 0 for groups without predecessors; groups on one level are
                                   // independent

@@ -352,7 +352,7 @@ TEST(System, ErrorsNameTheLine) {
     model::Model m = testing::SliderCrank();
     m.groups[1].equations = {"rod", "slider", "crank"};
     m.groups[0].equations = {"phi"};
-    EXPECT_EQ(ExpectModelErrorLine(m, "square"), 40);
+    EXPECT_EQ(ExpectModelErrorLine(m, "equation per unknown"), 40);
   }
   {
     model::Model m = testing::SliderCrank();

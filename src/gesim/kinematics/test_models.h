@@ -203,7 +203,7 @@ inline model::Model SpatialBody() {
   m.points.push_back(MakePoint("Q", {0.4, 0.1, 0.95}, false, 14));
   m.points.push_back(MakePoint("G", {1.5, 0.0, 0.0}, true, 15));
   m.vectors.push_back(MakePoint("ez", {0.0, 0.0, 1.0}, true, 16));
-  m.points.push_back(MakePoint("S", {1.3, 0.6, 0.2}, false, 17));
+  m.points.push_back(MakePoint("S", {1.4, 0.8, 0.6}, false, 17));
   m.constraints.push_back(Unit("unit_u", "u", 20));
   m.constraints.push_back(Unit("unit_v", "v", 21));
   m.constraints.push_back(Unit("unit_w", "w", 22));

@@ -10,7 +10,7 @@ option(GESIM_WITH_MUMPS "Build the sparse-mumps backend (MUMPS, sequential build
 option(GESIM_WITH_CUDA
        "Build the gpu-dense, gpu-dense-host and gpu-batched backends (CUDA: cuSOLVER, cuBLAS)" ON)
 
-set(linalg_sources sparsity_pattern.cc linear_solver.cc dense_lu.cc permutation_parity.cc
+set(linalg_sources sparsity_pattern.cc linear_solver.cc dense_lu.cc dense_qr.cc permutation_parity.cc
                    batched_lu.cc batched_lu_solver.cc backend_registry.cc)
 set(linalg_private_deps)
 set(linalg_public_definitions)
@@ -194,7 +194,7 @@ if(linalg_openmp_sources)
 endif()
 
 gesim_add_test(linalg_test SOURCES sparsity_pattern_test.cc linear_solver_test.cc dense_lu_test.cc
-               permutation_parity_test.cc batched_lu_test.cc batched_lu_solver_test.cc
+               dense_qr_test.cc permutation_parity_test.cc batched_lu_test.cc batched_lu_solver_test.cc
                backend_registry_test.cc ${linalg_backend_tests}
                DEPS gesim::linalg Eigen3::Eigen)
 if(GESIM_CUDA_FOUND AND TARGET linalg_test)

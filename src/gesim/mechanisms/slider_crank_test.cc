@@ -124,6 +124,47 @@ TEST(SliderCrank, SpatialOtherGeometryHarmonicCrankFollowsTheClosedForm) {
                                 });
 }
 
+// Default settings give full double precision whatever the model's units: the same spatial
+// slider-crank in kilometres, metres and millimetres (lengths written in metres) is exact to the
+// same relative accuracy, against the closed form.
+TEST(SliderCrank, DefaultSettingsAreExactAtEveryScale) {
+  for (const double scale : {1e-3, 1.0, 1e3}) {
+    SCOPED_TRACE("scale " + Text(scale));
+    Slider s;
+    s.spatial = true;
+    s.crank *= scale;
+    s.rod *= scale;
+    s.offset *= scale;
+    s.offset_z *= scale;
+    const std::map<std::string, std::string> p = {
+        {"spatial", "true"},        {"crank", Text(s.crank)},       {"rod", Text(s.rod)},
+        {"offset", Text(s.offset)}, {"offset-z", Text(s.offset_z)}, {"tilt", Text(s.tilt)}};
+    const kinematics::System system = kinematics::System::Compile(MakeMechanism("slider-crank", p));
+    const int cx = system.FindCoordinate("C.x");
+    ASSERT_GE(cx, 0);
+    kinematics::Simulation sim(system);
+    kinematics::StepStatus status = sim.Initialise();
+    ASSERT_TRUE(status.ok()) << status.Describe(system);
+    // Scales of the piston's position, velocity and acceleration (2 pi rad/s crank).
+    const double position = s.rod, velocity = s.crank * 2.0 * kPi;
+    const double acceleration = s.crank * 4.0 * kPi * kPi;
+    double worst_q = 0.0, worst_v = 0.0, worst_a = 0.0;
+    for (int k = 0; k <= sim.step_count(); ++k) {
+      if (k > 0) {
+        status = sim.Step();
+        ASSERT_TRUE(status.ok()) << status.Describe(system);
+      }
+      const HyperDual x = Piston(s, OneRevolutionPerSecond(sim.time()));
+      worst_q = std::max(worst_q, std::abs(sim.positions()[cx] - x.value()) / position);
+      worst_v = std::max(worst_v, std::abs(sim.velocities()[cx] - x.first()) / velocity);
+      worst_a = std::max(worst_a, std::abs(sim.accelerations()[cx] - x.second()) / acceleration);
+    }
+    EXPECT_LE(worst_q, 1e-14);
+    EXPECT_LE(worst_v, 1e-12);
+    EXPECT_LE(worst_a, 1e-10);
+  }
+}
+
 TEST(SliderCrank, RefusesARodTooShortAndBadValues) {
   try {
     MakeMechanism("slider-crank", {{"rod", "0.11"}});

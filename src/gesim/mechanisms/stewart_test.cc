@@ -180,6 +180,61 @@ TEST(Stewart, OtherGeometryAndMotionFollowThePrescribedPose) {
   ExpectInverseKinematics(s, {{"t-end", "0.5"}, {"t-incr", "0.002"}, {"leg-max", "1.7"}});
 }
 
+// Default settings give full double precision whatever the model's units: the platform built in
+// millimetres, metres and kilometres (lengths written in metres) follows its closed form to the
+// same relative accuracy.
+TEST(Stewart, DefaultSettingsAreExactAtEveryScale) {
+  for (const double scale : {1e-3, 1.0, 1e3}) {
+    SCOPED_TRACE("scale " + Text(scale));
+    Spec s;
+    s.base_radius *= scale;
+    s.platform_radius *= scale;
+    s.height *= scale;
+    s.surge *= scale;
+    s.sway *= scale;
+    s.heave *= scale;
+    std::map<std::string, std::string> parameters = ToParameters(s);
+    parameters["piston-length"] = Text(0.6 * scale);
+    parameters["leg-min"] = Text(0.8 * scale);
+    parameters["leg-max"] = Text(1.5 * scale);
+    parameters["t-end"] = "0.25";
+    const kinematics::System system =
+        kinematics::System::Compile(MakeMechanism("stewart", parameters));
+    const Anchors anchors = MakeAnchors(s);
+    const auto b = LegPoints(system);
+    kinematics::Simulation sim(system);
+    kinematics::StepStatus status = sim.Initialise();
+    ASSERT_TRUE(status.ok()) << status.Describe(system);
+    // Scales: the base radius; the heave's velocity and acceleration amplitudes.
+    const double w = 2.0 * kPi * s.frequency;
+    const double position = s.base_radius, velocity = s.heave * w;
+    const double acceleration = s.heave * w * w;
+    double worst_q = 0.0, worst_v = 0.0, worst_a = 0.0;
+    for (int k = 0; k <= sim.step_count(); ++k) {
+      if (k > 0) {
+        status = sim.Step();
+        ASSERT_TRUE(status.ok()) << status.Describe(system);
+      }
+      Vec3 p;
+      Mat3 r;
+      Pose(s, sim.time(), &p, &r);
+      for (int i = 0; i < 6; ++i) {
+        const Vec3 bi = p + r * anchors.platform[i].cast<HyperDual>();
+        for (int j = 0; j < 3; ++j) {
+          const int c = b[i][j];
+          worst_q = std::max(worst_q, std::abs(sim.positions()[c] - bi[j].value()) / position);
+          worst_v = std::max(worst_v, std::abs(sim.velocities()[c] - bi[j].first()) / velocity);
+          worst_a =
+              std::max(worst_a, std::abs(sim.accelerations()[c] - bi[j].second()) / acceleration);
+        }
+      }
+    }
+    EXPECT_LE(worst_q, 1e-14);
+    EXPECT_LE(worst_v, 1e-12);
+    EXPECT_LE(worst_a, 1e-10);
+  }
+}
+
 TEST(Stewart, DagIsTheTerminalPlatformAndSixIndependentLegs) {
   const kinematics::System system = kinematics::System::Compile(MakeMechanism("stewart"));
   const auto& groups = system.groups();

@@ -177,11 +177,14 @@ struct Output {
 
 // How a run integrates and solves.
 struct Settings {
-  Scalar t_end = 1.0;                 // tEnd
-  Scalar t_incr = 1e-3;               // tIncr
-  Scalar absolute_tolerance = 1e-12;  // on the Newton step, ||dq||_inf
-  Scalar relative_tolerance = 1e-12;  // on the Newton step relative to ||q||_inf
-  Scalar residual_tolerance = 1e-10;  // on ||Phi||_inf
+  Scalar t_end = 1.0;    // tEnd
+  Scalar t_incr = 1e-3;  // tIncr
+  // Newton-Raphson stops when every coordinate's step |dq| <= relativeTolerance * its scale (the
+  // mechanism's size for points, the vector's length for vectors) + absoluteTolerance, or when
+  // ||Phi||_inf <= residualTolerance (absolute, in the equations' units; 0: an exact zero only).
+  Scalar absolute_tolerance = 0.0;    // in the model's length unit
+  Scalar relative_tolerance = 1e-13;  // relative to the coordinate's scale (unit-free)
+  Scalar residual_tolerance = 0.0;    // on ||Phi||_inf
   int max_iterations = 25;            // Newton iterations per group and step
   bool stop_on_failure = true;        // onFailure: stop | continue
   bool write_coordinates = true;      // trajectory: every unknown coordinate (else outputs)

@@ -632,19 +632,20 @@ class Checker {
       return true;
     };
     const bool abs_ok = non_negative(s.absolute_tolerance, "absoluteTolerance",
-                                     "give a small tolerance (1e-12), or 0 to rely on the others");
+                                     "give 0 (the default: the step test is relative), or a "
+                                     "length in the model's unit");
     const bool rel_ok = non_negative(s.relative_tolerance, "relativeTolerance",
-                                     "give a small tolerance (1e-12), or 0 to rely on the others");
+                                     "give a small tolerance relative to the mechanism's size "
+                                     "(the default is 1e-13)");
     const bool res_ok =
         non_negative(s.residual_tolerance, "residualTolerance",
-                     "give a small tolerance (1e-10), or 0 to rely on the step test");
+                     "give 0 (the default: only the unit-free step test), or a bound on ||Phi||");
     if (abs_ok && rel_ok && res_ok && s.residual_tolerance.value == 0.0 &&
         s.absolute_tolerance.value + s.relative_tolerance.value == 0.0) {
       Add(At(s.residual_tolerance, s.where), "settings",
           "residualTolerance, absoluteTolerance and relativeTolerance are all 0, so Newton-Raphson "
           "could only stop on an exact solution",
-          "give residualTolerance > 0 (||Phi|| test) or absoluteTolerance + relativeTolerance > 0 "
-          "(step test)");
+          "give relativeTolerance > 0 (the unit-free step test; 1e-13 is the default)");
     }
     if (s.max_iterations < 1) {
       Add(s.where, "settings",
@@ -680,7 +681,9 @@ class Checker {
     for (const Driver& d : m_.drivers) {
       census.Add(d.name, {d.where, EquationCount(d, m_.dimension), true});
     }
-    if (census.equations() == census.coordinates) return;
+    // More equations than coordinates may be redundant constraints that still let the mechanism
+    // move: only the rank of the Jacobian can tell, so the numerical check decides.
+    if (census.equations() >= census.coordinates) return;
     // The drivers set the mobility, so the mismatch is reported where they are.
     Location where;
     if (!m_.drivers.empty()) {
@@ -690,61 +693,27 @@ class Checker {
     } else if (!m_.points.empty()) {
       where = m_.points.front().where;
     }
-    NotSquare(where, "", "the model is not square", census, /*list=*/false);
+    NotSquare(where, "", "the model has too few equations", census, /*list=*/false);
   }
 
-  // A group (or the model) whose equations do not match its coordinates. With too many
-  // equations and drivers among them, the drivers are the likely surplus: the constraints fix
-  // the mechanism's degrees of freedom (coordinates - constraint equations), the drivers must
-  // not outnumber them.
+  // A group (or the model) with fewer equations than unknown coordinates. More equations than
+  // coordinates are left to the numerical check: they may be redundant constraints of a
+  // mechanism that still moves, or drivers beyond its mobility, which only the Jacobian's rank
+  // tells apart.
   void NotSquare(const Location& where, const std::string& element, const std::string& subject,
                  const Census& c, bool list) {
-    const int dim = m_.dimension;
     const int equations = c.equations();
     const std::string coordinates = Count(c.coordinates, "unknown coordinate") + " (" +
-                                    Count(c.unknowns, "unknown") + " x " + std::to_string(dim) +
-                                    ")";
+                                    Count(c.unknowns, "unknown") + " x " +
+                                    std::to_string(m_.dimension) + ")";
     const std::string breakdown =
         list ? " (" + Join(c.counts) + ")"
              : " (" + Count(c.constraint_equations, "constraint equation") + ", " +
                    Count(c.driver_equations, "driver equation") + ")";
-    if (equations < c.coordinates) {
-      Add(where, element,
-          subject + ": " + coordinates + " but " + Count(equations, "equation") + breakdown,
-          "add " + Count(c.coordinates - equations, "driver or constraint equation") +
-              (list ? ", or move unknowns to another group" : ", or fix more points"));
-      return;
-    }
-    const int excess = equations - c.coordinates;
-    std::string message =
-        subject + ": " + Count(equations, "equation") + " for " + coordinates + breakdown;
-    if (c.driver_equations == 0) {
-      Add(where, element, message,
-          "remove " + Count(excess, "constraint equation") +
-              " (redundant constraints), or add unknowns");
-      return;
-    }
-    const int freedom = std::max(c.coordinates - c.constraint_equations, 0);
-    message += ": " + Count(c.driver_equations, "driver equation") + " where the mechanism has " +
-               Count(freedom, "degree of freedom", "degrees of freedom") + " (" +
-               std::to_string(c.coordinates) + " coordinates - " +
-               Count(c.constraint_equations, "constraint equation") + ")";
-    // The last drivers given, enough of them to cover the surplus.
-    const int surplus = std::min(excess, c.driver_equations);
-    std::vector<std::string> names;
-    int covered = 0;
-    for (auto it = c.drivers.rbegin(); it != c.drivers.rend() && covered < surplus; ++it) {
-      names.insert(names.begin(), it->first + ", line " + std::to_string(it->second.where.line));
-      covered += it->second.count;
-    }
-    const int n = static_cast<int>(names.size());
-    std::string hint = "remove " + (n == 1 ? std::string("a driver") : Count(n, "driver")) + " (" +
-                       Join(names, "; ") + ")";
-    if (excess > c.driver_equations) {
-      hint += " and " + Count(excess - c.driver_equations, "constraint equation") +
-              " (redundant constraints)";
-    }
-    Add(where, element, message, hint + ", or add unknowns");
+    Add(where, element,
+        subject + ": " + coordinates + " but " + Count(equations, "equation") + breakdown,
+        "add " + Count(c.coordinates - equations, "driver or constraint equation") +
+            (list ? ", or move unknowns to another group" : ", or fix more points"));
   }
 
   // Names of the groups (the first definition of each) for the connections and the DAG.
@@ -816,8 +785,8 @@ class Checker {
         }
         census.Add(q, eq->second);
       }
-      if (DimensionOk() && census.coordinates != census.equations()) {
-        NotSquare(g.where, g.name, "the group is not square", census, /*list=*/true);
+      if (DimensionOk() && census.coordinates > census.equations()) {
+        NotSquare(g.where, g.name, "the group has too few equations", census, /*list=*/true);
       }
     }
     for (const auto* list : {&m_.points, &m_.vectors}) {

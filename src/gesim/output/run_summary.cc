@@ -37,6 +37,8 @@ const char* FailureKindName(kinematics::StepStatus::Failure failure) {
       return "branch-flip";
     case Failure::kNonFinite:
       return "non-finite";
+    case Failure::kInconsistent:
+      return "inconsistent";
   }
   return "unknown";
 }
