@@ -1,10 +1,6 @@
 #include "model_input.h"
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 
 #include "gesim/core/error.h"
 #include "gesim/kinematics/model_check_numeric.h"
@@ -13,22 +9,11 @@
 
 namespace gesim::cli {
 
-void RequireReadableFile(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(path + ": is a folder, not a model file; name a .yaml file");
-  }
-  std::ifstream in(path);
-  if (!in) {
-    throw InputError(path + ": cannot open: " + std::strerror(errno) +
-                     "; check the path (create a model with 'gesim new')");
-  }
-}
-
 CheckedModel ReadAndCheck(const std::string& path, const Overrides& overrides, bool numeric_check) {
-  RequireReadableFile(path);
+  // Read once: a second open could find another file, or block (issue 16).
+  const std::string text = model::ReadModelFileText(path);
   CheckedModel out;
-  model::ReadResult read = model::ReadModelFile(path);
+  model::ReadResult read = model::ReadModelText(text, path);
   if (!read.ok()) {
     out.model = std::move(read.model);
     out.diagnostics = std::move(read.diagnostics);
@@ -47,7 +32,7 @@ CheckedModel ReadAndCheck(const std::string& path, const Overrides& overrides, b
                        ") nor a parameter of " + path +
                        (known.empty() ? " (it has none)" : " (" + known + ")"));
     }
-    read = model::ReadModelFile(path, overrides.parameters);
+    read = model::ReadModelText(text, path, overrides.parameters);
     if (!read.ok()) {
       out.model = std::move(read.model);
       out.diagnostics = std::move(read.diagnostics);

@@ -18,9 +18,8 @@ struct CheckedModel {
   bool coherent() const { return !HasErrors(diagnostics); }
 };
 
-// Throws InputError naming `path` when it is missing, a folder, or unreadable.
-void RequireReadableFile(const std::string& path);
-
+// Reads the file once (model::ReadModelFileText): throws InputError naming `path` when it is
+// missing, unreadable, a folder or not a regular file.
 CheckedModel ReadAndCheck(const std::string& path, const Overrides& overrides,
                           bool numeric_check = true);
 

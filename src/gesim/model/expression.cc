@@ -13,7 +13,7 @@ namespace {
 // Recursive descent over
 //   expr    := term (('+' | '-') term)*
 //   term    := unary (('*' | '/') unary)*
-//   unary   := ('-' | '+') unary | power
+//   unary   := ('-' | '+')* power             a loop: signs cost no stack
 //   power   := primary ('^' unary)?          right associative; -2^2 = -4
 //   primary := number | name | name '(' expr (',' expr)* ')' | '(' expr ')'
 // Positions in messages are 1-based character offsets into the text.
@@ -25,6 +25,12 @@ class Parser {
 
   ExpressionResult Run() {
     ExpressionResult result;
+    if (text_.size() > kMaxExpressionLength) {
+      result.error = "the expression has " + std::to_string(text_.size()) +
+                     " characters, more than the limit of " + std::to_string(kMaxExpressionLength);
+      result.limit = true;
+      return result;
+    }
     SkipSpace();
     if (pos_ == text_.size()) {
       result.error = "empty expression";
@@ -36,6 +42,7 @@ class Parser {
       if (pos_ < text_.size()) Fail("unexpected '" + std::string(1, text_[pos_]) + "'");
     }
     result.error = error_;
+    result.limit = limit_;
     result.value = error_.empty() ? v : 0.0;
     return result;
   }
@@ -60,6 +67,26 @@ class Parser {
     return 0.0;
   }
   double Fail(const std::string& message) { return Fail(message, pos_); }
+
+  // Counts one level of nesting for as long as it lives. Each way into a recursion (a
+  // parenthesis, a function's arguments, an exponent) holds one, so the recursion stops at the
+  // limit with an error instead of running off the stack.
+  class Nesting {
+   public:
+    explicit Nesting(Parser& parser) : parser_(parser) {
+      if (++parser_.depth_ > kMaxExpressionDepth && parser_.error_.empty()) {
+        parser_.Fail("nested more than " + std::to_string(kMaxExpressionDepth) + " deep");
+        parser_.limit_ = true;
+      }
+    }
+    ~Nesting() { --parser_.depth_; }
+    Nesting(const Nesting&) = delete;
+    Nesting& operator=(const Nesting&) = delete;
+    bool too_deep() const { return parser_.depth_ > kMaxExpressionDepth; }
+
+   private:
+    Parser& parser_;
+  };
 
   double Expr() {
     double v = Term();
@@ -89,15 +116,27 @@ class Parser {
     return v;
   }
 
+  // A run of signs is read in a loop, not by recursion: a million of them cost no stack.
   double Unary() {
-    if (Accept('-')) return -Unary();
-    if (Accept('+')) return Unary();
-    return Power();
+    bool negative = false;
+    for (;;) {
+      if (Accept('-')) {
+        negative = !negative;
+      } else if (!Accept('+')) {
+        break;
+      }
+    }
+    const double v = Power();
+    return negative ? -v : v;
   }
 
   double Power() {
     double base = Primary();
-    if (error_.empty() && Accept('^')) return std::pow(base, Unary());
+    if (error_.empty() && Accept('^')) {
+      const Nesting nesting(*this);  // an exponent nests: 1^1^1 is 1^(1^1)
+      if (nesting.too_deep()) return 0.0;
+      return std::pow(base, Unary());
+    }
     return base;
   }
 
@@ -109,6 +148,8 @@ class Parser {
     if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') return Name();
     if (c == '(') {
       ++pos_;
+      const Nesting nesting(*this);
+      if (nesting.too_deep()) return 0.0;
       double v = Expr();
       if (error_.empty() && !Accept(')')) {
         if (pos_ == text_.size()) return Fail("missing ')'");
@@ -155,6 +196,8 @@ class Parser {
     SkipSpace();
     if (pos_ < text_.size() && text_[pos_] == '(') {
       ++pos_;
+      const Nesting nesting(*this);
+      if (nesting.too_deep()) return 0.0;
       std::vector<double> args;
       if (!Accept(')')) {
         do {
@@ -211,6 +254,8 @@ class Parser {
   const std::string& text_;
   const std::function<std::optional<double>(const std::string&)>& lookup_;
   size_t pos_ = 0;
+  int depth_ = 0;
+  bool limit_ = false;
   std::string error_;
 };
 

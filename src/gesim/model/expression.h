@@ -6,19 +6,28 @@
 #ifndef GESIM_MODEL_EXPRESSION_H_
 #define GESIM_MODEL_EXPRESSION_H_
 
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
 
 namespace gesim::model {
 
+// Limits of the format (docs/model-format.md, "Limits"): an expression from an untrusted file
+// costs time linear in its length and stack bounded by the depth, never more. The depth counts
+// parentheses, function calls, signs and the exponents of ^ that enclose a number or a name.
+inline constexpr int kMaxExpressionDepth = 200;
+inline constexpr std::size_t kMaxExpressionLength = 10000;
+
 struct ExpressionResult {
   double value = 0.0;
-  std::string error;  // empty on success: "unknown parameter 'L3' at 1", "unexpected ')' at 5"
+  std::string error;   // empty on success: "unknown parameter 'L3' at 1", "unexpected ')' at 5"
+  bool limit = false;  // the error is a limit of the format (too long or too deeply nested)
   bool ok() const { return error.empty(); }
 };
 
-// `lookup` returns a parameter's value, or nullopt when there is no such parameter.
+// `lookup` returns a parameter's value, or nullopt when there is no such parameter. Text longer
+// than kMaxExpressionLength, or nested deeper than kMaxExpressionDepth, is an error.
 ExpressionResult Evaluate(const std::string& text,
                           const std::function<std::optional<double>(const std::string&)>& lookup);
 

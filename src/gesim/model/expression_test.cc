@@ -83,6 +83,63 @@ TEST(ExpressionTest, ErrorsNameTheProblemAndThePosition) {
   EXPECT_EQ(Error("3 $ 4"), "unexpected '$' at 3");
 }
 
+std::string Repeat(const std::string& piece, int count) {
+  std::string out;
+  for (int i = 0; i < count; ++i) out += piece;
+  return out;
+}
+
+ExpressionResult Raw(const std::string& text) {
+  return Evaluate(text, [](const std::string&) { return std::nullopt; });
+}
+
+// The nesting the format allows evaluates; one level more is refused as a limit, whichever way
+// the nesting is written (these crashed the parser, issue 16).
+TEST(ExpressionTest, NestingUpToTheLimitEvaluatesAndOneMoreIsRefused) {
+  const int n = kMaxExpressionDepth;
+  EXPECT_EQ(Eval(Repeat("(", n) + "0.3" + Repeat(")", n)), 0.3);
+  EXPECT_EQ(Eval(Repeat("abs(", n) + "-2" + Repeat(")", n)), 2.0);
+  EXPECT_EQ(Eval(Repeat("1^", n) + "5"), 1.0);
+  for (const std::string& text :
+       {Repeat("(", n + 1) + "0.3" + Repeat(")", n + 1),
+        Repeat("abs(", n + 1) + "-2" + Repeat(")", n + 1), Repeat("1^", n + 1) + "5",
+        Repeat("max(1, ", n + 1) + "2" + Repeat(")", n + 1)}) {
+    const ExpressionResult r = Raw(text);
+    EXPECT_FALSE(r.ok()) << text.substr(0, 20);
+    EXPECT_TRUE(r.limit) << r.error;
+    EXPECT_NE(r.error.find("nested more than 200 deep"), std::string::npos) << r.error;
+  }
+}
+
+// Deeper than any stack: refused at the limit, quickly, without recursing further.
+TEST(ExpressionTest, HostileNestingIsRefusedWithoutRecursion) {
+  const int deep = static_cast<int>(kMaxExpressionLength / 2) - 2;
+  for (const std::string& text : {Repeat("(", deep) + "0.3" + Repeat(")", deep),
+                                  Repeat("1^", deep) + "1", Repeat("-(", deep / 2) + "1"}) {
+    ASSERT_LE(text.size(), kMaxExpressionLength);
+    const ExpressionResult r = Raw(text);
+    EXPECT_TRUE(r.limit) << r.error;
+  }
+  // 19 400 parentheses, as the probe found, and a million unary minuses: over the length limit.
+  for (const std::string& text :
+       {Repeat("(", 19400) + "0.3" + Repeat(")", 19400), Repeat("-", 1000000) + "1"}) {
+    const ExpressionResult r = Raw(text);
+    EXPECT_TRUE(r.limit);
+    EXPECT_NE(r.error.find("more than the limit of 10000"), std::string::npos) << r.error;
+  }
+}
+
+// Signs are a loop, not a recursion: as many as the length allows.
+TEST(ExpressionTest, LongRunsOfSignsEvaluate) {
+  EXPECT_EQ(Eval(Repeat("-", 9998) + "1"), 1.0);
+  EXPECT_EQ(Eval(Repeat("-", 9999) + "1"), -1.0);
+  EXPECT_EQ(Eval(Repeat("+-", 4000) + "2"), 2.0);
+  EXPECT_EQ(Eval("-+-+-2 ^ 2"), -4.0);
+  const std::string longest = "1" + Repeat(" ", static_cast<int>(kMaxExpressionLength) - 1);
+  EXPECT_EQ(Eval(longest), 1.0);
+  EXPECT_TRUE(Raw(longest + " ").limit);
+}
+
 TEST(ExpressionTest, ReservedNames) {
   EXPECT_TRUE(IsReservedName("pi"));
   EXPECT_TRUE(IsReservedName("deg"));

@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "gesim/model/utf8.h"
+
 namespace gesim::model {
 
 namespace {
@@ -130,6 +132,7 @@ class Checker {
 
   Diagnostics Run() {
     CheckModel();
+    CheckText();
     CheckParameters();
     CheckPoints();
     for (const Constraint& c : m_.constraints) CheckConstraint(c);
@@ -233,6 +236,36 @@ class Checker {
       Add(m_.dimension_where, "", "dimension must be 2 or 3, not " + std::to_string(m_.dimension),
           "write dimension: 2 for a planar model or dimension: 3 for a spatial one");
     }
+  }
+
+  // The text a run writes into JSON (summary.json, progress events, the database) must be
+  // UTF-8: the reader refuses a file that is not, this catches a model built in code.
+  void CheckText() {
+    auto check = [&](const std::string& text, const Location& where, const std::string& what) {
+      const std::size_t bad = FirstInvalidUtf8(text);
+      if (bad == text.size()) return;
+      std::string shown;  // the text with each bad byte as \\xHH, so the message is UTF-8
+      for (std::string_view rest = text; !rest.empty();) {
+        const std::size_t good = FirstInvalidUtf8(rest);
+        shown += rest.substr(0, good);
+        if (good == rest.size()) break;
+        static const char* const kHex = "0123456789ABCDEF";
+        const auto c = static_cast<unsigned char>(rest[good]);
+        shown += std::string("\\x") + kHex[c >> 4] + kHex[c & 15];
+        rest.remove_prefix(good + 1);
+      }
+      Add(where, "", what + " '" + shown + "' is not UTF-8 text",
+          "write it in UTF-8 (results are JSON, which is UTF-8 only)");
+    };
+    check(m_.name, {}, "the model's name");
+    check(m_.description, {}, "the model's description");
+    for (const Parameter& p : m_.parameters) check(p.name, p.where, "the parameter name");
+    for (const Point& p : m_.points) check(p.name, p.where, "the point name");
+    for (const Vector& v : m_.vectors) check(v.name, v.where, "the vector name");
+    for (const Constraint& c : m_.constraints) check(c.name, c.where, "the constraint name");
+    for (const Driver& d : m_.drivers) check(d.name, d.where, "the driver name");
+    for (const Group& g : m_.groups) check(g.name, g.where, "the group name");
+    for (const Output& o : m_.outputs) check(o.name, o.where, "the output name");
   }
 
   void CheckParameters() {
@@ -614,6 +647,12 @@ class Checker {
     };
     const bool t_end = positive(s.t_end, "tEnd", "give the duration of the run in seconds");
     const bool t_incr = positive(s.t_incr, "tIncr", "give the time step in seconds");
+    if (t_end && t_incr && s.t_incr.value > s.t_end.value) {
+      Add(At(s.t_incr, s.where), "settings",
+          "tIncr = " + Number(s.t_incr.value) + " is larger than tEnd = " + Number(s.t_end.value) +
+              ": the one step would end past tEnd",
+          "make tIncr at most tEnd (tIncr is the time step, tEnd the duration of the run)");
+    }
     if (t_end && t_incr && s.t_end.value / s.t_incr.value > kMaxSteps) {
       Add(At(s.t_incr, s.where), "settings",
           "tEnd / tIncr = " + Number(s.t_end.value / s.t_incr.value) +

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "gesim/model/model_reader.h"
+#include "gesim/model/utf8.h"
 
 namespace gesim::model {
 namespace {
@@ -210,6 +213,44 @@ TEST(ModelCheckTest, SettingsOutOfRange) {
   EXPECT_TRUE(Has(d, 29, "settings", "maxIterations must be at least 1"));
   // 0 is a valid tolerance: only relativeTolerance (negative) and maxIterations are wrong.
   EXPECT_EQ(d.size(), 2u) << Dump(d);
+}
+
+// tIncr past tEnd ran to t = tIncr (issue 16); equal is one step and allowed.
+TEST(ModelCheckTest, TimeStepLargerThanTheDurationIsRefused) {
+  auto d = Check(Edit(kFourBar, "{tEnd: 1, tIncr: 0.01}", "{tEnd: 0.1, tIncr: 0.5}"));
+  EXPECT_TRUE(Has(d, 29, "settings", "tIncr = 0.5 is larger than tEnd = 0.1")) << Dump(d);
+  EXPECT_EQ(d.size(), 1u) << Dump(d);
+  EXPECT_TRUE(Check(Edit(kFourBar, "{tEnd: 1, tIncr: 0.01}", "{tEnd: 0.5, tIncr: 0.5}")).empty());
+}
+
+// The reader refuses a file that is not UTF-8; a model built in code is checked here, each
+// text named, shown with its bad bytes escaped (the message itself stays UTF-8).
+TEST(ModelCheckTest, TextThatIsNotUtf8IsRefused) {
+  ReadResult r = ReadModelText(kFourBar);
+  ASSERT_TRUE(r.ok());
+  Model m = r.model;
+  m.name =
+      "four\xFF"
+      "bar";
+  m.description = "caf\xC3\xA9 ok";  // UTF-8: fine
+  m.points[1].name = "B\xC0";
+  m.outputs[0].name = "\xE2\x82";
+  const Diagnostics d = CheckStructure(m);
+  auto has = [&](const std::string& words) {
+    return std::any_of(d.begin(), d.end(), [&](const Diagnostic& x) {
+      return x.message.find(words) != std::string::npos;
+    });
+  };
+  EXPECT_TRUE(has("the model's name 'four\\xFFbar' is not UTF-8 text")) << Dump(d);
+  EXPECT_TRUE(has("the point name 'B\\xC0' is not UTF-8 text")) << Dump(d);
+  EXPECT_TRUE(has("the output name '\\xE2\\x82' is not UTF-8 text")) << Dump(d);
+  EXPECT_FALSE(has("description")) << Dump(d);
+  for (const Diagnostic& x : d) {
+    EXPECT_TRUE(IsValidUtf8(x.Format("t.yaml"))) << x.message;
+    if (x.message.find("point name") != std::string::npos) {
+      EXPECT_GT(x.line, 0);
+    }
+  }
 }
 
 TEST(ModelCheckTest, NumbersInMessagesReadBackExactly) {

@@ -1,18 +1,28 @@
 #include "gesim/model/model_reader.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <limits>
+#include <map>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <utility>
+#include <vector>
 
-#include "gesim/core/atomic_file.h"
 #include "gesim/core/error.h"
 #include "gesim/model/expression.h"
+#include "gesim/model/utf8.h"
 
 namespace gesim::model {
 
@@ -168,11 +178,122 @@ struct Entries {
   }
 };
 
+// Counts the values of a YAML text from the parser's events, without building the document, and
+// stops at the first value past kMaxYamlValues: the document yaml-cpp builds costs about 0.5 KB
+// a value, so a small file of "0," would otherwise take gigabytes. An alias counts as the values
+// of what it names, so that a few lines of nested aliases cannot make the reader walk billions.
+class ValueCounter : public YAML::EventHandler {
+ public:
+  struct TooMany {
+    YAML::Mark mark;
+  };
+
+  std::size_t count() const { return count_; }
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { Leaf(mark, anchor); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    auto it = sizes_.find(anchor);
+    Add(mark, it == sizes_.end() ? 1 : it->second);
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                const std::string&) override {
+    Leaf(mark, anchor);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    Open(mark, anchor);
+  }
+  void OnSequenceEnd() override { Close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    Open(mark, anchor);
+  }
+  void OnMapEnd() override { Close(); }
+
+ private:
+  void Add(const YAML::Mark& mark, std::size_t n) {
+    count_ += n;
+    if (count_ > kMaxYamlValues) throw TooMany{mark};
+  }
+  void Leaf(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    Add(mark, 1);
+    if (anchor != YAML::NullAnchor) sizes_[anchor] = 1;
+  }
+  void Open(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    Add(mark, 1);
+    open_.push_back({anchor, count_ - 1});
+  }
+  void Close() {
+    if (open_.empty()) return;
+    const auto [anchor, start] = open_.back();
+    open_.pop_back();
+    if (anchor != YAML::NullAnchor) sizes_[anchor] = count_ - start;
+  }
+
+  std::size_t count_ = 0;
+  std::map<YAML::anchor_t, std::size_t> sizes_;
+  std::vector<std::pair<YAML::anchor_t, std::size_t>> open_;
+};
+
 class Reader {
  public:
   explicit Reader(const ParameterOverrides& overrides) : overrides_(overrides) {}
 
   ReadResult Read(const std::string& text) {
+    if (text.size() > kMaxModelFileBytes) {
+      Diagnostic d;
+      d.message = "the model file is larger than the limit of " +
+                  std::to_string(kMaxModelFileBytes >> 20) + " MiB";
+      d.hint =
+          "a model file this large is not a model gesim can run; check that this is the "
+          "file you meant (docs/model-format.md, Limits)";
+      diagnostics_.push_back(d);
+      return Finish();
+    }
+    if (const std::size_t bad = FirstInvalidUtf8(text); bad != text.size()) {
+      Diagnostic d;
+      d.line = 1;
+      d.column = 1;
+      for (std::size_t i = 0; i < bad; ++i) {
+        if (text[i] == '\n') {
+          ++d.line;
+          d.column = 1;
+        } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
+          ++d.column;  // columns count characters, not the bytes of one
+        }
+      }
+      char byte[8];
+      std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[bad]));
+      d.message = std::string("the byte ") + byte + " is not UTF-8 text";
+      d.hint =
+          "model files are UTF-8 (names and descriptions go into JSON results, which "
+          "are UTF-8 only): save the file as UTF-8, or remove the character";
+      diagnostics_.push_back(d);
+      return Finish();
+    }
+    try {
+      std::istringstream in(text);
+      YAML::Parser parser(in);
+      ValueCounter counter;
+      parser.HandleNextDocument(counter);
+    } catch (const ValueCounter::TooMany& e) {
+      Diagnostic d;
+      d.line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
+      d.column = e.mark.column >= 0 ? e.mark.column + 1 : 0;
+      d.message = "the model file holds more than " + std::to_string(kMaxYamlValues) +
+                  " YAML values (numbers, names, lists and maps, an alias counting as what it "
+                  "names); this one is the first past the limit";
+      d.hint =
+          "a model this large is not one gesim can check in bounded time and memory; "
+          "split it, or check that this is the file you meant (docs/model-format.md, "
+          "Limits)";
+      diagnostics_.push_back(d);
+      return Finish();
+    } catch (const YAML::Exception&) {
+      // Malformed: YAML::Load below reports it with its line.
+    }
     YAML::Node root;
     try {
       root = YAML::Load(text);
@@ -327,7 +448,13 @@ class Reader {
     if (!r.ok()) {
       std::string hint = "write a number or an expression of the parameters defined above";
       const std::string prefix = "unknown parameter '";
-      if (r.error.rfind(prefix, 0) == 0) {
+      if (r.limit) {
+        hint =
+            "split the expression: give its parts names under parameters (expressions are "
+            "limited to " +
+            std::to_string(kMaxExpressionLength) + " characters and " +
+            std::to_string(kMaxExpressionDepth) + " levels of nesting)";
+      } else if (r.error.rfind(prefix, 0) == 0) {
         const std::string missing =
             r.error.substr(prefix.size(), r.error.find('\'', prefix.size()) - prefix.size());
         if (declared_.count(missing) != 0) {
@@ -336,7 +463,9 @@ class Reader {
           hint = "define '" + missing + "' under parameters, or fix the spelling";
         }
       }
-      Error(n, element, "cannot evaluate " + key + " '" + text + "': " + r.error, hint);
+      // A hostile expression can be 10 000 characters: quote only its start.
+      const std::string quoted = text.size() > 60 ? text.substr(0, 57) + "..." : text;
+      Error(n, element, "cannot evaluate " + key + " '" + quoted + "': " + r.error, hint);
       return std::nullopt;
     }
     s.value = r.value;
@@ -591,6 +720,14 @@ class Reader {
     if (!n.IsSequence()) {
       Error(n, "", "'" + section + "' must be a list, not " + Describe(n),
             "write each item on its own line: '  - " + example + "'");
+      return items;
+    }
+    if (n.size() > kMaxElementsPerSection) {
+      Error(n, "",
+            "'" + section + "' has " + std::to_string(n.size()) +
+                " items, more than the limit of " + std::to_string(kMaxElementsPerSection),
+            "split the model, or model the repeated part with fewer elements "
+            "(docs/model-format.md, Limits)");
       return items;
     }
     for (const YAML::Node& item : n) {
@@ -1296,10 +1433,48 @@ ReadResult ReadModelText(const std::string& text, const std::string& /*file*/,
   return Reader(overrides).Read(text);
 }
 
+std::string ReadModelFileText(const std::string& path) {
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below unread.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    throw InputError(path + ": cannot open: " + std::strerror(errno) +
+                     "; check the path (create a model with 'gesim new')");
+  }
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    throw InputError(path + ": cannot read: " + std::strerror(errno));
+  }
+  if (S_ISDIR(st.st_mode)) {
+    throw InputError(path + ": is a folder, not a model file; name a .yaml file");
+  }
+  if (!S_ISREG(st.st_mode)) {
+    throw InputError(path +
+                     ": is not a regular file (a FIFO, a device or a socket), so it could block "
+                     "or never end; gesim reads model files from regular files only: save it "
+                     "to a file first");
+  }
+  std::string text;
+  char buffer[1 << 16];
+  // One byte past the limit is enough to know that the file is over it.
+  while (text.size() <= kMaxModelFileBytes) {
+    const std::size_t want = std::min(sizeof buffer, kMaxModelFileBytes + 1 - text.size());
+    const ssize_t got = ::read(fd, buffer, want);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) throw InputError(path + ": cannot read: " + std::strerror(errno));
+    if (got == 0) break;
+    text.append(buffer, static_cast<std::size_t>(got));
+  }
+  return text;
+}
+
 ReadResult ReadModelFile(const std::string& path, const ParameterOverrides& overrides) {
   std::string text;
   try {
-    text = ReadFile(path);
+    text = ReadModelFileText(path);
   } catch (const InputError& e) {
     ReadResult result;
     Diagnostic d;
@@ -1312,7 +1487,7 @@ ReadResult ReadModelFile(const std::string& path, const ParameterOverrides& over
 }
 
 Model LoadModel(const std::string& path, const ParameterOverrides& overrides) {
-  const std::string text = ReadFile(path);  // InputError when unreadable
+  const std::string text = ReadModelFileText(path);  // InputError when unreadable
   ReadResult result = ReadModelText(text, path, overrides);
   for (const Diagnostic& d : result.diagnostics) {
     if (d.severity != Diagnostic::Severity::kError) continue;

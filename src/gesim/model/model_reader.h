@@ -3,6 +3,7 @@
 #ifndef GESIM_MODEL_MODEL_READER_H_
 #define GESIM_MODEL_MODEL_READER_H_
 
+#include <cstddef>
 #include <map>
 #include <string>
 
@@ -10,6 +11,14 @@
 #include "gesim/model/model.h"
 
 namespace gesim::model {
+
+// Limits of the format (docs/model-format.md, "Limits"), so that a file from an untrusted source
+// costs bounded time and memory to read and check. Each refusal is a diagnostic.
+inline constexpr std::size_t kMaxModelFileBytes = 64u << 20;   // 64 MiB
+inline constexpr std::size_t kMaxElementsPerSection = 100000;  // points, constraints, ...
+// YAML values (scalars, lists and maps; an alias counts as the values it stands for): what the
+// YAML parser's memory and the reader's time grow with, about 0.5 KB and a few microseconds each.
+inline constexpr std::size_t kMaxYamlValues = 1000000;
 
 struct ReadResult {
   Model model;
@@ -21,9 +30,16 @@ struct ReadResult {
 // (`gesim run --set L1=0.3`). An override of a parameter the file lacks is a diagnostic.
 using ParameterOverrides = std::map<std::string, double>;
 
-// Parses YAML text. `file` only names the source in diagnostics.
+// Parses YAML text. `file` only names the source in diagnostics. Text over kMaxModelFileBytes, or
+// not UTF-8, is refused before it is parsed.
 ReadResult ReadModelText(const std::string& text, const std::string& file = "<text>",
                          const ParameterOverrides& overrides = {});
+
+// The bytes of a model file, read once and at most kMaxModelFileBytes + 1 of them (so that a file
+// over the limit is refused without reading it all). Throws InputError naming the path when it
+// is missing or unreadable, or is not a regular file (a folder, a FIFO, a device such as
+// /dev/zero): such a file could block or never end. A symbolic link to a regular file is read.
+std::string ReadModelFileText(const std::string& path);
 
 // Reads a file; a file that cannot be opened gives one diagnostic (line 0).
 ReadResult ReadModelFile(const std::string& path, const ParameterOverrides& overrides = {});

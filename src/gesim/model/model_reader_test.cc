@@ -1,6 +1,7 @@
 #include "gesim/model/model_reader.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -8,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "gesim/core/error.h"
 
@@ -485,6 +488,120 @@ TEST(ModelReaderTest, SyntheticGroupsNeedNoUnknownsButMechanismGroupsDo) {
   EXPECT_NE(d.hint.find("name, unknowns, equations, size, sparsity"), std::string::npos);
 }
 
+std::string Repeat(const std::string& piece, std::size_t count) {
+  std::string out;
+  out.reserve(piece.size() * count);
+  for (std::size_t i = 0; i < count; ++i) out += piece;
+  return out;
+}
+
+// The circle of kFourBar's first lines with `length` as written.
+std::string WithLength(const std::string& length) {
+  return "gesim: 1\ndimension: 2\npoints:\n  - {name: A, fixed: [0, 0]}\n  - {name: B, at: [1, "
+         "0]}\nconstraints:\n  - name: c\n    kind: distance\n    points: [A, B]\n    length: \"" +
+         length + "\"\n";
+}
+
+// The expressions that crashed the reader (issue 16) are refused at their line, with a hint,
+// the message quoting only the start of the expression.
+TEST(ModelReaderTest, ExpressionLimitsAreLocatedErrors) {
+  for (const std::string& expression :
+       {Repeat("(", 19400) + "0.3" + Repeat(")", 19400), Repeat("-", 1000000) + "1",
+        Repeat("1^", 4000) + "1", Repeat("abs(", 2000) + "1" + Repeat(")", 2000)}) {
+    const Diagnostic d = FirstError(ReadModelText(WithLength(expression)));
+    EXPECT_EQ(d.line, 10) << d.message.substr(0, 80);
+    EXPECT_EQ(d.element, "c");
+    EXPECT_TRUE(d.message.find("more than the limit of 10000") != std::string::npos ||
+                d.message.find("nested more than 200 deep") != std::string::npos)
+        << d.message.substr(0, 200);
+    EXPECT_LT(d.message.size(), 200u);
+    EXPECT_NE(d.hint.find("split the expression"), std::string::npos) << d.hint;
+  }
+  ReadResult ok = ReadModelText(WithLength(Repeat("(", 200) + "0.3" + Repeat(")", 200)));
+  ASSERT_TRUE(ok.ok()) << Dump(ok.diagnostics);
+  EXPECT_EQ(ok.model.constraints[0].length.value, 0.3);
+}
+
+// Bytes that are not UTF-8 in a name passed the check and broke the run's JSON (issue 16): the
+// reader refuses them at their line and column, whatever string holds them.
+TEST(ModelReaderTest, TextThatIsNotUtf8IsRefusedAtItsLineAndColumn) {
+  struct Case {
+    std::string text;
+    int line, column;
+  };
+  const std::vector<Case> cases = {
+      {"gesim: 1\nname: four\xFF"
+       "bar\n",
+       2, 11},
+      {"gesim: 1\ndescription: \"caf\xC3\xA9 \xC3(\"\n", 2, 20},
+      {"gesim: 1\ngroups:\n  - {name: g\xC0\xAF, unknowns: [], equations: []}\n", 3, 13},
+      {"gesim: 1\noutputs:\n  - {name: \xED\xA0\x80, kind: coordinate, point: A, axis: x}\n", 3,
+       12},
+      {"# a comment \xFE\ngesim: 1\n", 1, 13},
+      {"\xFF\xFEg\0", 1, 1},  // UTF-16 with its byte-order mark
+  };
+  for (const Case& c : cases) {
+    const Diagnostic d = FirstError(ReadModelText(c.text));
+    EXPECT_EQ(d.line, c.line) << c.text;
+    EXPECT_EQ(d.column, c.column) << c.text;
+    EXPECT_NE(d.message.find("is not UTF-8 text"), std::string::npos) << d.message;
+    EXPECT_NE(d.hint.find("save the file as UTF-8"), std::string::npos) << d.hint;
+  }
+  // UTF-8 names, and a UTF-8 byte-order mark, read as before.
+  ReadResult r = ReadModelText("\xEF\xBB\xBFgesim: 1\nname: Gelenkviereck-\xC3\xBC\n");
+  ASSERT_TRUE(r.ok()) << Dump(r.diagnostics);
+  EXPECT_EQ(r.model.name, "Gelenkviereck-\xC3\xBC");
+}
+
+// The counts are of items, whatever they hold: plain numbers keep the test fast (a list of
+// 100 000 maps takes seconds to parse).
+TEST(ModelReaderTest, SectionsOverTheElementLimitAreRefused) {
+  const auto items = [](std::size_t n) {
+    return "gesim: 1\ndimension: 2\nconnections: [" + Repeat("0, ", n - 1) + "0]\n";
+  };
+  const ReadResult over = ReadModelText(items(kMaxElementsPerSection + 1));
+  Diagnostic d = FirstError(over);
+  EXPECT_EQ(d.line, 3);
+  EXPECT_NE(d.message.find("'connections' has 100001 items, more than the limit of 100000"),
+            std::string::npos)
+      << d.message;
+  EXPECT_EQ(over.diagnostics.size(), 1u);
+  // At the limit the items are read (and each is found not to be a map).
+  const ReadResult at = ReadModelText(items(kMaxElementsPerSection));
+  EXPECT_EQ(at.diagnostics.size(), kMaxElementsPerSection);
+  EXPECT_NE(FirstError(at).message.find("must be a map"), std::string::npos);
+}
+
+// yaml-cpp spends about 0.5 KB a value: 4 MB of "0," took 0.9 GB and 10 s before the limit.
+TEST(ModelReaderTest, FilesOverTheValueLimitAreRefusedBeforeTheyAreBuilt) {
+  const std::string many =
+      "gesim: 1\nname: x\nparameters: [" + Repeat("0,", kMaxYamlValues) + "0]\n";
+  Diagnostic d = FirstError(ReadModelText(many));
+  EXPECT_EQ(d.line, 3);
+  EXPECT_NE(d.message.find("more than 1000000 YAML values"), std::string::npos) << d.message;
+  // A few lines of nested aliases (the "billion laughs") stand for 9^9 values.
+  std::string laughs = "gesim: 1\na0: &a0 [" + Repeat("0, ", 8) + "0]\n";
+  for (int i = 1; i <= 8; ++i) {
+    const std::string prev = "*a" + std::to_string(i - 1);
+    laughs += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [" + Repeat(prev + ", ", 8) +
+              prev + "]\n";
+  }
+  d = FirstError(ReadModelText(laughs));
+  EXPECT_NE(d.message.find("more than 1000000 YAML values"), std::string::npos) << d.message;
+  EXPECT_NE(d.message.find("an alias counting as what it names"), std::string::npos);
+  // One alias to a short law is fine.
+  ReadResult r = ReadModelText(
+      "gesim: 1\nparameters:\n  - {name: a, value: &v 2}\n  - {name: b, value: *v}\n");
+  ASSERT_TRUE(r.ok()) << Dump(r.diagnostics);
+  EXPECT_EQ(r.model.parameters[1].value.value, 2.0);
+}
+
+TEST(ModelReaderTest, TextOverTheSizeLimitIsRefusedUnparsed) {
+  const std::string big = "gesim: 1\n#" + std::string(kMaxModelFileBytes, 'x') + "\n";
+  const Diagnostic d = FirstError(ReadModelText(big));
+  EXPECT_NE(d.message.find("larger than the limit of 64 MiB"), std::string::npos) << d.message;
+}
+
 class ModelFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -521,6 +638,46 @@ TEST_F(ModelFileTest, LoadModelThrowsModelErrorWithFileLineAndElement) {
     EXPECT_EQ(e.element(), "crank");
     EXPECT_NE(std::string(e.what()).find(path + ":3: error: 'crank': unknown key 'lenght'"),
               std::string::npos)
+        << e.what();
+  }
+}
+
+// /dev/zero was read forever, a FIFO opened twice could block (issue 16): files that are not
+// regular are refused without reading, a regular one is read at most one byte past the limit.
+TEST_F(ModelFileTest, OnlyRegularFilesAreReadAndOnlyUpToTheLimit) {
+  for (const char* device : {"/dev/zero", "/dev/null"}) {
+    try {
+      ReadModelFileText(device);
+      FAIL() << device << " was read";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("is not a regular file"), std::string::npos) << e.what();
+    }
+  }
+  const std::string fifo = (dir_ / "pipe.yaml").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_THROW(ReadModelFileText(fifo), InputError);  // at once: no writer is waited for
+  ReadResult r = ReadModelFile(fifo);
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_NE(r.diagnostics[0].message.find("pipe.yaml: is not a regular file"), std::string::npos);
+  EXPECT_THROW(ReadModelFileText(dir_.string()), InputError);
+
+  const std::string link = (dir_ / "link.yaml").string();
+  std::filesystem::create_symlink(Write("real.yaml", "gesim: 1\nname: linked\n"), link);
+  EXPECT_EQ(LoadModel(link).name, "linked");
+
+  const std::string big = (dir_ / "big.yaml").string();
+  {
+    std::ofstream out(big, std::ios::binary);
+    out << "gesim: 1\n#";
+    const std::string chunk(1 << 20, 'x');
+    for (std::size_t i = 0; i <= (kMaxModelFileBytes >> 20); ++i) out << chunk;
+  }
+  EXPECT_EQ(ReadModelFileText(big).size(), kMaxModelFileBytes + 1);
+  try {
+    LoadModel(big);
+    FAIL() << "a file over the limit was loaded";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("larger than the limit of 64 MiB"), std::string::npos)
         << e.what();
   }
 }
