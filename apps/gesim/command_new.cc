@@ -8,6 +8,7 @@
 #include "args.h"
 #include "commands.h"
 #include "exit_codes.h"
+#include "gesim/core/atomic_file.h"
 #include "gesim/core/error.h"
 #include "gesim/mechanisms/mechanisms.h"
 #include "gesim/model/model_writer.h"
@@ -181,6 +182,10 @@ int CommandNew(const Arguments& arguments) {
     return kExitOk;
   }
 
+  // A device, FIFO or folder at -o is refused before any work (docs/cli.md, "Output files").
+  if (args.Has("output") && args.Value("output") != "-") {
+    RequireWritableFilePath(args.Value("output"));
+  }
   std::map<std::string, std::string> parameters;
   for (const auto& [key, value] : args.extra) {
     if (!parameters.emplace(key, value).second) {

@@ -94,6 +94,7 @@ int CommandPlot(const Arguments& arguments) {
   if (!png && !EndsWith(Lower(out), ".svg")) {
     throw UsageError("gesim plot: -o " + out + ": name the chart FILE.svg or FILE.png");
   }
+  RequireWritableFilePath(out);  // a device or FIFO is refused before the chart is drawn
   if (!std::filesystem::is_regular_file(csv, ec)) {
     throw InputError(csv.string() + ": no trajectory here; run 'gesim run MODEL --out " +
                      dir.string() + "' first");
