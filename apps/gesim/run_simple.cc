@@ -4,9 +4,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <string>
+#include <system_error>
 
 #include "exit_codes.h"
+#include "gesim/core/error.h"
 #include "gesim/output/progress.h"
 #include "gesim/tuning/simple_run.h"
 #include "interrupt.h"
@@ -20,6 +23,21 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::time_point from) {
   return std::chrono::duration<double>(Clock::now() - from).count();
+}
+
+// After a run that failed with an exception (an I/O error on --out, say), the folder must not
+// hold files that pass for this run's result: the results of an earlier run there are removed
+// too (docs/cli.md, "Output files"). Best effort: the error being reported matters more.
+void RemoveResults(const std::string& dir) {
+  for (const char* name : {"summary.json", "trajectory.csv"}) {
+    const std::filesystem::path path = std::filesystem::path(dir) / name;
+    std::error_code ec;
+    const std::filesystem::file_status status = std::filesystem::symlink_status(path, ec);
+    // A folder or a FIFO of that name is the user's, not a result: it stays.
+    if (std::filesystem::is_regular_file(status) || std::filesystem::is_symlink(status)) {
+      std::filesystem::remove(path, ec);
+    }
+  }
 }
 
 std::string Where(const RunRequest& request) {
@@ -43,11 +61,26 @@ int RunSimple(const tuning::RunnableModel& model, const RunRequest& request) {
   options.on_start = [&](int steps, double t_end, double t_incr) {
     progress.Start(model.name(), steps, t_end, t_incr);
   };
-  options.on_step = [&](int step, double t) { progress.Update(step, t); };
   options.on_failure = [&](const tuning::SimpleRunFailure& f) {
     progress.Failure(f.step, f.time, f.group, f.kind, f.residual, f.message);
   };
-  const tuning::SimpleRunOutcome outcome = tuning::RunSimple(model, options);
+  int steps_done = 0;
+  options.on_step = [&](int step, double t) {
+    steps_done = step;
+    progress.Update(step, t);
+  };
+  tuning::SimpleRunOutcome outcome;
+  try {
+    outcome = tuning::RunSimple(model, options);
+  } catch (const UsageError&) {
+    progress.Done("error", steps_done, 0, Seconds(start));  // refused before anything ran
+    throw;
+  } catch (...) {
+    RemoveResults(request.out_dir);
+    // The event stream still ends with its `done`; the error goes to stderr from main.
+    progress.Done("error", steps_done, 0, Seconds(start));
+    throw;
+  }
   progress.Done(outcome.status, outcome.steps_completed, outcome.failures, Seconds(start),
                 request.out_dir);
 

@@ -12,6 +12,10 @@ namespace gesim::output {
 
 namespace {
 
+// Text that is not UTF-8 (a path given on the command line) becomes U+FFFD instead of an
+// exception: an event stream must never end without its `done` for one odd byte.
+using Json = nlohmann::ordered_json;
+
 constexpr double kCheckTargetS = 0.01;  // aim to read the clock about every 10 ms of work
 constexpr int kBarWidth = 30;
 
@@ -68,7 +72,7 @@ void ProgressReporter::Start(const std::string& model, int steps, double t_end, 
   if (style_ != ProgressStyle::kJsonl) return;
   nlohmann::ordered_json event = {
       {"event", "start"}, {"model", model}, {"steps", steps}, {"t_end", t_end}, {"t_incr", t_incr}};
-  const std::string line = event.dump() + "\n";
+  const std::string line = event.dump(-1, ' ', false, Json::error_handler_t::replace) + "\n";
   Emit(line.data(), static_cast<int>(line.size()));
 }
 
@@ -127,7 +131,7 @@ void ProgressReporter::Failure(int step, double t, const std::string& group,
                       {"kind", kind},
                       {"residual", std::isfinite(residual) ? json(residual) : json()},
                       {"message", message}};
-  const std::string line = event.dump() + "\n";
+  const std::string line = event.dump(-1, ' ', false, Json::error_handler_t::replace) + "\n";
   Emit(line.data(), static_cast<int>(line.size()));
 }
 
@@ -138,7 +142,7 @@ void ProgressReporter::Done(std::string_view status, int steps_completed, long f
                                     {"steps", steps_},      {"steps_completed", steps_completed},
                                     {"failures", failures}, {"wall_s", wall_s}};
     if (!out.empty()) event["out"] = out;
-    const std::string line = event.dump() + "\n";
+    const std::string line = event.dump(-1, ' ', false, Json::error_handler_t::replace) + "\n";
     Emit(line.data(), static_cast<int>(line.size()));
   } else if (style_ == ProgressStyle::kBar && bar_drawn_) {
     // Clear the bar: the command prints its own closing line.

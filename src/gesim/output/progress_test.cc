@@ -88,6 +88,24 @@ TEST(ProgressTest, JsonlEventsParseAndTellTheStory) {
   EXPECT_EQ(failures, 1);
 }
 
+// Every event is written, as JSON, whatever bytes its texts hold (issue 16: a name that was not
+// UTF-8 threw in the middle of the stream, which then had no `done`).
+TEST(ProgressTest, JsonlSurvivesTextThatIsNotUtf8) {
+  std::FILE* f = std::tmpfile();
+  ASSERT_NE(f, nullptr);
+  ProgressReporter progress(ProgressStyle::kJsonl, f, Options(0.0));
+  progress.Start("bad\xFFname", 2, 0.002, 0.001);
+  progress.Failure(1, 0.001, "g\xC0", "no-convergence", 1.0, "m\x80");
+  progress.Done("stopped", 1, 1, 0.01, "out/\xFE");
+  const auto events = Lines(ReadAll(f));
+  std::fclose(f);
+  ASSERT_EQ(events.size(), 3u);
+  EXPECT_EQ(events[0]["model"], "bad\xEF\xBF\xBDname");
+  EXPECT_EQ(events[1]["group"], "g\xEF\xBF\xBD");
+  EXPECT_EQ(events[2]["event"], "done");
+  EXPECT_EQ(events[2]["out"], "out/\xEF\xBF\xBD");
+}
+
 TEST(ProgressTest, ThrottledToTheInterval) {
   std::FILE* f = std::tmpfile();
   ASSERT_NE(f, nullptr);

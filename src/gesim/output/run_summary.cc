@@ -175,7 +175,9 @@ std::string SummaryToJson(const RunSummary& s) {
       {"machine", MachineJson(machine)},
       {"trajectory", s.trajectory.empty() ? json() : json(s.trajectory)},
   };
-  return out.dump(2) + "\n";
+  // A path that is not UTF-8 (the model file as the user named it) becomes U+FFFD: the summary
+  // is written whatever bytes the command line held (the model's own text is UTF-8, checked).
+  return out.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 void WriteSummaryJson(const RunSummary& summary, const std::string& path) {

@@ -96,6 +96,17 @@ TEST(RunSummaryTest, StoppedRunHasNoTrajectory) {
   EXPECT_TRUE(j["trajectory"].is_null());
 }
 
+// A path the user typed may hold any bytes; the summary is still written, as valid JSON, with
+// U+FFFD for each byte that is not UTF-8 (issue 16: the run died with json type_error 316).
+TEST(RunSummaryTest, BytesThatAreNotUtf8BecomeReplacementCharacters) {
+  RunSummary s = Example();
+  s.model_file = "models/\xFF\xFEwalker.yaml";
+  s.model_name = "caf\xC3\xA9";
+  const auto j = nlohmann::json::parse(SummaryToJson(s));
+  EXPECT_EQ(j["model"]["file"], "models/\xEF\xBF\xBD\xEF\xBF\xBDwalker.yaml");
+  EXPECT_EQ(j["model"]["name"], "caf\xC3\xA9");  // UTF-8 stays as it is
+}
+
 TEST(RunSummaryTest, WritesAtomically) {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("gesim_run_summary_test." + std::to_string(::getpid()));

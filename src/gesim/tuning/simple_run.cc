@@ -144,7 +144,6 @@ SimpleRunOutcome RunMechanism(const RunnableModel& model, const SimpleRunOptions
   outcome.cancelled = result.cancelled;
   outcome.steps_planned = steps;
   outcome.summary_path = summary_path;
-  outcome.stored = Store(model, result, options);
 
   if (stopped || result.cancelled) {
     summary.status = "stopped";
@@ -162,6 +161,9 @@ SimpleRunOutcome RunMechanism(const RunnableModel& model, const SimpleRunOptions
     output::WriteSummaryJson(summary, summary_path);
     outcome.trajectory_path = csv_path;
   }
+  // Stored only once its files are written: a run whose results could not be written is not
+  // in the database either (one transaction per run, docs/reliability.md).
+  outcome.stored = Store(model, result, options);
   outcome.status = summary.status;
   outcome.steps_completed = summary.steps_completed;
   outcome.failures = summary.failures_total;
@@ -246,7 +248,9 @@ std::string SyntheticSummary(const RunnableModel& model, const SimpleRunOptions&
         {"backends", backends}}},
       {"machine", output::MachineJson()},
       {"trajectory", nullptr}};
-  return out.dump(2) + "\n";
+  // A path that is not UTF-8 (as the user named the file) becomes U+FFFD instead of an
+  // exception that would leave no summary; the model's own text is UTF-8 (checked on reading).
+  return out.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
 }
 
 SimpleRunOutcome RunSynthetic(const RunnableModel& model, const SimpleRunOptions& options) {
