@@ -29,6 +29,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+constexpr double kMaxMinTimeS = 3600.0;  // the longest --min-time of bench model
+
 struct Repeat {
   long steps = 0;
   int passes = 0;
@@ -74,7 +76,8 @@ int BenchModel(const Arguments& arguments) {
       "and the machine. Data on stdout.");
   parser.Option("steps", 0, "N", "steps per pass (default: the model's tEnd / tIncr)")
       .Option("repeat", 0, "R", "repeats to take the median of (default 5)")
-      .Option("min-time", 0, "SECONDS", "total time to measure for at least (default 0.5)")
+      .Option("min-time", 0, "SECONDS",
+              "total time to measure for at least, 0 to 3600 (default 0.5)")
       .Option("format", 0, "md|json|csv", "output format (default md)")
       .Option("set", 0, "KEY=VALUE", "override a setting or a parameter, as 'gesim run' does", true)
       .Option("backend", 0, "SPEC", "linear-algebra backend per group, as 'gesim run' does", true)
@@ -92,6 +95,13 @@ int BenchModel(const Arguments& arguments) {
   const int repeats = args.Has("repeat") ? ParseInt("--repeat", args.Value("repeat"), 1) : 5;
   const double min_time =
       args.Has("min-time") ? ParseDouble("--min-time", args.Value("min-time")) : 0.5;
+  // A negative time was taken silently and 1e300 never ended: an hour is more than any
+  // measurement needs.
+  if (!(min_time >= 0.0 && min_time <= kMaxMinTimeS)) {
+    throw UsageError("gesim bench model: --min-time must be from 0 to " +
+                     std::to_string(static_cast<int>(kMaxMinTimeS)) + " seconds, not '" +
+                     args.Value("min-time") + "'");
+  }
   const Overrides overrides = ParseOverrides(args.Values("set"));
   const std::string file = args.positional.front();
 

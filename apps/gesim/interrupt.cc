@@ -21,6 +21,8 @@ const std::atomic<bool>& InterruptFlag() {
   static const bool installed = [] {
     std::signal(SIGINT, OnInterrupt);
     std::signal(SIGTERM, OnInterrupt);
+    // A closed terminal or ssh session: stop as cleanly as for Ctrl-C, not with exit 129.
+    std::signal(SIGHUP, OnInterrupt);
     return true;
   }();
   (void)installed;

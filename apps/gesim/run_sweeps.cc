@@ -25,7 +25,9 @@ namespace {
 void Event(const RunRequest& request, const nlohmann::ordered_json& event,
            const std::string& text) {
   if (request.style == output::ProgressStyle::kJsonl) {
-    std::fprintf(stderr, "%s\n", event.dump().c_str());
+    std::fprintf(
+        stderr, "%s\n",
+        event.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace).c_str());
   } else if (request.style != output::ProgressStyle::kNone) {
     std::fprintf(stderr, "%s\n", text.c_str());
   }
@@ -70,6 +72,11 @@ int RunNormal(const tuning::RunnableModel& model, const tuning::ConfigurationSpa
               p.configuration->Label() + ", repetition " + std::to_string(p.repetition + 1) + ": " +
               status);
   };
+  // The points the space left out are known before the sweep: their notes come first, so that
+  // `done` is the last event (docs/cli.md).
+  for (const auto& note : space.notes) {
+    Event(request, {{"event", "note"}, {"note", note}}, "note: " + note);
+  }
   const tuning::SweepOutcome outcome = tuning::RunNormalSweep(model, space, db, options);
   Event(request,
         {{"event", "done"},
@@ -85,8 +92,6 @@ int RunNormal(const tuning::RunnableModel& model, const tuning::ConfigurationSpa
             " stored already, " + std::to_string(outcome.failed) + " failed, of " +
             std::to_string(outcome.planned) + " (sweep " + outcome.sweep + ", " + request.database +
             ")");
-  for (const auto& note : space.notes)
-    Event(request, {{"event", "note"}, {"note", note}}, "note: " + note);
   if (outcome.cancelled) return Interrupted(request, "every finished run");
 
   tuning::Table table = tuning::LowestTimeTable(outcome.runs);
