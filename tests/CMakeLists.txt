@@ -15,3 +15,12 @@ gesim_add_test(tuning_doc_test SOURCES tuning_doc_test.cc)
 target_compile_definitions(tuning_doc_test PRIVATE GESIM_CLI="$<TARGET_FILE:gesim>"
                            GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tuning_doc_test_tmp")
 add_dependencies(tuning_doc_test gesim)
+
+# Hostile input and hostile conditions (issue 16, docs/reliability.md): the reproducers of
+# tests/data/hostile/ and generated ones, through the built binary.
+gesim_add_test(hostile_input_test SOURCES hostile_input_test.cc DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(hostile_input_test PRIVATE
+                           GESIM_CLI="$<TARGET_FILE:gesim>"
+                           GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/hostile_input_test_tmp"
+                           GESIM_HOSTILE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data/hostile")
+add_dependencies(hostile_input_test gesim)
