@@ -259,6 +259,7 @@ TEST_F(HostileInputTest, ModelFilesAreRegularAndBounded) {
   EXPECT_NE(r.err.find("big.yaml: error: the model file is larger than the limit of 64 MiB"),
             std::string::npos)
       << r.err;
+  fs::remove(Path("big.yaml"));  // 65 MiB need not stay in the build tree
 }
 
 // Point 8: tIncr > tEnd ran to t = tIncr.

@@ -76,7 +76,8 @@ int CommandRun(const Arguments& arguments) {
       "When a step fails and onFailure is stop, the run stops with exit code 1: summary.json "
       "records the failure (status \"stopped\") and no trajectory.csv is written (one left by an "
       "earlier run is removed). With --on-failure continue the failure is recorded and the run "
-      "goes on.");
+      "goes on. A run that fails with an error (writing DIR, say) removes DIR/summary.json and "
+      "DIR/trajectory.csv, an earlier run's included, and stores nothing.");
   parser
       .Option("mode", 0, "MODE",
               "simple, normal, training or autotuning (default: the model's "
