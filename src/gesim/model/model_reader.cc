@@ -188,8 +188,6 @@ class ValueCounter : public YAML::EventHandler {
     YAML::Mark mark;
   };
 
-  std::size_t count() const { return count_; }
-
   void OnDocumentStart(const YAML::Mark&) override {}
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { Leaf(mark, anchor); }
@@ -237,62 +235,70 @@ class ValueCounter : public YAML::EventHandler {
   std::vector<std::pair<YAML::anchor_t, std::size_t>> open_;
 };
 
+// The limits of the format that bound what reading costs (docs/model-format.md, "Limits"):
+// the size, UTF-8, and the number of YAML values, checked in that order, each before anything
+// that costs more than the text's length. The first one exceeded, or nullopt.
+std::optional<Diagnostic> OverTheLimits(const std::string& text) {
+  if (text.size() > kMaxModelFileBytes) {
+    Diagnostic d;
+    d.message = "the model file is larger than the limit of " +
+                std::to_string(kMaxModelFileBytes >> 20) + " MiB";
+    d.hint =
+        "a model file this large is not a model gesim can run; check that this is the "
+        "file you meant (docs/model-format.md, Limits)";
+    return d;
+  }
+  if (const std::size_t bad = FirstInvalidUtf8(text); bad != text.size()) {
+    Diagnostic d;
+    d.line = 1;
+    d.column = 1;
+    for (std::size_t i = 0; i < bad; ++i) {
+      if (text[i] == '\n') {
+        ++d.line;
+        d.column = 1;
+      } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
+        ++d.column;  // columns count characters, not the bytes of one
+      }
+    }
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[bad]));
+    d.message = std::string("the byte ") + byte + " is not UTF-8 text";
+    d.hint =
+        "model files are UTF-8 (names and descriptions go into JSON results, which "
+        "are UTF-8 only): save the file as UTF-8, or remove the character";
+    return d;
+  }
+  try {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    ValueCounter counter;
+    parser.HandleNextDocument(counter);
+  } catch (const ValueCounter::TooMany& e) {
+    Diagnostic d;
+    d.line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
+    d.column = e.mark.column >= 0 ? e.mark.column + 1 : 0;
+    d.message = "the model file holds more than " + std::to_string(kMaxYamlValues) +
+                " YAML values (numbers, names, lists and maps, an alias counting as what it "
+                "names); this one is the first past the limit";
+    d.hint =
+        "a model this large is not one gesim can check in bounded time and memory; "
+        "split it, or check that this is the file you meant (docs/model-format.md, "
+        "Limits)";
+    return d;
+  } catch (const YAML::Exception&) {
+    // Malformed: YAML::Load reports it with its line.
+  }
+  return std::nullopt;
+}
+
 class Reader {
  public:
   explicit Reader(const ParameterOverrides& overrides) : overrides_(overrides) {}
 
   ReadResult Read(const std::string& text) {
-    if (text.size() > kMaxModelFileBytes) {
-      Diagnostic d;
-      d.message = "the model file is larger than the limit of " +
-                  std::to_string(kMaxModelFileBytes >> 20) + " MiB";
-      d.hint =
-          "a model file this large is not a model gesim can run; check that this is the "
-          "file you meant (docs/model-format.md, Limits)";
-      diagnostics_.push_back(d);
+    if (std::optional<Diagnostic> refused = OverTheLimits(text)) {
+      diagnostics_.push_back(std::move(*refused));
       return Finish();
-    }
-    if (const std::size_t bad = FirstInvalidUtf8(text); bad != text.size()) {
-      Diagnostic d;
-      d.line = 1;
-      d.column = 1;
-      for (std::size_t i = 0; i < bad; ++i) {
-        if (text[i] == '\n') {
-          ++d.line;
-          d.column = 1;
-        } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
-          ++d.column;  // columns count characters, not the bytes of one
-        }
-      }
-      char byte[8];
-      std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[bad]));
-      d.message = std::string("the byte ") + byte + " is not UTF-8 text";
-      d.hint =
-          "model files are UTF-8 (names and descriptions go into JSON results, which "
-          "are UTF-8 only): save the file as UTF-8, or remove the character";
-      diagnostics_.push_back(d);
-      return Finish();
-    }
-    try {
-      std::istringstream in(text);
-      YAML::Parser parser(in);
-      ValueCounter counter;
-      parser.HandleNextDocument(counter);
-    } catch (const ValueCounter::TooMany& e) {
-      Diagnostic d;
-      d.line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
-      d.column = e.mark.column >= 0 ? e.mark.column + 1 : 0;
-      d.message = "the model file holds more than " + std::to_string(kMaxYamlValues) +
-                  " YAML values (numbers, names, lists and maps, an alias counting as what it "
-                  "names); this one is the first past the limit";
-      d.hint =
-          "a model this large is not one gesim can check in bounded time and memory; "
-          "split it, or check that this is the file you meant (docs/model-format.md, "
-          "Limits)";
-      diagnostics_.push_back(d);
-      return Finish();
-    } catch (const YAML::Exception&) {
-      // Malformed: YAML::Load below reports it with its line.
     }
     YAML::Node root;
     try {
