@@ -10,7 +10,9 @@ gesim_add_test(kinematics_test
                DEPS gesim::kinematics)
 gesim_add_test(kinematics_backends_test SOURCES simulation_backends_test.cc
                DEPS gesim::kinematics gesim::mechanisms gesim::linalg)
-gesim_add_test(kinematics_assembly_test SOURCES simulation_assembly_test.cc
+# Mechanisms built with the generators' ModelBuilder: assembly modes, redundant constraints.
+gesim_add_test(kinematics_models_test
+               SOURCES simulation_assembly_test.cc simulation_redundancy_test.cc
                DEPS gesim::kinematics gesim::mechanisms Eigen3::Eigen)
 # Its own binary: gesim_allocation_counter replaces the global operator new.
 gesim_add_test(kinematics_allocation_test SOURCES simulation_allocation_test.cc
