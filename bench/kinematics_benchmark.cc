@@ -8,7 +8,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "gesim/kinematics/decomposition.h"
 #include "gesim/kinematics/simulation.h"
+#include "gesim/kinematics/system_data.h"
 #include "gesim/mechanisms/mechanisms.h"
 
 namespace {
@@ -49,5 +51,43 @@ void BM_NFourBarStep(benchmark::State& state) {
   RunSteps(state, "n-four-bar", {{"n", std::to_string(state.range(0))}});
 }
 BENCHMARK(BM_NFourBarStep)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+// Automatic group decomposition of an n-four-bar written without groups: compiling the
+// equations (the incidence comes from their terms), the transversal, the components, the
+// element merges, the names and connections. "Time" is per decomposition.
+void BM_DecomposeNFourBar(benchmark::State& state) {
+  gesim::model::Model model =
+      gesim::mechanisms::MakeMechanism("n-four-bar", {{"n", std::to_string(state.range(0))}});
+  model.groups.clear();
+  model.connections.clear();
+  std::size_t groups = 0;
+  for (auto _ : state) {
+    const auto d = gesim::kinematics::Decompose(model);
+    groups = d.groups.size();
+    benchmark::DoNotOptimize(groups);
+  }
+  state.counters["groups"] = static_cast<double>(groups);
+  state.counters["threads"] = 1;
+}
+BENCHMARK(BM_DecomposeNFourBar)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// The decomposition alone, from equations compiled once (what System::Compile adds to its own
+// work when a model has no groups).
+void BM_DecomposeCompiledNFourBar(benchmark::State& state) {
+  gesim::model::Model model =
+      gesim::mechanisms::MakeMechanism("n-four-bar", {{"n", std::to_string(state.range(0))}});
+  model.groups.clear();
+  model.connections.clear();
+  const auto data = gesim::kinematics::CompileEquations(model, "");
+  std::size_t groups = 0;
+  for (auto _ : state) {
+    const auto d = gesim::kinematics::DecomposeEquations(*data);
+    groups = d.groups.size();
+    benchmark::DoNotOptimize(groups);
+  }
+  state.counters["groups"] = static_cast<double>(groups);
+  state.counters["threads"] = 1;
+}
+BENCHMARK(BM_DecomposeCompiledNFourBar)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 }  // namespace

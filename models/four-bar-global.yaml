@@ -1,5 +1,6 @@
-# A planar four-bar written by hand without groups: gesim then solves it as one global group
-# (the global formulation), which the Group Equations split of models/four-bar.yaml refines.
+# A planar four-bar written by hand without groups: gesim decomposes it automatically into the
+# finest DAG of square groups, B (crank) then C (dyad), the split models/four-bar.yaml writes by
+# hand; 'gesim check' lists them and 'gesim decompose' writes them out.
 gesim: 1
 name: four-bar-global
 dimension: 2

@@ -16,6 +16,7 @@
 
 #include "gesim/model/model.h"
 #include "gesim/model/model_reader.h"
+#include "gesim/model/model_writer.h"
 #include "shell_support.h"
 
 namespace gesim {
@@ -904,6 +905,79 @@ TEST_F(CliTest, MechanismSweepsAndTheConfigSection) {
   r = Gesim({"report", "--db", "runs/c.db", "--table", "5", "--format", "json"});
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(json::parse(r.out)["table5"]["rows"].size(), 1u);
+}
+
+// A chain written without groups: `gesim check` lists the groups it finds, `gesim decompose`
+// writes them out (canonical, the same on stdout and in -o), the result checks clean and runs
+// to the same trajectory.
+TEST_F(CliTest, DecomposeWritesTheAutomaticGroupsAndRunsTheSame) {
+  Result r = Gesim({"new", "n-four-bar", "--n", "3", "--t-end", "0.05", "-o", "chain.yaml"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  model::Model bare = model::LoadModel(Path("chain.yaml").string());
+  bare.groups.clear();
+  bare.connections.clear();
+  Write("bare.yaml", model::WriteModelText(bare));
+
+  r = Gesim({"check", "bare.yaml"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(r.out,
+            "bare.yaml: coherent: 8 coordinates, 4 groups, DAG depth 4\n"
+            "automatic groups: 4 in 4 levels (widths 1, 1, 1, 1)\n"
+            "  level 0: B0 (2 unknown coordinates)\n"
+            "  level 1: B1 (2 unknown coordinates)\n"
+            "  level 2: B2 (2 unknown coordinates)\n"
+            "  level 3: B3 (2 unknown coordinates)\n");
+
+  r = Gesim({"decompose", "bare.yaml", "-o", "groups.yaml"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string written = Slurp(Path("groups.yaml"));
+  r = Gesim({"decompose", "bare.yaml"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(r.out, written);  // stdout and -o agree byte for byte
+  const model::Model m = model::LoadModel(Path("groups.yaml").string());
+  EXPECT_EQ(model::WriteModelText(m), written);  // canonical: a fixed point of the writer
+  ASSERT_EQ(m.groups.size(), 4u);
+  EXPECT_EQ(m.groups[0].name, "B0");
+  EXPECT_EQ(m.groups[0].equations, (std::vector<std::string>{"crank_length", "crank_drive"}));
+  EXPECT_EQ(m.groups[3].equations, (std::vector<std::string>{"rocker3", "coupler3"}));
+  ASSERT_EQ(m.connections.size(), 3u);
+  EXPECT_EQ(m.connections[2].from, "B2");
+  EXPECT_EQ(m.connections[2].to, "B3");
+
+  r = Gesim({"check", "groups.yaml"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(r.out, "groups.yaml: coherent: 8 coordinates, 4 groups, DAG depth 4\n");
+  ASSERT_EQ(Gesim({"run", "bare.yaml", "--out", "a"}).rc, 0);
+  ASSERT_EQ(Gesim({"run", "groups.yaml", "--out", "b"}).rc, 0);
+  const std::string a = Slurp(Path("a/trajectory.csv"));
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a, Slurp(Path("b/trajectory.csv")));
+}
+
+TEST_F(CliTest, StructurallySingularModelIsIncoherentNamingTheElements) {
+  Write("singular.yaml",
+        "gesim: 1\n"
+        "dimension: 2\n"
+        "points:\n"
+        "  - {name: A, fixed: [0, 0]}\n"
+        "  - {name: B, at: [1, 0]}\n"
+        "  - {name: C, at: [2, 0]}\n"
+        "constraints:\n"
+        "  - {name: AC, kind: distance, points: [A, C], length: 2}\n"
+        "  - {name: BC, kind: distance, points: [B, C], length: 1}\n"
+        "drivers:\n"
+        "  - {name: Cx, kind: coordinate, point: C, axis: x, law: {type: constant, value: 2}}\n"
+        "  - {name: Cx2, kind: coordinate, point: C, axis: x, law: {type: constant, value: 2}}\n");
+  for (const char* command : {"check", "decompose"}) {
+    SCOPED_TRACE(command);
+    const Result r = Gesim({command, "singular.yaml"});
+    EXPECT_EQ(r.rc, 3) << r.err;
+    EXPECT_NE(r.err.find("singular.yaml:5: error: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("structurally singular"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("B (line 5)"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("Cx2 (line 12)"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 # gesim: the command-line tool (docs/cli.md). The binary lands in apps/gesim/gesim of the build
 # tree.
 add_executable(gesim main.cc args.cc settings_override.cc model_input.cc command_new.cc
-                     command_check.cc command_run.cc command_plot.cc command_bench.cc
+                     command_check.cc command_decompose.cc command_run.cc command_plot.cc command_bench.cc
                      command_bench_tuning.cc command_backends.cc command_report.cc interrupt.cc
                      run_simple.cc run_sweeps.cc)
 target_link_libraries(gesim PRIVATE gesim::tuning gesim::exec gesim::store

@@ -1,6 +1,7 @@
 // gesim check FILE: the coherence check (structure, then numerics when the structure is clean).
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 #include "args.h"
 #include "commands.h"
@@ -11,6 +12,30 @@
 
 namespace gesim::cli {
 
+namespace {
+
+// The groups of a model decomposed automatically (it has no groups, or `groups: auto`): the DAG's
+// levels with their widths, then each group by level with its size.
+void PrintAutomaticGroups(const kinematics::System& system) {
+  if (!system.model().groups.empty()) return;
+  const auto levels = system.levels();
+  std::string widths;
+  for (const auto& level : levels) {
+    widths += (widths.empty() ? "" : ", ") + std::to_string(level.size());
+  }
+  std::printf("automatic groups: %zu in %zu level%s (widths %s)\n", system.groups().size(),
+              levels.size(), levels.size() == 1 ? "" : "s", widths.c_str());
+  for (size_t l = 0; l < levels.size(); ++l) {
+    for (int g : levels[l]) {
+      const auto& group = system.groups()[g];
+      std::printf("  level %zu: %s (%zu unknown coordinate%s)\n", l, group.name.c_str(),
+                  group.unknowns.size(), group.unknowns.size() == 1 ? "" : "s");
+    }
+  }
+}
+
+}  // namespace
+
 int CommandCheck(const Arguments& arguments) {
   ArgParser parser(
       "gesim check", "FILE [--set KEY=VALUE ...]",
@@ -19,8 +44,10 @@ int CommandCheck(const Arguments& arguments) {
       "square, the DAG has no cycle and respects what each group uses, the drivers match the "
       "mobility, and the initial configuration assembles at t = 0.\n"
       "Each problem is printed on stderr as FILE:LINE: error: what is wrong; how to fix it.\n"
-      "Exit code 0 when coherent (one line on stdout), 3 when not, 1 when the file cannot be "
-      "read.");
+      "A mechanism without groups (or with 'groups: auto') is decomposed automatically; its "
+      "groups are then listed on stdout by level, after the summary line.\n"
+      "Exit code 0 when coherent (the summary line on stdout), 3 when not, 1 when the file "
+      "cannot be read.");
   parser
       .Option("set", 0, "KEY=VALUE", "override a setting or a parameter, as 'gesim run' does", true)
       .Positionals(1, 1, "FILE (the model file to check)");
@@ -56,6 +83,7 @@ int CommandCheck(const Arguments& arguments) {
   const std::size_t groups = system.groups().size();
   std::printf("%s: coherent: %d coordinate%s, %zu group%s, DAG depth %zu\n", file.c_str(), unknowns,
               unknowns == 1 ? "" : "s", groups, groups == 1 ? "" : "s", levels.size());
+  PrintAutomaticGroups(system);
   return kExitOk;
 }
 

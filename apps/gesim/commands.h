@@ -12,6 +12,7 @@ using Arguments = std::vector<std::string>;
 
 int CommandNew(const Arguments& args);
 int CommandCheck(const Arguments& args);
+int CommandDecompose(const Arguments& args);
 int CommandRun(const Arguments& args);
 int CommandPlot(const Arguments& args);
 int CommandBench(const Arguments& args);

@@ -22,6 +22,7 @@ constexpr const char* kHelp =
     "commands:\n"
     "  new MECHANISM [--PARAM VALUE ...] -o FILE   a built-in mechanism as a model file\n"
     "  check FILE                                  the coherence check (FILE:LINE: error: ...)\n"
+    "  decompose FILE [-o OUT]                     the model with its automatic groups\n"
     "  run FILE [--out DIR] [--set KEY=VALUE ...]  simulate; writes DIR/trajectory.csv and\n"
     "      [--backend NAME|CLASS=NAME|GROUP=NAME]  DIR/summary.json\n"
     "      [--mode simple|normal|training|autotuning] [--db FILE]\n"
@@ -61,13 +62,14 @@ int Dispatch(const std::vector<std::string>& argv) {
   if (command == "--version" || command == "-V" || command == "version") return Version();
   if (command == "new") return CommandNew(rest);
   if (command == "check") return CommandCheck(rest);
+  if (command == "decompose") return CommandDecompose(rest);
   if (command == "run") return CommandRun(rest);
   if (command == "plot") return CommandPlot(rest);
   if (command == "bench") return CommandBench(rest);
   if (command == "backends") return CommandBackends(rest);
   if (command == "report") return CommandReport(rest);
   throw UsageError("unknown command '" + command +
-                   "'; commands: new, check, run, plot, bench, backends, report; see "
+                   "'; commands: new, check, decompose, run, plot, bench, backends, report; see "
                    "'gesim --help'");
 }
 

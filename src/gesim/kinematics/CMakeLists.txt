@@ -1,7 +1,7 @@
 # The natural-coordinate kinematics engine: compiled systems, Newton-Raphson per group,
 # velocities and accelerations, and the numerical coherence check.
 gesim_add_library(kinematics
-                  SOURCES motion_law.cc system.cc simulation.cc model_check_numeric.cc
+                  SOURCES motion_law.cc system.cc decomposition.cc simulation.cc model_check_numeric.cc
                   DEPS gesim::core gesim::model gesim::linalg
                   PRIVATE_DEPS Eigen3::Eigen)
 gesim_add_test(kinematics_test
@@ -10,6 +10,9 @@ gesim_add_test(kinematics_test
                DEPS gesim::kinematics)
 gesim_add_test(kinematics_backends_test SOURCES simulation_backends_test.cc
                DEPS gesim::kinematics gesim::mechanisms gesim::linalg)
+# Against the built-in mechanisms' hand-written groups.
+gesim_add_test(kinematics_decomposition_test SOURCES decomposition_test.cc
+               DEPS gesim::kinematics gesim::mechanisms)
 # Its own binary: gesim_allocation_counter replaces the global operator new.
 gesim_add_test(kinematics_allocation_test SOURCES simulation_allocation_test.cc
                DEPS gesim::kinematics gesim_allocation_counter)

@@ -60,6 +60,9 @@ TEST(CheckNumerics, ARedundantConstraintIsBlamedBeforeTheDrivers) {
   p.grouped = false;
   model::Model m = SliderCrank(p);
   m.constraints[1] = testing::Dot("slider2", testing::Diff("A", "C"), testing::Vec("n"), 0.3, 21);
+  // One explicit group: without groups, the automatic decomposition would refuse the structure
+  // first (C.x in no equation), before this rank analysis.
+  m = testing::OneGroup(m);
   const Diagnostics d = CheckNumerics(m);
   ASSERT_EQ(d.size(), 2u) << All(d);
   EXPECT_EQ(d[0].line, 22);  // the later of the two equal rows

@@ -104,7 +104,7 @@ TEST(Simulation, SliderCrankWithoutOffsetMatchesClosedForm) {
   ExpectSliderCrankMatchesClosedForm(p);
 }
 
-TEST(Simulation, SliderCrankGlobalGroupMatchesClosedForm) {
+TEST(Simulation, SliderCrankAutomaticGroupsMatchClosedForm) {
   SliderCrankParameters p;
   p.grouped = false;
   ExpectSliderCrankMatchesClosedForm(p);
@@ -114,7 +114,7 @@ TEST(Simulation, GlobalGroupGivesTheSameTrajectoryAsGroups) {
   SliderCrankParameters p;
   const System grouped = System::Compile(SliderCrank(p));
   p.grouped = false;
-  const System global = System::Compile(SliderCrank(p));
+  const System global = System::Compile(testing::OneGroup(SliderCrank(p)));
   ASSERT_EQ(grouped.groups().size(), 2u);
   ASSERT_EQ(global.groups().size(), 1u);
   EXPECT_EQ(global.groups()[0].unknowns.size(), 4u);

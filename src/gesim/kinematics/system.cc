@@ -7,9 +7,11 @@
 #include <set>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 
 #include "gesim/core/error.h"
+#include "gesim/kinematics/decomposition.h"
 #include "gesim/kinematics/system_data.h"
 
 namespace gesim::kinematics {
@@ -614,6 +616,18 @@ std::unique_ptr<SystemData> CompileEquations(const model::Model& model, const st
 
 void CompileGroups(SystemData& d) {
   const model::Model& m = d.model;
+  if (m.groups.empty()) {
+    // Without groups (or with `groups: auto`), the finest DAG of square groups.
+    const Decomposition auto_groups = DecomposeEquations(d);
+    CompileGroupList(d, auto_groups.groups, auto_groups.connections);
+  } else {
+    CompileGroupList(d, m.groups, m.connections);
+  }
+}
+
+void CompileGroupList(SystemData& d, const std::vector<model::Group>& groups,
+                      const std::vector<model::Connection>& connections) {
+  const model::Model& m = d.model;
   const int one = d.dimension;
   const int ncoord = d.dimension;
   const int neq = static_cast<int>(d.equations.size());
@@ -631,25 +645,21 @@ void CompileGroups(SystemData& d) {
   std::vector<int> coord_group(ncoord, -1), eq_group(neq, -1);
   std::map<std::string, std::vector<int>> element_eqs;
   for (int e = 0; e < neq; ++e) element_eqs[d.equations[e].element].push_back(e);
-  if (m.groups.empty()) {
-    Raw g;
-    g.name = "global";
-    for (int c = 0; c < ncoord; ++c) {
-      if (!d.coordinates[c].fixed) g.unknowns.push_back(c);
-    }
-    for (int e = 0; e < neq; ++e) g.equations.push_back(e);
-    raw.push_back(std::move(g));
-  } else {
-    for (const auto& mg : m.groups) {
+  // An element's coordinates by name: a look-up per listed unknown, not a scan of them all (an
+  // automatic decomposition of a long chain has as many groups as elements).
+  std::unordered_map<std::string, std::vector<int>> element_coords;
+  for (int c = 0; c < ncoord; ++c) element_coords[d.coordinates[c].element].push_back(c);
+  const std::vector<int> no_coords;
+  {
+    for (const auto& mg : groups) {
       Raw g;
       g.name = mg.name;
       g.line = mg.where.line;
       for (const auto& u : mg.unknowns) {
         const int line = mg.unknowns_where.line ? mg.unknowns_where.line : g.line;
-        bool found = false;
-        for (int c = 0; c < ncoord; ++c) {
-          if (d.coordinates[c].element != u) continue;
-          found = true;
+        auto coords = element_coords.find(u);
+        const bool found = coords != element_coords.end();
+        for (int c : found ? coords->second : no_coords) {
           if (d.coordinates[c].fixed) {
             fail(line, mg.name,
                  "group '" + mg.name + "' lists '" + u +
@@ -723,7 +733,7 @@ void CompileGroups(SystemData& d) {
   std::map<std::string, int> group_index;
   for (int g = 0; g < ng; ++g) group_index[raw[g].name] = g;
   std::vector<std::set<int>> preds(ng), succs(ng);
-  for (const auto& c : m.connections) {
+  for (const auto& c : connections) {
     auto from = group_index.find(c.from);
     auto to = group_index.find(c.to);
     if (from == group_index.end() || to == group_index.end()) {
@@ -742,9 +752,8 @@ void CompileGroups(SystemData& d) {
   for (int g = 0; g < ng; ++g) {
     if (indegree[g] == 0) ready.push_back(g);
   }
-  while (!ready.empty()) {
-    const int g = ready.front();
-    ready.erase(ready.begin());
+  for (size_t head = 0; head < ready.size(); ++head) {
+    const int g = ready[head];
     order.push_back(g);
     for (int s : succs[g]) {
       level[s] = std::max(level[s], level[g] + 1);

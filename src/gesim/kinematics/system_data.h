@@ -119,8 +119,12 @@ class SystemData {
 
 // Coordinates, equations and their terms, outputs; throws ModelError.
 std::unique_ptr<SystemData> CompileEquations(const model::Model& model, const std::string& file);
-// Groups (the model's, or one global group), topological order, levels, patterns and terms.
+// Groups (the model's, or the automatic decomposition when it has none), topological order,
+// levels, patterns and terms.
 void CompileGroups(SystemData& data);
+// The same with the given groups and connections instead of the model's.
+void CompileGroupList(SystemData& data, const std::vector<model::Group>& groups,
+                      const std::vector<model::Connection>& connections);
 
 }  // namespace gesim::kinematics
 

@@ -146,10 +146,23 @@ TEST(System, TopologicalOrderAndLevelsOfADiamond) {
   EXPECT_TRUE(s.groups()[0].terminal);
 }
 
-TEST(System, OneGlobalGroupWithoutGroups) {
+TEST(System, AutomaticGroupsWithoutGroups) {
   testing::SliderCrankParameters p;
   p.grouped = false;
   const System s = System::Compile(testing::SliderCrank(p));
+  // The crank {B} from its length and angle, then the rod {C} from the rod and the slider.
+  ASSERT_EQ(s.groups().size(), 2u);
+  EXPECT_EQ(s.groups()[0].name, "B");
+  EXPECT_EQ(s.groups()[1].name, "C");
+  EXPECT_EQ(s.groups()[1].predecessors, (std::vector<int>{0}));
+  EXPECT_TRUE(s.groups()[0].terminal);
+  EXPECT_FALSE(s.groups()[1].terminal);
+}
+
+TEST(System, OneExplicitGlobalGroup) {
+  testing::SliderCrankParameters p;
+  p.grouped = false;
+  const System s = System::Compile(testing::OneGroup(testing::SliderCrank(p)));
   ASSERT_EQ(s.groups().size(), 1u);
   EXPECT_EQ(s.groups()[0].name, "global");
   EXPECT_EQ(s.groups()[0].unknowns.size(), 4u);

@@ -104,6 +104,23 @@ inline model::Group MakeGroup(const std::string& name, std::vector<std::string> 
   return g;
 }
 
+// The model with every unknown and equation in one explicit group "global" (a model without
+// groups is decomposed automatically instead).
+inline model::Model OneGroup(model::Model m) {
+  model::Group g;
+  g.name = "global";
+  for (const auto* list : {&m.points, &m.vectors}) {
+    for (const auto& p : *list) {
+      if (!p.fixed) g.unknowns.push_back(p.name);
+    }
+  }
+  for (const auto& c : m.constraints) g.equations.push_back(c.name);
+  for (const auto& d : m.drivers) g.equations.push_back(d.name);
+  m.groups = {g};
+  m.connections.clear();
+  return m;
+}
+
 // Planar slider-crank: crank A-B (A fixed at the origin) of length r driven by the angle law
 // phi(t) from the fixed x axis; rod B-C of length l; slider C on the line y = e (dot constraint
 // with the fixed normal n = (0, 1)). Groups crank {B} -> rod {C} unless `grouped` is false.

@@ -165,7 +165,8 @@ bool SameModel(const Model& a, const Model& b) {
          Same(a.settings, b.settings) && Same(a.scenario, b.scenario) &&
          Same(a.scripts, b.scripts) && Same(a.config, b.config);
   // has_scripts and has_config are not compared: an empty `scripts:` section and none mean the
-  // same defaults.
+  // same defaults; nor is auto_groups: `groups: auto` and no groups mean the same
+  // decomposition.
 }
 
 namespace {

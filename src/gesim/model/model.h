@@ -247,7 +247,11 @@ struct Model {
   std::vector<Vector> vectors;
   std::vector<Constraint> constraints;
   std::vector<Driver> drivers;
-  std::vector<Group> groups;  // empty: one group owning every unknown and equation (global)
+  // Empty: decomposed automatically into the finest DAG of square groups (kinematics'
+  // automatic decomposition); `auto_groups` records that the file said so (`groups: auto`).
+  std::vector<Group> groups;
+  bool auto_groups = false;
+  Location auto_groups_where;  // where `groups: auto` was written
   std::vector<Connection> connections;
   std::vector<Output> outputs;
   Settings settings;

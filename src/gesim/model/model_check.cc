@@ -107,6 +107,37 @@ std::vector<Ref> References(const Driver& d) {
   return refs;
 }
 
+// The points and vectors an equation's terms read: its references less those it names without
+// using. An orientation driver's third vector completes the frame, but its three equations
+// (u . R e2, u . R e3, v . R e3) read u and v only; a cylindrical or prismatic joint with one
+// shared axis vector writes no axis equation; a linear term with coefficient 0 adds nothing.
+// These are the sets the compiled equations use, so the groups of the automatic decomposition
+// (made from the compiled terms) pass the ancestor check.
+std::vector<Ref> Uses(const Constraint& c) {
+  using K = Constraint::Kind;
+  if (c.kind == K::kLinear) {
+    std::vector<Ref> refs;
+    refs.push_back({c.target, Want::kPointOrVector, "target"});
+    if (!c.base.empty()) refs.push_back({c.base, Want::kPointOrVector, "base"});
+    for (size_t k = 0; k < c.terms.size(); ++k) {
+      if (k < c.coefficients.size() && c.coefficients[k].value == 0.0) continue;
+      AddOperand(refs, c.terms[k], "terms");
+    }
+    return refs;
+  }
+  std::vector<Ref> refs = References(c);
+  const bool shared_axis = (c.kind == K::kCylindrical || c.kind == K::kPrismatic) &&
+                           c.vectors.size() == 2 && c.vectors[0] == c.vectors[1];
+  if (shared_axis) std::erase_if(refs, [](const Ref& r) { return r.role == "vectors"; });
+  return refs;
+}
+
+std::vector<Ref> Uses(const Driver& d) {
+  std::vector<Ref> refs = References(d);
+  if (d.kind == Driver::Kind::kOrientation && refs.size() == 3) refs.pop_back();
+  return refs;
+}
+
 std::vector<Ref> References(const Output& o) {
   std::vector<Ref> refs;
   switch (o.kind) {
@@ -142,6 +173,12 @@ class Checker {
       CheckNoMechanism();
     }
     if (m_.groups.empty()) {
+      if (m_.is_synthetic() && m_.auto_groups) {
+        Add(m_.auto_groups_where, "",
+            "'groups: auto' decomposes a mechanism's equations; a synthetic scenario has none",
+            "leave groups out for the scenario's DAG (T followed by SG1..SGn), or list the "
+            "groups");
+      }
       CheckConnectionsNeedGroups();
       if (!m_.is_synthetic()) CheckGlobal();
     } else {
@@ -1143,7 +1180,7 @@ class Checker {
     const size_t g = owner->second;
     const Group& group = m_.groups[g];
     std::set<std::string> reported;
-    for (const Ref& r : References(eq)) {
+    for (const Ref& r : Uses(eq)) {
       auto it = owner_.find(r.name);
       if (it == owner_.end() || it->second == g || IsAncestor(it->second, g)) continue;
       if (!reported.insert(r.name).second) continue;

@@ -659,3 +659,21 @@ TEST(ModelCheckTest, DiagnosticsAreInFileOrder) {
 
 }  // namespace
 }  // namespace gesim::model
+
+namespace gesim::model {
+namespace {
+
+TEST(ModelCheckTest, GroupsAutoIsForMechanismsOnly) {
+  EXPECT_TRUE(Has(Check("gesim: 1\nscenario: {}\ngroups: auto\n"), 3, "",
+                  "'groups: auto' decomposes a mechanism's equations"));
+  // A mechanism with `groups: auto` is checked as one without groups: square as a whole.
+  const std::string planar =
+      "gesim: 1\ndimension: 2\npoints:\n  - {name: A, fixed: [0, 0]}\n"
+      "  - {name: B, at: [1, 0]}\n"
+      "constraints:\n  - {name: AB, kind: distance, points: [A, B], "
+      "length: 1}\ngroups: auto\n";
+  EXPECT_TRUE(Has(Check(planar), 7, "", "the model is not square"));
+}
+
+}  // namespace
+}  // namespace gesim::model

@@ -904,6 +904,20 @@ class Reader {
   void ReadGroups(const YAML::Node& n) {
     const std::string example = synthetic_ ? "{name: SG1, size: 15, sparsity: 70}"
                                            : "{name: g1, unknowns: [B], equations: [c1, d1]}";
+    // `groups: auto` asks for the automatic decomposition, as no groups do; it is recorded so
+    // that saving the model keeps what the user wrote.
+    if (n.IsScalar() && n.Scalar() == "auto") {
+      model_.auto_groups = true;
+      model_.auto_groups_where = Where(n);
+      return;
+    }
+    if (n.IsScalar()) {
+      Error(n, "", "'groups' must be a list of groups or 'auto', not " + Describe(n),
+            "write 'groups: auto' (or leave groups out) for the automatic decomposition, or "
+            "list the groups: '  - " +
+                example + "'");
+      return;
+    }
     for (const YAML::Node& item : Items(n, "groups", example)) {
       Group g;
       g.where = Where(item);

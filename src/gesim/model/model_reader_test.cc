@@ -536,3 +536,32 @@ TEST_F(ModelFileTest, UnreadableFileIsAnInputErrorOrOneDiagnostic) {
 
 }  // namespace
 }  // namespace gesim::model
+
+namespace gesim::model {
+namespace {
+
+TEST(ModelReaderTest, GroupsAutoAsksForTheAutomaticDecomposition) {
+  const std::string text =
+      "gesim: 1\ndimension: 2\npoints:\n  - {name: A, fixed: [0, 0]}\n"
+      "groups: auto\n";
+  ReadResult r = ReadModelText(text);
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r.model.auto_groups);
+  EXPECT_TRUE(r.model.groups.empty());
+  EXPECT_EQ(r.model.auto_groups_where.line, 5);
+  ReadResult absent = ReadModelText("gesim: 1\ndimension: 2\n");
+  ASSERT_TRUE(absent.ok());
+  EXPECT_FALSE(absent.model.auto_groups);
+}
+
+TEST(ModelReaderTest, GroupsAnotherWordIsAnErrorThatOffersAuto) {
+  ReadResult r = ReadModelText("gesim: 1\ndimension: 2\ngroups: automatic\n");
+  const Diagnostic d = FirstError(r);
+  EXPECT_EQ(d.line, 3);
+  EXPECT_NE(d.message.find("a list of groups or 'auto', not 'automatic'"), std::string::npos)
+      << d.message;
+  EXPECT_NE(d.hint.find("groups: auto"), std::string::npos) << d.hint;
+}
+
+}  // namespace
+}  // namespace gesim::model

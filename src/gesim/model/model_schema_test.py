@@ -37,7 +37,16 @@ rejected = {
     "a mechanism group without unknowns": "groups:\n  - {name: g}",
     "a synthetic group with unknowns": "scenario: {}\ngroups:\n  - {name: g, unknowns: [B]}",
     "points in a synthetic model": "scenario: {}\npoints:\n  - {name: A, fixed: [0, 0, 0]}",
+    "groups: auto in a synthetic model": "scenario: {}\ngroups: auto",
+    "groups: a word other than auto": "groups: automatic",
 }
+accepted = {
+    "groups: auto in a mechanism": "dimension: 2\ngroups: auto",
+}
+for what, text in accepted.items():
+    for error in validator.iter_errors(yaml.safe_load("gesim: 1\n" + text + "\n")):
+        failures += 1
+        print(f"the schema rejects {what}: {error.message}")
 for what, text in rejected.items():
     if not list(validator.iter_errors(yaml.safe_load("gesim: 1\n" + text + "\n"))):
         failures += 1

@@ -315,6 +315,7 @@ std::string WriteModelText(const Model& m) {
   Section(out, "vectors", m.vectors, point);
   Section(out, "constraints", m.constraints, WriteConstraint);
   Section(out, "drivers", m.drivers, WriteDriver);
+  if (m.auto_groups && m.groups.empty()) out += "groups: auto\n";
   // Groups of a synthetic model own nothing; what one lists anyway is kept for the check.
   Section(out, "groups", m.groups, [&m](const Group& g) {
     Flow f;

@@ -319,3 +319,26 @@ TEST(ModelWriterTest, SaveModelWritesAFileThatLoadsBack) {
 
 }  // namespace
 }  // namespace gesim::model
+
+namespace gesim::model {
+namespace {
+
+TEST(ModelWriterTest, GroupsAutoRoundTrips) {
+  const std::string text =
+      "gesim: 1\ndimension: 2\npoints:\n  - {name: A, fixed: [0, 0]}\n"
+      "groups: auto\n";
+  const Model m = Read(text);
+  ASSERT_TRUE(m.auto_groups);
+  const std::string written = WriteModelText(m);
+  EXPECT_NE(written.find("\ngroups: auto\n"), std::string::npos) << written;
+  const Model again = Read(written);
+  EXPECT_TRUE(again.auto_groups);
+  EXPECT_EQ(WriteModelText(again), written);
+  // Without it, nothing about groups is written.
+  Model none = m;
+  none.auto_groups = false;
+  EXPECT_EQ(WriteModelText(none).find("groups"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gesim::model
