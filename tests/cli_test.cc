@@ -922,11 +922,26 @@ TEST_F(CliTest, DecomposeWritesTheAutomaticGroupsAndRunsTheSame) {
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(r.out,
             "bare.yaml: coherent: 8 coordinates, 4 groups, DAG depth 4\n"
-            "automatic groups: 4 in 4 levels (widths 1, 1, 1, 1)\n"
+            "automatic groups: 4 in 4 levels (widths 1 x 4)\n"
             "  level 0: B0 (2 unknown coordinates)\n"
             "  level 1: B1 (2 unknown coordinates)\n"
             "  level 2: B2 (2 unknown coordinates)\n"
             "  level 3: B3 (2 unknown coordinates)\n");
+
+  // A long chain: the widths in one run, the list cut after 100 groups.
+  ASSERT_EQ(Gesim({"new", "n-four-bar", "--n", "120", "-o", "long.yaml"}).rc, 0);
+  model::Model long_chain = model::LoadModel(Path("long.yaml").string());
+  long_chain.groups.clear();
+  long_chain.connections.clear();
+  Write("long-bare.yaml", model::WriteModelText(long_chain));
+  r = Gesim({"check", "long-bare.yaml"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("automatic groups: 121 in 121 levels (widths 1 x 121)\n"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("  level 99: B99 (2 unknown coordinates)\n"
+                       "  ... 21 more ('gesim decompose' writes them all)\n"),
+            std::string::npos)
+      << r.out;
 
   r = Gesim({"decompose", "bare.yaml", "-o", "groups.yaml"});
   ASSERT_EQ(r.rc, 0) << r.err;

@@ -15,22 +15,35 @@ namespace gesim::cli {
 namespace {
 
 // The groups of a model decomposed automatically (it has no groups, or `groups: auto`): the DAG's
-// levels with their widths, then each group by level with its size.
+// levels with their widths (runs of equal widths as "W x N", so that a chain of 10 000 loops
+// stays one line), then the groups by level with their sizes, the first kMaxListed of them.
 void PrintAutomaticGroups(const kinematics::System& system) {
+  constexpr std::size_t kMaxListed = 100;
   if (!system.model().groups.empty()) return;
   const auto levels = system.levels();
   std::string widths;
-  for (const auto& level : levels) {
-    widths += (widths.empty() ? "" : ", ") + std::to_string(level.size());
+  for (std::size_t l = 0; l < levels.size();) {
+    std::size_t run = 1;
+    while (l + run < levels.size() && levels[l + run].size() == levels[l].size()) ++run;
+    widths += (widths.empty() ? "" : ", ") + std::to_string(levels[l].size()) +
+              (run > 1 ? " x " + std::to_string(run) : "");
+    l += run;
   }
   std::printf("automatic groups: %zu in %zu level%s (widths %s)\n", system.groups().size(),
               levels.size(), levels.size() == 1 ? "" : "s", widths.c_str());
-  for (size_t l = 0; l < levels.size(); ++l) {
+  std::size_t listed = 0;
+  for (std::size_t l = 0; l < levels.size() && listed < kMaxListed; ++l) {
     for (int g : levels[l]) {
+      if (listed == kMaxListed) break;
+      ++listed;
       const auto& group = system.groups()[g];
       std::printf("  level %zu: %s (%zu unknown coordinate%s)\n", l, group.name.c_str(),
                   group.unknowns.size(), group.unknowns.size() == 1 ? "" : "s");
     }
+  }
+  if (system.groups().size() > kMaxListed) {
+    std::printf("  ... %zu more ('gesim decompose' writes them all)\n",
+                system.groups().size() - kMaxListed);
   }
 }
 
