@@ -299,15 +299,18 @@ std::string GroupName(const std::vector<std::string>& unknowns) {
 
 namespace {
 
-// "B (line 4), C (line 5)": the elements of a list of coordinates or equations, each once.
+// "B (line 4), C (line 5)": the elements of a list of coordinates or equations, each once; the
+// first kShown of them, then how many more (a message stays readable for a large model).
 std::string ElementList(const std::vector<std::pair<std::string, int>>& elements) {
+  constexpr size_t kShown = 12;
   std::string out;
   std::set<std::string> seen;
   for (const auto& [name, line] : elements) {
-    if (!seen.insert(name).second) continue;
+    if (!seen.insert(name).second || seen.size() > kShown) continue;
     out += (out.empty() ? "" : ", ") + name;
     if (line > 0) out += " (line " + std::to_string(line) + ")";
   }
+  if (seen.size() > kShown) out += " and " + std::to_string(seen.size() - kShown) + " more";
   return out;
 }
 

@@ -677,3 +677,41 @@ TEST(ModelCheckTest, GroupsAutoIsForMechanismsOnly) {
 
 }  // namespace
 }  // namespace gesim::model
+
+namespace gesim::model {
+namespace {
+
+// The ancestor check counts what the equations read, as the compiled terms do: an orientation
+// driver reads u and v (not w), so w may be solved after it (as the automatic decomposition
+// puts it: u, v from the attitude, then w from u and v).
+TEST(ModelCheckTest, AnOrientationDriverDoesNotUseItsThirdVector) {
+  const std::string model =
+      "gesim: 1\n"
+      "vectors:\n"
+      "  - {name: u, at: [1, 0, 0]}\n"
+      "  - {name: v, at: [0, 1, 0]}\n"
+      "  - {name: w, at: [0, 0, 1]}\n"
+      "constraints:\n"
+      "  - {name: u_unit, kind: unit, vector: u}\n"
+      "  - {name: v_unit, kind: unit, vector: v}\n"
+      "  - {name: w_unit, kind: unit, vector: w}\n"
+      "  - {name: u_v, kind: dot, a: u, b: v, value: 0}\n"
+      "  - {name: u_w, kind: dot, a: u, b: w, value: 0}\n"
+      "  - {name: v_w, kind: dot, a: v, b: w, value: 0}\n"
+      "drivers:\n"
+      "  - {name: att, kind: orientation, vectors: [u, v, w], roll: {type: constant, value: 0},\n"
+      "     pitch: {type: constant, value: 0}, yaw: {type: constant, value: 0}}\n"
+      "groups:\n"
+      "  - {name: uv, unknowns: [u, v], equations: [u_unit, v_unit, u_v, att]}\n"
+      "  - {name: w, unknowns: [w], equations: [w_unit, u_w, v_w]}\n"
+      "connections:\n"
+      "  - {from: uv, to: w}\n";
+  EXPECT_TRUE(Check(model).empty()) << Dump(Check(model));
+  // With the groups the other way round, u and v are read before they are solved.
+  std::string reversed = model;
+  reversed.replace(reversed.find("{from: uv, to: w}"), 17, "{from: w, to: uv}");
+  EXPECT_TRUE(Has(Check(reversed), 18, "w", "uses 'u'"));
+}
+
+}  // namespace
+}  // namespace gesim::model
