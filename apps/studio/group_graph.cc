@@ -1,6 +1,9 @@
 #include "group_graph.h"
 
 #include <algorithm>
+#include <exception>
+
+#include "gesim/kinematics/decomposition.h"
 
 namespace gesim::studio {
 namespace {
@@ -54,6 +57,26 @@ GroupGraph GroupGraphOf(const model::Model& m) {
     }
   }
   if (m.groups.empty() && !m.is_synthetic()) {
+    // What a run solves: the automatic decomposition, drawn but not written (its groups are no
+    // elements until Decompose writes them). A model that does not decompose yet (being built,
+    // or structurally singular, which the check reports) is drawn as one group of everything.
+    try {
+      const kinematics::Decomposition d = kinematics::Decompose(m);
+      for (const auto& group : d.groups) {
+        GroupNode node;
+        node.name = group.name;
+        node.unknowns = group.unknowns;
+        node.equations = group.equations;
+        node.implicit = true;
+        FillMechanismCounts(m, node);
+        g.nodes.push_back(node);
+      }
+      for (const auto& c : d.connections) g.edges.emplace_back(g.Find(c.from), g.Find(c.to));
+      return g;
+    } catch (const std::exception&) {
+      g.nodes.clear();
+      g.edges.clear();
+    }
     GroupNode global;
     global.name = "global";
     global.implicit = true;

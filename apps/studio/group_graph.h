@@ -1,7 +1,8 @@
 // The groups of a model as the studio shows them (work area and graph view): one node per
 // group with what it owns, and the connections between them. It also covers the models whose
-// file writes no groups: a mechanism without groups is one global group, and a scenario
-// without groups is the paper's default DAG (T, then SG1..SGn, each after T).
+// file writes no groups: a mechanism without groups is its automatic decomposition (one global
+// group while it does not decompose), and a scenario without groups is the paper's default DAG
+// (T, then SG1..SGn, each after T).
 #ifndef GESIM_APPS_STUDIO_GROUP_GRAPH_H_
 #define GESIM_APPS_STUDIO_GROUP_GRAPH_H_
 
@@ -22,7 +23,7 @@ struct GroupNode {
   int size = 0;                        // scenario: matrix dimension (dimT or dimSG when 0)
   int sparsity = 0;                    // scenario: percentage of zeros
   std::vector<std::string> routines;   // scenario: the basic routines it runs
-  bool implicit = false;               // not written in the file (global group, default DAG)
+  bool implicit = false;  // not written in the file (automatic or global groups, default DAG)
 };
 
 struct GroupGraph {

@@ -41,3 +41,29 @@ TEST(GroupGraph, AScenarioWithoutGroupsIsTheDefaultDag) {
 
 }  // namespace
 }  // namespace gesim::studio
+
+namespace gesim::studio {
+namespace {
+
+TEST(GroupGraph, AMechanismWithoutGroupsIsItsAutomaticDecomposition) {
+  model::Model m = mechanisms::MakeMechanism("four-bar");
+  m.groups.clear();
+  m.connections.clear();
+  const GroupGraph g = GroupGraphOf(m);
+  ASSERT_EQ(g.nodes.size(), 2u);
+  EXPECT_EQ(g.nodes[0].name, "B");
+  EXPECT_EQ(g.nodes[1].name, "C");
+  EXPECT_TRUE(g.nodes[0].implicit);
+  EXPECT_EQ(g.nodes[1].coordinates, 2);
+  EXPECT_EQ(g.nodes[1].equation_count, 2);
+  EXPECT_EQ(g.edges, (std::vector<std::pair<int, int>>{{0, 1}}));
+  // One that does not decompose (no driver yet: C and B undetermined) is one global group.
+  m.drivers.clear();
+  const GroupGraph global = GroupGraphOf(m);
+  ASSERT_EQ(global.nodes.size(), 1u);
+  EXPECT_EQ(global.nodes[0].name, "global");
+  EXPECT_TRUE(global.nodes[0].implicit);
+}
+
+}  // namespace
+}  // namespace gesim::studio

@@ -147,6 +147,12 @@ void MainWindow::BuildActions() {
   add(remove_, tr("Remove"), "actionRemove", QKeySequence::UnknownKey);
   remove_->setToolTip(tr("Remove the element selected in the Groups tab"));
   add(delete_model_, tr("Delete model"), "actionDeleteModel", QKeySequence::UnknownKey);
+  add(decompose_, tr("Decompose"), "actionDecompose", QKeySequence::UnknownKey);
+  decompose_->setToolTip(
+      tr("Replace the groups by the finest DAG of square groups found from the equations (one "
+         "undo step)"));
+  connect(decompose_, &QAction::triggered, this,
+          [this] { ApplyEdit(Decompose(document_.model())); });
   connect(add_, &QAction::triggered, this, [this] {
     AddElementDialog dialog(document_.model(), this);
     dialog.SetGroup(group_tree_->SelectedGroup());

@@ -115,6 +115,7 @@ class MainWindow : public QMainWindow {
   DeleteQuestion delete_question_;
   QAction* add_ = nullptr;
   QAction* remove_ = nullptr;
+  QAction* decompose_ = nullptr;
   QAction* delete_model_ = nullptr;
 };
 

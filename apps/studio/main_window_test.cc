@@ -224,3 +224,33 @@ TEST(MainWindow, EveryNewChoiceMakesAModel) {
 
 }  // namespace
 }  // namespace gesim::studio
+
+namespace gesim::studio {
+namespace {
+
+// The Decompose action replaces a model's groups by its automatic decomposition, which the graph
+// view then draws; one undo step takes it back.
+TEST(MainWindow, DecomposeDrawsTheAutomaticGroups) {
+  EnsureApplication();
+  model::Model bare = mechanisms::MakeMechanism("stewart");
+  bare.groups.clear();
+  bare.connections.clear();
+  MainWindow window;
+  window.document()->Reset(bare, true);
+  const int steps = window.document()->undo_stack()->count();
+  auto* decompose = window.findChild<QAction*>("actionDecompose");
+  ASSERT_NE(decompose, nullptr);
+  decompose->trigger();
+  EXPECT_EQ(window.document()->undo_stack()->count(), steps + 1);
+  // P, u+v and w; per leg its anchor B and the rest of the leg.
+  EXPECT_EQ(window.document()->model().groups.size(), 15u);
+  EXPECT_EQ(window.graph_view()->NodeCount(), 15);
+  EXPECT_LT(window.graph_view()->NodeCentre("P").y(), window.graph_view()->NodeCentre("B1").y());
+  EXPECT_LT(window.graph_view()->NodeCentre("B1").y(),
+            window.graph_view()->NodeCentre("D1+c1+n1+m1").y());
+  window.document()->undo_stack()->undo();
+  EXPECT_TRUE(window.document()->model().groups.empty());
+}
+
+}  // namespace
+}  // namespace gesim::studio

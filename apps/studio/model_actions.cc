@@ -7,6 +7,8 @@
 #include <utility>
 
 #include "document.h"
+#include "gesim/core/error.h"
+#include "gesim/kinematics/decomposition.h"
 #include "gesim/model/expression.h"
 #include "gesim/model/model_reader.h"
 #include "gesim/model/model_writer.h"
@@ -533,6 +535,23 @@ ActionResult RemoveElement(const Model& m, const ElementRef& element) {
                               : ""));
   }
   return Done(std::move(out), "remove " + std::string(ToString(element.kind)) + " " + element.name);
+}
+
+ActionResult Decompose(const Model& m) {
+  if (m.is_synthetic()) {
+    return Refuse(m,
+                  "cannot decompose a synthetic scenario: its groups run generated matrices, "
+                  "it has no equations");
+  }
+  kinematics::Decomposition d;
+  try {
+    d = kinematics::Decompose(m);
+  } catch (const Error& e) {
+    return Refuse(m, std::string("cannot decompose the model: ") + e.what());
+  }
+  const std::size_t groups = d.groups.size();
+  return Done(kinematics::WithGroups(m, d),
+              "decompose into " + std::to_string(groups) + " group" + (groups == 1 ? "" : "s"));
 }
 
 bool ApplyAction(Document* document, const ActionResult& result, QString* error) {

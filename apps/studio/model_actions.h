@@ -95,6 +95,12 @@ std::vector<std::string> UsersOf(const model::Model& m, const ElementRef& elemen
 // Removes `element` under the rule above.
 ActionResult RemoveElement(const model::Model& m, const ElementRef& element);
 
+// The mechanism's automatic decomposition (docs/kinematics.md) written as its groups and
+// connections, replacing the groups it had: what `gesim decompose` writes. Refused for a
+// synthetic scenario, and for a model that cannot be compiled or is structurally singular
+// (the error names the elements).
+ActionResult Decompose(const model::Model& m);
+
 // Pushes a successful result onto the document's undo stack (one step); false, with `error`
 // set to the refusal, when it was refused.
 bool ApplyAction(Document* document, const ActionResult& result, QString* error = nullptr);

@@ -264,3 +264,52 @@ TEST(ModelActions, ARefusedActionPushesNoEdit) {
 
 }  // namespace
 }  // namespace gesim::studio
+
+namespace gesim::studio {
+namespace {
+
+TEST(ModelActions, DecomposeWritesTheAutomaticGroupsInOneUndoStep) {
+  EnsureApplication();
+  model::Model bare = mechanisms::MakeMechanism("four-bar");
+  bare.groups.clear();
+  bare.connections.clear();
+  Document doc;
+  doc.Reset(bare, true);
+  QString error;
+  ASSERT_TRUE(ApplyAction(&doc, Decompose(doc.model()), &error)) << error.toStdString();
+  ASSERT_EQ(doc.model().groups.size(), 2u);
+  EXPECT_EQ(doc.model().groups[0].name, "B");
+  EXPECT_EQ(doc.model().groups[1].name, "C");
+  ASSERT_EQ(doc.model().connections.size(), 1u);
+  EXPECT_EQ(doc.undo_stack()->count(), 1);
+  EXPECT_EQ(doc.undo_stack()->undoText(), "decompose into 2 groups");
+  doc.undo_stack()->undo();
+  EXPECT_TRUE(doc.model().groups.empty());
+}
+
+TEST(ModelActions, DecomposeRefusesAScenarioAndASingularStructure) {
+  model::Model scenario;
+  scenario.scenario = model::Scenario{};
+  EXPECT_NE(Decompose(scenario).error.find("synthetic scenario"), std::string::npos);
+  // Two drivers of B.x and nothing for B.y.
+  model::Model m;
+  m.dimension = 2;
+  model::Point b;
+  b.name = "B";
+  b.at = {1.0, 0.0};
+  m.points.push_back(b);
+  for (const char* name : {"d1", "d2"}) {
+    model::Driver d;
+    d.name = name;
+    d.point = "B";
+    d.axis = 0;
+    m.drivers.push_back(d);
+  }
+  const ActionResult r = Decompose(m);
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("structurally singular"), std::string::npos) << r.error;
+  EXPECT_TRUE(r.model.groups.empty());
+}
+
+}  // namespace
+}  // namespace gesim::studio
