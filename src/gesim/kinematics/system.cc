@@ -650,40 +650,38 @@ void CompileGroupList(SystemData& d, const std::vector<model::Group>& groups,
   std::unordered_map<std::string, std::vector<int>> element_coords;
   for (int c = 0; c < ncoord; ++c) element_coords[d.coordinates[c].element].push_back(c);
   const std::vector<int> no_coords;
-  {
-    for (const auto& mg : groups) {
-      Raw g;
-      g.name = mg.name;
-      g.line = mg.where.line;
-      for (const auto& u : mg.unknowns) {
-        const int line = mg.unknowns_where.line ? mg.unknowns_where.line : g.line;
-        auto coords = element_coords.find(u);
-        const bool found = coords != element_coords.end();
-        for (int c : found ? coords->second : no_coords) {
-          if (d.coordinates[c].fixed) {
-            fail(line, mg.name,
-                 "group '" + mg.name + "' lists '" + u +
-                     "' as an unknown, but it is fixed; remove it or make it unknown");
-          }
-          g.unknowns.push_back(c);
-        }
-        if (!found) {
+  for (const auto& mg : groups) {
+    Raw g;
+    g.name = mg.name;
+    g.line = mg.where.line;
+    for (const auto& u : mg.unknowns) {
+      const int line = mg.unknowns_where.line ? mg.unknowns_where.line : g.line;
+      auto coords = element_coords.find(u);
+      const bool found = coords != element_coords.end();
+      for (int c : found ? coords->second : no_coords) {
+        if (d.coordinates[c].fixed) {
           fail(line, mg.name,
-               "group '" + mg.name + "' lists unknown '" + u + "', which is not a point or vector");
+               "group '" + mg.name + "' lists '" + u +
+                   "' as an unknown, but it is fixed; remove it or make it unknown");
         }
+        g.unknowns.push_back(c);
       }
-      for (const auto& e : mg.equations) {
-        const int line = mg.equations_where.line ? mg.equations_where.line : g.line;
-        auto it = element_eqs.find(e);
-        if (it == element_eqs.end()) {
-          fail(line, mg.name,
-               "group '" + mg.name + "' lists equation '" + e +
-                   "', which is not a constraint or driver");
-        }
-        for (int q : it->second) g.equations.push_back(q);
+      if (!found) {
+        fail(line, mg.name,
+             "group '" + mg.name + "' lists unknown '" + u + "', which is not a point or vector");
       }
-      raw.push_back(std::move(g));
     }
+    for (const auto& e : mg.equations) {
+      const int line = mg.equations_where.line ? mg.equations_where.line : g.line;
+      auto it = element_eqs.find(e);
+      if (it == element_eqs.end()) {
+        fail(line, mg.name,
+             "group '" + mg.name + "' lists equation '" + e +
+                 "', which is not a constraint or driver");
+      }
+      for (int q : it->second) g.equations.push_back(q);
+    }
+    raw.push_back(std::move(g));
   }
   const int ng = static_cast<int>(raw.size());
   for (int g = 0; g < ng; ++g) {
