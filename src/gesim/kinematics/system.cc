@@ -767,16 +767,27 @@ void CompileGroupList(SystemData& d, const std::vector<model::Group>& groups,
       }
     }
   }
-  // Ancestors, to check which coordinates a group's equations may use.
-  std::vector<std::vector<bool>> ancestor(ng, std::vector<bool>(ng, false));
-  for (int g : order) {
-    for (int p : preds[g]) {
-      ancestor[g][p] = true;
-      for (int q = 0; q < ng; ++q) {
-        if (ancestor[p][q]) ancestor[g][q] = true;
+  // Whether group a is an ancestor of group g, to check which coordinates g's equations may
+  // use. A direct predecessor answers at once (every use of the automatic groups, and most of
+  // written ones); otherwise a search up the DAG. No ng x ng table: a chain of 10 000 groups
+  // would fill 10^8 entries.
+  std::vector<int> visited(ng, -1), search;
+  int stamp = 0;
+  auto is_ancestor = [&](int g, int a) {
+    if (preds[g].count(a)) return true;
+    ++stamp;
+    search.assign(preds[g].begin(), preds[g].end());
+    for (int p : search) visited[p] = stamp;
+    for (size_t i = 0; i < search.size(); ++i) {
+      for (int q : preds[search[i]]) {
+        if (q == a) return true;
+        if (visited[q] == stamp) continue;
+        visited[q] = stamp;
+        search.push_back(q);
       }
     }
-  }
+    return false;
+  };
   // Topological order by (level, model order): groups of one level are contiguous.
   std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return level[x] < level[y]; });
   std::vector<int> position(ng);
@@ -788,6 +799,9 @@ void CompileGroupList(SystemData& d, const std::vector<model::Group>& groups,
   for (int c = 0; c < ncoord; ++c) {
     if (coord_group[c] >= 0) d.coordinate_group[c] = position[coord_group[c]];
   }
+  // Local numbering of one group's unknowns (-1: not its own), reset after each group: one
+  // array for all groups, not one per group.
+  std::vector<int> local(ncoord + 1, -1);
   for (int gi : order) {
     const Raw& g = raw[gi];
     GroupInfo info;
@@ -801,7 +815,6 @@ void CompileGroupList(SystemData& d, const std::vector<model::Group>& groups,
     info.line = g.line;
 
     // Local numbering; check that every coordinate used is the group's, an ancestor's or fixed.
-    std::vector<int> local(ncoord + 1, -1);
     for (size_t k = 0; k < g.unknowns.size(); ++k) local[g.unknowns[k]] = static_cast<int>(k);
     std::set<std::pair<int, int>> entries;  // (col, row)
     for (size_t r = 0; r < g.equations.size(); ++r) {
@@ -814,7 +827,7 @@ void CompileGroupList(SystemData& d, const std::vector<model::Group>& groups,
             continue;
           }
           const int owner = coord_group[x];
-          if (owner >= 0 && !ancestor[gi][owner]) {
+          if (owner >= 0 && !is_ancestor(gi, owner)) {
             fail(d.equations[e].line, d.equations[e].element,
                  "'" + d.equations[e].element + "' (group '" + g.name + "') uses " +
                      d.coordinates[x].name + " of group '" + raw[owner].name +
@@ -870,6 +883,7 @@ void CompileGroupList(SystemData& d, const std::vector<model::Group>& groups,
     };
     order_terms(gd.terms, gd.own2, gd.own1);
     order_terms(gd.squares, gd.square_own2, gd.square_own1);
+    for (int c : g.unknowns) local[c] = -1;
     d.groups.push_back(std::move(info));
     d.group_data.push_back(std::move(gd));
   }

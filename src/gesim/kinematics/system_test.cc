@@ -405,3 +405,33 @@ TEST(System, ErrorsNameTheLine) {
 
 }  // namespace
 }  // namespace gesim::kinematics
+
+namespace gesim::kinematics {
+namespace {
+
+// An equation may use an ancestor that is not a direct predecessor (c uses Pa through b), and
+// any number of times; a group that is not an ancestor is refused.
+TEST(System, EquationsMayUseIndirectAncestors) {
+  model::Model m;
+  m.dimension = 2;
+  for (const char* p : {"Pa", "Pb", "Pc"}) m.points.push_back(testing::MakePoint(p, {0, 0}, false));
+  m.points[1].at = {1.0, 0.0};
+  m.points[2].at = {2.0, 0.0};
+  m.drivers.push_back(testing::CoordinateDriver("ax", "Pa", 0, testing::Linear(0.0, 0.0)));
+  m.drivers.push_back(testing::CoordinateDriver("ay", "Pa", 1, testing::Linear(0.0, 0.0)));
+  m.drivers.push_back(testing::CoordinateDriver("bx", "Pb", 0, testing::Linear(1.0, 0.0)));
+  m.constraints.push_back(testing::Distance("ab", "Pa", "Pb", 1.0));
+  m.drivers.push_back(testing::CoordinateDriver("cx", "Pc", 0, testing::Linear(2.0, 0.0)));
+  m.constraints.push_back(testing::Distance("ac", "Pa", "Pc", 2.0));  // uses Pa.x and Pa.y
+  m.groups.push_back(MakeGroup("a", {"Pa"}, {"ax", "ay"}));
+  m.groups.push_back(MakeGroup("b", {"Pb"}, {"bx", "ab"}));
+  m.groups.push_back(MakeGroup("c", {"Pc"}, {"cx", "ac"}));
+  m.connections = {{"a", "b", {}}, {"b", "c", {}}};
+  const System s = System::Compile(m);
+  EXPECT_EQ(s.levels().size(), 3u);
+  m.connections = {{"a", "b", {}}, {"c", "b", {}}};  // c before b: Pa is not c's ancestor
+  EXPECT_THROW(System::Compile(m), ModelError);
+}
+
+}  // namespace
+}  // namespace gesim::kinematics
