@@ -7,9 +7,11 @@
 #include <set>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 
 #include "gesim/core/error.h"
+#include "gesim/kinematics/decomposition.h"
 #include "gesim/kinematics/system_data.h"
 
 namespace gesim::kinematics {
@@ -614,6 +616,18 @@ std::unique_ptr<SystemData> CompileEquations(const model::Model& model, const st
 
 void CompileGroups(SystemData& d) {
   const model::Model& m = d.model;
+  if (m.groups.empty()) {
+    // Without groups (or with `groups: auto`), the finest DAG of square groups.
+    const Decomposition auto_groups = DecomposeEquations(d);
+    CompileGroupList(d, auto_groups.groups, auto_groups.connections);
+  } else {
+    CompileGroupList(d, m.groups, m.connections);
+  }
+}
+
+void CompileGroupList(SystemData& d, const std::vector<model::Group>& groups,
+                      const std::vector<model::Connection>& connections) {
+  const model::Model& m = d.model;
   const int one = d.dimension;
   const int ncoord = d.dimension;
   const int neq = static_cast<int>(d.equations.size());
@@ -631,49 +645,43 @@ void CompileGroups(SystemData& d) {
   std::vector<int> coord_group(ncoord, -1), eq_group(neq, -1);
   std::map<std::string, std::vector<int>> element_eqs;
   for (int e = 0; e < neq; ++e) element_eqs[d.equations[e].element].push_back(e);
-  if (m.groups.empty()) {
+  // An element's coordinates by name: a look-up per listed unknown, not a scan of them all (an
+  // automatic decomposition of a long chain has as many groups as elements).
+  std::unordered_map<std::string, std::vector<int>> element_coords;
+  for (int c = 0; c < ncoord; ++c) element_coords[d.coordinates[c].element].push_back(c);
+  const std::vector<int> no_coords;
+  for (const auto& mg : groups) {
     Raw g;
-    g.name = "global";
-    for (int c = 0; c < ncoord; ++c) {
-      if (!d.coordinates[c].fixed) g.unknowns.push_back(c);
+    g.name = mg.name;
+    g.line = mg.where.line;
+    for (const auto& u : mg.unknowns) {
+      const int line = mg.unknowns_where.line ? mg.unknowns_where.line : g.line;
+      auto coords = element_coords.find(u);
+      const bool found = coords != element_coords.end();
+      for (int c : found ? coords->second : no_coords) {
+        if (d.coordinates[c].fixed) {
+          fail(line, mg.name,
+               "group '" + mg.name + "' lists '" + u +
+                   "' as an unknown, but it is fixed; remove it or make it unknown");
+        }
+        g.unknowns.push_back(c);
+      }
+      if (!found) {
+        fail(line, mg.name,
+             "group '" + mg.name + "' lists unknown '" + u + "', which is not a point or vector");
+      }
     }
-    for (int e = 0; e < neq; ++e) g.equations.push_back(e);
+    for (const auto& e : mg.equations) {
+      const int line = mg.equations_where.line ? mg.equations_where.line : g.line;
+      auto it = element_eqs.find(e);
+      if (it == element_eqs.end()) {
+        fail(line, mg.name,
+             "group '" + mg.name + "' lists equation '" + e +
+                 "', which is not a constraint or driver");
+      }
+      for (int q : it->second) g.equations.push_back(q);
+    }
     raw.push_back(std::move(g));
-  } else {
-    for (const auto& mg : m.groups) {
-      Raw g;
-      g.name = mg.name;
-      g.line = mg.where.line;
-      for (const auto& u : mg.unknowns) {
-        const int line = mg.unknowns_where.line ? mg.unknowns_where.line : g.line;
-        bool found = false;
-        for (int c = 0; c < ncoord; ++c) {
-          if (d.coordinates[c].element != u) continue;
-          found = true;
-          if (d.coordinates[c].fixed) {
-            fail(line, mg.name,
-                 "group '" + mg.name + "' lists '" + u +
-                     "' as an unknown, but it is fixed; remove it or make it unknown");
-          }
-          g.unknowns.push_back(c);
-        }
-        if (!found) {
-          fail(line, mg.name,
-               "group '" + mg.name + "' lists unknown '" + u + "', which is not a point or vector");
-        }
-      }
-      for (const auto& e : mg.equations) {
-        const int line = mg.equations_where.line ? mg.equations_where.line : g.line;
-        auto it = element_eqs.find(e);
-        if (it == element_eqs.end()) {
-          fail(line, mg.name,
-               "group '" + mg.name + "' lists equation '" + e +
-                   "', which is not a constraint or driver");
-        }
-        for (int q : it->second) g.equations.push_back(q);
-      }
-      raw.push_back(std::move(g));
-    }
   }
   const int ng = static_cast<int>(raw.size());
   for (int g = 0; g < ng; ++g) {
@@ -725,7 +733,7 @@ void CompileGroups(SystemData& d) {
   std::map<std::string, int> group_index;
   for (int g = 0; g < ng; ++g) group_index[raw[g].name] = g;
   std::vector<std::set<int>> preds(ng), succs(ng);
-  for (const auto& c : m.connections) {
+  for (const auto& c : connections) {
     auto from = group_index.find(c.from);
     auto to = group_index.find(c.to);
     if (from == group_index.end() || to == group_index.end()) {
@@ -744,9 +752,8 @@ void CompileGroups(SystemData& d) {
   for (int g = 0; g < ng; ++g) {
     if (indegree[g] == 0) ready.push_back(g);
   }
-  while (!ready.empty()) {
-    const int g = ready.front();
-    ready.erase(ready.begin());
+  for (size_t head = 0; head < ready.size(); ++head) {
+    const int g = ready[head];
     order.push_back(g);
     for (int s : succs[g]) {
       level[s] = std::max(level[s], level[g] + 1);
@@ -762,16 +769,27 @@ void CompileGroups(SystemData& d) {
       }
     }
   }
-  // Ancestors, to check which coordinates a group's equations may use.
-  std::vector<std::vector<bool>> ancestor(ng, std::vector<bool>(ng, false));
-  for (int g : order) {
-    for (int p : preds[g]) {
-      ancestor[g][p] = true;
-      for (int q = 0; q < ng; ++q) {
-        if (ancestor[p][q]) ancestor[g][q] = true;
+  // Whether group a is an ancestor of group g, to check which coordinates g's equations may
+  // use. A direct predecessor answers at once (every use of the automatic groups, and most of
+  // written ones); otherwise a search up the DAG. No ng x ng table: a chain of 10 000 groups
+  // would fill 10^8 entries.
+  std::vector<int> visited(ng, -1), search;
+  int stamp = 0;
+  auto is_ancestor = [&](int g, int a) {
+    if (preds[g].count(a)) return true;
+    ++stamp;
+    search.assign(preds[g].begin(), preds[g].end());
+    for (int p : search) visited[p] = stamp;
+    for (size_t i = 0; i < search.size(); ++i) {
+      for (int q : preds[search[i]]) {
+        if (q == a) return true;
+        if (visited[q] == stamp) continue;
+        visited[q] = stamp;
+        search.push_back(q);
       }
     }
-  }
+    return false;
+  };
   // Topological order by (level, model order): groups of one level are contiguous.
   std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return level[x] < level[y]; });
   std::vector<int> position(ng);
@@ -783,6 +801,9 @@ void CompileGroups(SystemData& d) {
   for (int c = 0; c < ncoord; ++c) {
     if (coord_group[c] >= 0) d.coordinate_group[c] = position[coord_group[c]];
   }
+  // Local numbering of one group's unknowns (-1: not its own), reset after each group: one
+  // array for all groups, not one per group.
+  std::vector<int> local(ncoord + 1, -1);
   for (int gi : order) {
     const Raw& g = raw[gi];
     GroupInfo info;
@@ -796,7 +817,6 @@ void CompileGroups(SystemData& d) {
     info.line = g.line;
 
     // Local numbering; check that every coordinate used is the group's, an ancestor's or fixed.
-    std::vector<int> local(ncoord + 1, -1);
     for (size_t k = 0; k < g.unknowns.size(); ++k) local[g.unknowns[k]] = static_cast<int>(k);
     std::set<std::pair<int, int>> entries;  // (col, row)
     for (size_t r = 0; r < g.equations.size(); ++r) {
@@ -809,7 +829,7 @@ void CompileGroups(SystemData& d) {
             continue;
           }
           const int owner = coord_group[x];
-          if (owner >= 0 && !ancestor[gi][owner]) {
+          if (owner >= 0 && !is_ancestor(gi, owner)) {
             fail(d.equations[e].line, d.equations[e].element,
                  "'" + d.equations[e].element + "' (group '" + g.name + "') uses " +
                      d.coordinates[x].name + " of group '" + raw[owner].name +
@@ -867,6 +887,7 @@ void CompileGroups(SystemData& d) {
     };
     order_terms(gd.terms, gd.own2, gd.own1);
     order_terms(gd.squares, gd.square_own2, gd.square_own1);
+    for (int c : g.unknowns) local[c] = -1;
     d.groups.push_back(std::move(info));
     d.group_data.push_back(std::move(gd));
   }
