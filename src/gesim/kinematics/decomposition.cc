@@ -208,6 +208,8 @@ void LinkElements(const std::vector<int>& element_of, const std::vector<int>& no
 
 }  // namespace
 
+bool BlockTriangularForm::solvable() const { return !block_rows.empty() || row_match.empty(); }
+
 bool BlockTriangularForm::perfect() const {
   return structural_rank == static_cast<int>(row_match.size()) &&
          structural_rank == static_cast<int>(col_match.size());
@@ -219,7 +221,10 @@ BlockTriangularForm BlockTriangularize(const Incidence& a, const std::vector<int
   MaximumTransversal(a, f);
   if (!f.perfect()) {
     CoarseParts(a, f);
-    return f;
+    // Only an over-determined part (every column matched, rows left over: redundant equations,
+    // or more drivers than the mobility, which the rank tells apart) can still be solved: it
+    // becomes one block with more rows than columns. Anything under-determined cannot.
+    if (!f.underdetermined_cols.empty() || f.overdetermined_rows.empty()) return f;
   }
   // Dependency graph on rows: row r -> the row matched to each column it uses (that row's block
   // determines the column). The element links add two-way edges, so that merging the blocks of
@@ -231,6 +236,12 @@ BlockTriangularForm BlockTriangularize(const Incidence& a, const std::vector<int
     for (int k = a.row_starts[r]; k < a.row_starts[r + 1]; ++k) {
       const int r2 = f.col_match[a.col_indices[k]];
       if (r2 != r) edges.emplace_back(r, r2);
+    }
+  }
+  for (int r : f.overdetermined_rows) {  // empty when perfect
+    if (r != f.overdetermined_rows.front()) {
+      edges.emplace_back(r, f.overdetermined_rows.front());
+      edges.emplace_back(f.overdetermined_rows.front(), r);
     }
   }
   std::vector<int> identity(n);
@@ -251,7 +262,11 @@ BlockTriangularForm BlockTriangularize(const Incidence& a, const std::vector<int
   std::vector<std::vector<int>> rows(nb), cols(nb);
   for (int r = 0; r < n; ++r) {
     rows[component[r]].push_back(r);
-    cols[component[r]].push_back(f.row_match[r]);
+    if (f.row_match[r] >= 0) cols[component[r]].push_back(f.row_match[r]);
+  }
+  // A block of equations that use no unknown at all cannot be solved (nor ordered).
+  for (int b = 0; b < nb; ++b) {
+    if (cols[b].empty()) return f;
   }
   std::vector<std::vector<int>> preds(nb);
   std::vector<int> level(nb, 0);
@@ -408,7 +423,7 @@ Decomposition DecomposeEquations(const SystemData& d) {
   }
 
   const BlockTriangularForm f = BlockTriangularize(a, row_element, col_element);
-  if (!f.perfect()) FailSingular(d, f, unknowns);
+  if (!f.solvable()) FailSingular(d, f, unknowns);
 
   Decomposition out;
   out.groups.reserve(f.block_rows.size());

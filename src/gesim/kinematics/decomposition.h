@@ -33,10 +33,15 @@ struct BlockTriangularForm {
   std::vector<int> col_match;
   int structural_rank = 0;
   bool perfect() const;  // every row and every column matched (then rows == cols)
+  // The blocks below were found: the structure is perfect, or its only defect is an
+  // over-determined part (rows left over, every column matched).
+  bool solvable() const;
 
-  // Only when perfect: the blocks in a topological order (a block uses the columns of earlier
-  // blocks only), each with as many rows as columns, sorted by level and then by first column;
-  // the direct predecessors and the level (0: none) of each block.
+  // Only when solvable: the blocks in a topological order (a block uses the columns of earlier
+  // blocks only), each with as many rows as columns, except the one block that holds the whole
+  // over-determined part (more rows than columns: redundant equations, whose rank the numerical
+  // check finds), sorted by level and then by first column; the direct predecessors and the
+  // level (0: none) of each block.
   std::vector<std::vector<int>> block_rows;
   std::vector<std::vector<int>> block_cols;
   std::vector<std::vector<int>> block_predecessors;

@@ -112,6 +112,25 @@ TEST(BlockTriangularize, SingularStructureKeepsTheMatchingAndNamesTheParts) {
   EXPECT_EQ(std::count(f.col_match.begin(), f.col_match.end(), -1), 1);
 }
 
+TEST(BlockTriangularize, AnOverDeterminedPartIsOneBlockWithMoreRowsThanColumns) {
+  // Rows 0, 1, 2 all use columns 0 and 1 (one redundant equation); row 3 uses column 2 and
+  // column 1, so it comes after that block.
+  const Incidence a = FromRows(3, {{0, 1}, {0, 1}, {0, 1}, {1, 2}});
+  const BlockTriangularForm f = BlockTriangularize(a, {-1, -1, -1, -1}, {-1, -1, -1});
+  EXPECT_FALSE(f.perfect());
+  ASSERT_TRUE(f.solvable());
+  EXPECT_TRUE(f.underdetermined_cols.empty());
+  EXPECT_EQ(f.overdetermined_rows, (std::vector<int>{0, 1, 2}));
+  ASSERT_EQ(f.block_rows.size(), 2u);
+  EXPECT_EQ(f.block_rows[0], (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(f.block_cols[0], (std::vector<int>{0, 1}));
+  EXPECT_EQ(f.block_cols[1], (std::vector<int>{2}));
+  EXPECT_EQ(f.block_predecessors[1], (std::vector<int>{0}));
+  // An equation on no unknown at all over-determines nothing it could solve: not solvable.
+  const Incidence empty_row = FromRows(1, {{0}, {}});
+  EXPECT_FALSE(BlockTriangularize(empty_row, {-1, -1}, {-1}).solvable());
+}
+
 TEST(BlockTriangularize, NeedsAugmentingPathsBeyondTheCheapAssignment) {
   // Row 0 takes column 0 cheaply; row 1 can only use column 0, so row 0 must move to column 1.
   const Incidence a = FromRows(2, {{0, 1}, {0}});

@@ -336,8 +336,8 @@ model::Model ModelBuilder::Finish() {
       ++equation_owner_count[e];
       equations += it->second;
     }
-    if (coordinates != equations) {
-      fail("group '" + g.name + "' has " + std::to_string(coordinates) + " coordinates and " +
+    if (coordinates > equations) {  // more equations: redundant constraints, least squares
+      fail("group '" + g.name + "' has " + std::to_string(coordinates) + " coordinates and only " +
            std::to_string(equations) + " equations");
     }
   }
