@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "exit_codes.h"
+#include "gesim/core/atomic_file.h"
 #include "gesim/core/error.h"
 #include "gesim/output/progress.h"
 #include "gesim/tuning/simple_run.h"
@@ -30,13 +31,7 @@ double Seconds(Clock::time_point from) {
 // too (docs/cli.md, "Output files"). Best effort: the error being reported matters more.
 void RemoveResults(const std::string& dir) {
   for (const char* name : {"summary.json", "trajectory.csv"}) {
-    const std::filesystem::path path = std::filesystem::path(dir) / name;
-    std::error_code ec;
-    const std::filesystem::file_status status = std::filesystem::symlink_status(path, ec);
-    // A folder or a FIFO of that name is the user's, not a result: it stays.
-    if (std::filesystem::is_regular_file(status) || std::filesystem::is_symlink(status)) {
-      std::filesystem::remove(path, ec);
-    }
+    RemoveEarlierResult((std::filesystem::path(dir) / name).string());
   }
 }
 

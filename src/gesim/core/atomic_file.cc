@@ -7,8 +7,10 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 #include <vector>
 
 #include "gesim/core/error.h"
@@ -136,6 +138,14 @@ std::string ReadFile(const std::string& path) {
   std::ostringstream out;
   out << in.rdbuf();
   return out.str();
+}
+
+void RemoveEarlierResult(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::symlink_status(path, ec);
+  if (std::filesystem::is_regular_file(status) || std::filesystem::is_symlink(status)) {
+    std::filesystem::remove(path, ec);
+  }
 }
 
 }  // namespace gesim

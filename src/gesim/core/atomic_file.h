@@ -24,6 +24,11 @@ std::string ResolveOutputPath(const std::string& path);
 // to one, or nothing) is there: lets a command refuse a bad -o before it does any work.
 void RequireWritableFilePath(const std::string& path);
 
+// Removes an earlier result at `path` (so that it cannot pass for a failed run's) when it is a
+// regular file or a symbolic link; a folder, FIFO or device of that name is the user's and stays.
+// Best effort: never throws.
+void RemoveEarlierResult(const std::string& path);
+
 // Reads a whole file; throws InputError naming the path when it cannot be read.
 std::string ReadFile(const std::string& path);
 

@@ -137,5 +137,24 @@ TEST(AtomicFileTest, UnwritableFolderIsAnInputError) {
   EXPECT_THROW(ReadFile("/nonexistent-folder/x.txt"), InputError);
 }
 
+// An earlier result (a file, or a link, which is removed itself, not its target) goes; a FIFO
+// or a folder of that name is the user's and stays.
+TEST_F(AtomicFileFolder, RemoveEarlierResultRemovesFilesAndLinksOnly) {
+  WriteFileAtomically(Path("summary.json"), "{}");
+  WriteFileAtomically(Path("target.csv"), "t");
+  std::filesystem::create_symlink(Path("target.csv"), Path("trajectory.csv"));
+  ASSERT_EQ(::mkfifo(Path("fifo").c_str(), 0600), 0);
+  std::filesystem::create_directory(Path("folder"));
+  for (const char* name : {"summary.json", "trajectory.csv", "fifo", "folder", "absent"}) {
+    RemoveEarlierResult(Path(name));
+  }
+  EXPECT_FALSE(std::filesystem::exists(Path("summary.json")));
+  EXPECT_FALSE(
+      std::filesystem::is_symlink(std::filesystem::symlink_status(Path("trajectory.csv"))));
+  EXPECT_TRUE(std::filesystem::exists(Path("target.csv")));
+  EXPECT_TRUE(std::filesystem::is_fifo(Path("fifo")));
+  EXPECT_TRUE(std::filesystem::is_directory(Path("folder")));
+}
+
 }  // namespace
 }  // namespace gesim

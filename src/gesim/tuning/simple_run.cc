@@ -147,8 +147,7 @@ SimpleRunOutcome RunMechanism(const RunnableModel& model, const SimpleRunOptions
 
   if (stopped || result.cancelled) {
     summary.status = "stopped";
-    std::error_code ec;
-    std::filesystem::remove(csv_path, ec);  // a stale trajectory must not pass for this run's
+    RemoveEarlierResult(csv_path);  // a stale trajectory must not pass for this run's
     output::WriteSummaryJson(summary, summary_path);
     if (stopped && !result.cancelled) outcome.failure = stop_status.Describe(system);
   } else {
