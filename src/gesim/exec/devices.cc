@@ -7,6 +7,7 @@
 #include <string>
 
 #include "gesim/core/error.h"
+#include "gesim/model/model.h"
 
 namespace gesim::exec {
 
@@ -62,6 +63,14 @@ void CheckMachineFits(const Configuration& c, int logical_cores, int machine_gpu
     throw UsageError(key + "explicit and implicit threads must both be at least 1");
   }
   const long threads = static_cast<long>(c.explicit_threads) * c.implicit_threads;
+  // Before the cores: oversubscription allowed or not, the OpenMP runtime must never be asked
+  // for more threads than it can create (libgomp crashes or aborts without a word).
+  if (threads > model::kMaxThreads) {
+    throw UsageError(key + "E x I = " + std::to_string(threads) + " threads exceed the " +
+                     std::to_string(model::kMaxThreads) +
+                     " threads a configuration may use in all, even with oversubscription "
+                     "allowed; lower E or I");
+  }
   if (!allow_oversubscription && logical_cores > 0 && threads > logical_cores) {
     throw UsageError(key + "E x I = " + std::to_string(threads) + " threads exceed the " +
                      std::to_string(logical_cores) +

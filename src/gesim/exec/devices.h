@@ -20,8 +20,9 @@ int GpuCount();
 int VisibleGpus(int driver_gpus, const char* cuda_visible_devices);
 
 // Throws UsageError, saying what to change, when `configuration` cannot run on a machine with
-// `logical_cores` cores and `machine_gpus` GPUs: E or I below 1, E * I above the cores (unless
-// `allow_oversubscription`), a negative GPU count, more GPUs than the machine has, or more GPUs
+// `logical_cores` cores and `machine_gpus` GPUs: E or I below 1, E * I above
+// model::kMaxThreads (always), E * I above the cores (unless `allow_oversubscription`), a
+// negative GPU count, more GPUs than the machine has, or more GPUs
 // than explicit threads (each GPU is driven by one explicit thread).
 void CheckMachineFits(const Configuration& configuration, int logical_cores, int machine_gpus,
                       bool allow_oversubscription);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "gesim/core/error.h"
+#include "gesim/model/model.h"
 
 namespace gesim::exec {
 namespace {
@@ -45,6 +46,22 @@ TEST(Devices, ExplicitTimesImplicitAboveTheCoresIsRefusedUnlessAllowed) {
 TEST(Devices, ThreadCountsBelowOneAreRefusedEvenWhenOversubscribing) {
   EXPECT_NE(Refusal(Threads(0, 1), 8, 0, true), "");
   EXPECT_NE(Refusal(Threads(1, 0), 8, 0, true), "");
+}
+
+// 65536 x 1 with oversubscription crashed inside libgomp, 40000 aborted it without a word.
+TEST(Devices, MoreThanTheThreadLimitIsRefusedEvenWhenOversubscribing) {
+  EXPECT_EQ(Refusal(Threads(model::kMaxThreads, 1), 8, 0, /*allow=*/true), "");
+  EXPECT_EQ(Refusal(Threads(32, 32), 8, 0, /*allow=*/true), "");
+  const std::string why = Refusal(Threads(65536, 1), 8, 0, /*allow=*/true);
+  EXPECT_NE(why.find("E x I = 65536"), std::string::npos) << why;
+  EXPECT_NE(why.find(std::to_string(model::kMaxThreads)), std::string::npos) << why;
+  EXPECT_NE(Refusal(Threads(40000, 1), 8, 0, true), "");
+  EXPECT_NE(Refusal(Threads(1, model::kMaxThreads + 1), 8, 0, true), "");
+  EXPECT_NE(Refusal(Threads(33, 32), 8, 0, true), "");
+  // The product is taken without overflow: 65536 x 65536 is not 0.
+  EXPECT_NE(Refusal(Threads(65536, 65536), 8, 0, true), "");
+  // A machine with more cores than the limit does not lift it.
+  EXPECT_NE(Refusal(Threads(2048, 1), 4096, 0), "");
 }
 
 TEST(Devices, MoreGpusThanTheMachineHasAreRefusedNamingBothCounts) {

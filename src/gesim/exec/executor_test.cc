@@ -13,6 +13,7 @@
 #include <string>
 #include <thread>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "gesim/core/error.h"
@@ -24,6 +25,7 @@
 #include "gesim/kinematics/test_models.h"
 #include "gesim/linalg/backend_registry.h"
 #include "gesim/mechanisms/mechanisms.h"
+#include "gesim/model/model.h"
 #include "gesim/model/model_check.h"
 #include "gesim/model/model_reader.h"
 
@@ -457,6 +459,26 @@ TEST(Executor, FollowsTheDagAndTheSchedule) {
     for (int g = 0; g < 8; ++g) EXPECT_EQ(w.thread(g), s.threads()[g]) << "E=" << e << " " << g;
     for (int g = 0; g < 8; ++g) EXPECT_EQ(r.group_times[g].calls[2], 50) << g;
   }
+}
+
+// 65536 explicit threads with oversubscription allowed crashed inside GOMP_parallel: the
+// refusal comes before the workload is prepared and before any OpenMP team opens.
+TEST(Executor, MoreThanTheThreadLimitIsRefusedBeforeAnythingIsPrepared) {
+  ProbeWorkload workload(Dag(), 2);
+  for (const auto& [e, i] : {std::pair{65536, 1}, std::pair{40000, 1}, std::pair{1, 65536},
+                             std::pair{model::kMaxThreads, 2}}) {
+    ExecutionOptions o = Options(e, i, "dense-small", 2);
+    ASSERT_TRUE(o.allow_oversubscription);
+    try {
+      Execute(workload, o);
+      ADD_FAILURE() << e << " x " << i << " ran";
+    } catch (const UsageError& error) {
+      EXPECT_NE(std::string(error.what()).find("even with oversubscription allowed"),
+                std::string::npos)
+          << error.what();
+    }
+  }
+  EXPECT_EQ(workload.prepared_, 0);
 }
 
 TEST(Executor, AFailedGroupStopsTheRunAfterItsLevel) {

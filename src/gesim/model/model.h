@@ -208,6 +208,12 @@ struct Scenario {
   KeyLocations key_where;
 };
 
+// The most threads a configuration may use in all, E x I (so E and I each too), with or
+// without oversubscription: OpenMP runtimes fail or crash creating tens of thousands of
+// threads, and no machine gesim targets needs more. A limit of the format: the coherence check
+// refuses more in config and scripts, the executor refuses more from any caller.
+inline constexpr int kMaxThreads = 1024;
+
 // The paper's Scripts editor: the parameter lists the normal and training modes sweep.
 struct Scripts {
   int max_threads = 0;  // 0: the machine's logical cores. E * I never exceeds it.

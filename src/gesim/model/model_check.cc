@@ -949,7 +949,7 @@ class Checker {
     const Scripts& sc = m_.scripts;
     const KeyLocations& k = sc.key_where;
     const Location& w = sc.where;
-    const bool max_ok = InRange(sc.max_threads, 0, -1, k, w, "scripts", "maxThreads",
+    const bool max_ok = InRange(sc.max_threads, 0, kMaxThreads, k, w, "scripts", "maxThreads",
                                 "give the most threads E x I may use, or 0 for the machine's "
                                 "logical cores");
     for (size_t i = 0; i < sc.threads.size(); ++i) {
@@ -959,6 +959,13 @@ class Checker {
       if (e < 1 || t < 1) {
         Add(at, "scripts", "threads '" + text + "' needs at least 1 explicit and 1 implicit thread",
             "write \"ExI\" with E, I >= 1 (\"1x1\" is one thread in all)");
+      } else if (static_cast<long>(e) * t > long{kMaxThreads}) {
+        Add(at, "scripts",
+            "threads '" + text + "' uses " + std::to_string(static_cast<long>(e) * t) +
+                " threads, more than the " + std::to_string(kMaxThreads) +
+                " a configuration may use in all",
+            "lower E or I so that E x I is at most " + std::to_string(kMaxThreads) +
+                ", or remove the pair");
       } else if (max_ok && sc.max_threads > 0 &&
                  static_cast<long>(e) * t > static_cast<long>(sc.max_threads)) {
         Add(at, "scripts",
@@ -1000,10 +1007,20 @@ class Checker {
     }
     InRange(c.repetitions, 1, -1, k, w, "config", "repetitions",
             "give the runs per combination in the normal and training modes (3)");
-    const bool e_ok = InRange(c.explicit_threads, 1, -1, k, w, "config", "explicitThreads",
-                              "give the threads over independent groups (1 or more)");
-    InRange(c.implicit_threads, 1, -1, k, w, "config", "implicitThreads",
-            "give the threads inside each library call (1 or more)");
+    const bool e_ok = InRange(c.explicit_threads, 1, kMaxThreads, k, w, "config", "explicitThreads",
+                              "give the threads over independent groups");
+    const bool i_ok = InRange(c.implicit_threads, 1, kMaxThreads, k, w, "config", "implicitThreads",
+                              "give the threads inside each library call");
+    if (e_ok && i_ok &&
+        static_cast<long>(c.explicit_threads) * c.implicit_threads > long{kMaxThreads}) {
+      Add(At(k, "implicitThreads", w), "config",
+          "explicitThreads x implicitThreads = " +
+              std::to_string(static_cast<long>(c.explicit_threads) * c.implicit_threads) +
+              " threads, more than the " + std::to_string(kMaxThreads) +
+              " a configuration may use in all",
+          "lower explicitThreads or implicitThreads so that their product is at most " +
+              std::to_string(kMaxThreads));
+    }
     if (!c.backend.empty() && Blank(c.backend)) {
       Add(At(k, "backend", w), "config", "the backend choice is blank",
           "name a backend (dense-small), or leave backend out for the default");

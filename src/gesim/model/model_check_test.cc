@@ -583,7 +583,7 @@ TEST(ModelCheckTest, SyntheticDagUsesTheSameRulesAsMechanisms) {
 
 TEST(ModelCheckTest, ScriptsOutOfRange) {
   EXPECT_TRUE(Has(Check(Edit(kScenario, "maxThreads: 4", "maxThreads: -2")), 23, "scripts",
-                  "maxThreads must be at least 0, not -2"));
+                  "maxThreads must be from 0 to 1024, not -2"));
   auto d = Check(Edit(kScenario, "[\"1x1\", \"2x1\", \"1x2\", \"2x2\"]",
                       "[\"1x1\", \"0x1\", \"1x0\", \"2x2\"]"));
   EXPECT_TRUE(Has(d, 24, "scripts", "threads '0x1' needs at least 1 explicit and 1 implicit"));
@@ -612,9 +612,9 @@ TEST(ModelCheckTest, ConfigOutOfRange) {
   EXPECT_TRUE(Has(Check(Edit(kScenario, "repetitions: 2", "repetitions: 0")), 29, "config",
                   "repetitions must be at least 1, not 0"));
   EXPECT_TRUE(Has(Check(Edit(kScenario, "explicitThreads: 2", "explicitThreads: 0")), 30, "config",
-                  "explicitThreads must be at least 1, not 0"));
+                  "explicitThreads must be from 1 to 1024, not 0"));
   EXPECT_TRUE(Has(Check(Edit(kScenario, "implicitThreads: 1", "implicitThreads: -1")), 31, "config",
-                  "implicitThreads must be at least 1, not -1"));
+                  "implicitThreads must be from 1 to 1024, not -1"));
   EXPECT_TRUE(Has(Check(Edit(kScenario, "backend: dense-small", "backend: \"  \"")), 32, "config",
                   "the backend choice is blank"));
   EXPECT_TRUE(Has(Check(Edit(kScenario, "  gpus: 0\n", "  gpus: -1\n")), 33, "config",
@@ -625,6 +625,27 @@ TEST(ModelCheckTest, ConfigOutOfRange) {
   EXPECT_TRUE(Check(Edit(kScenario, "  gpus: 0\n", "  gpus: 2\n")).empty());
   EXPECT_TRUE(Has(Check(Edit(kScenario, "gpuInterface: device", "gpuInterface: host")), 34,
                   "config", "unknown gpuInterface 'host'"));
+}
+
+// explicitThreads: 65536 crashed `gesim run` inside the OpenMP runtime: the thread limit is part
+// of the format, refused at its line in config and scripts.
+TEST(ModelCheckTest, ThreadCountsAboveTheLimitAreRefusedAtTheirLine) {
+  ASSERT_EQ(kMaxThreads, 1024);  // docs/model-format.md and docs/executor.md say so
+  EXPECT_TRUE(Has(Check(Edit(kScenario, "explicitThreads: 2", "explicitThreads: 65536")), 30,
+                  "config", "explicitThreads must be from 1 to 1024, not 65536"));
+  EXPECT_TRUE(Has(Check(Edit(kScenario, "implicitThreads: 1", "implicitThreads: 40000")), 31,
+                  "config", "implicitThreads must be from 1 to 1024, not 40000"));
+  auto d = Check(Edit(kScenario, "implicitThreads: 1", "implicitThreads: 513"));
+  EXPECT_TRUE(
+      Has(d, 31, "config", "explicitThreads x implicitThreads = 1026 threads, more than the 1024"))
+      << Dump(d);
+  d = Check(Edit(kScenario, "implicitThreads: 1", "implicitThreads: 512"));
+  EXPECT_TRUE(d.empty()) << Dump(d);
+  EXPECT_TRUE(Has(Check(Edit(kScenario, "maxThreads: 4", "maxThreads: 4096")), 23, "scripts",
+                  "maxThreads must be from 0 to 1024, not 4096"));
+  d = Check(Edit(Edit(kScenario, "\"2x2\"]", "\"65536x1\"]"), "maxThreads: 4", "maxThreads: 0"));
+  EXPECT_TRUE(Has(d, 24, "scripts", "threads '65536x1' uses 65536 threads, more than the 1024"))
+      << Dump(d);
 }
 
 TEST(ModelCheckTest, ScriptsAndConfigAreAllowedInMechanismModels) {

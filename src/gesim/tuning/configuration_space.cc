@@ -58,13 +58,15 @@ ConfigurationSpace EnumerateConfigurations(const model::Scripts& scripts,
                                            const SpaceContext& context) {
   ConfigurationSpace space;
   space.max_threads = scripts.max_threads > 0 ? scripts.max_threads : context.logical_cores;
+  // The format's limit holds on a machine with more cores, and for code-built scripts too.
+  space.max_threads = std::min(space.max_threads, model::kMaxThreads);
   if (scripts.threads.empty()) {
     space.thread_pairs = AllThreadPairs(space.max_threads);
   } else {
     for (const auto& [e, i] : scripts.threads) {
       if (e < 1 || i < 1) {
         space.notes.push_back(PairText(e, i) + ": thread counts start at 1");
-      } else if (e * i > space.max_threads) {
+      } else if (static_cast<long>(e) * i > space.max_threads) {
         space.notes.push_back(PairText(e, i) + ": above maxThreads " +
                               std::to_string(space.max_threads));
       } else if (std::find(space.thread_pairs.begin(), space.thread_pairs.end(),

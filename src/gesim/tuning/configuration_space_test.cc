@@ -62,6 +62,25 @@ TEST(ConfigurationSpace, ListedPairsAboveTheMaximumAreLeftOutWithANote) {
   EXPECT_NE(space.notes.front().find("E=4 I=2: above maxThreads 4"), std::string::npos);
 }
 
+// --threads 65536x1 in a sweep, or a machine with more cores than the limit: no pair above
+// model::kMaxThreads reaches the executor, and 65536 x 65536 does not overflow to a small count.
+TEST(ConfigurationSpace, NoPairExceedsTheThreadLimit) {
+  SpaceContext huge = TwoCores();
+  huge.logical_cores = 4096;
+  model::Scripts scripts;
+  scripts.threads = {{65536, 1}, {65536, 65536}, {1024, 1}, {2048, 1}};
+  scripts.backends = {"dense-small"};
+  const ConfigurationSpace space = EnumerateConfigurations(scripts, huge);
+  EXPECT_EQ(space.max_threads, model::kMaxThreads);
+  EXPECT_EQ(space.thread_pairs, (std::vector<std::pair<int, int>>{{1024, 1}}));
+  EXPECT_EQ(space.notes.size(), 3u);
+  scripts.max_threads = 0;
+  scripts.threads.clear();
+  for (const auto& [e, i] : EnumerateConfigurations(scripts, huge).thread_pairs) {
+    EXPECT_LE(e * i, model::kMaxThreads);
+  }
+}
+
 TEST(ConfigurationSpace, GpuCountsNeedGpusAndOneExplicitThreadEach) {
   SpaceContext context = TwoCores();
   model::Scripts scripts;

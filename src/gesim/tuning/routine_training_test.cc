@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "gesim/core/error.h"
 #include "gesim/linalg/backend_registry.h"
+#include "gesim/model/model.h"
 
 namespace gesim::tuning {
 namespace {
@@ -52,6 +54,18 @@ TEST(RoutineTraining, UnknownBackendFailsBeforeTiming) {
   timing.routines = {Routine::kSolve};
   timing.backend = "no-such-backend";
   EXPECT_THROW(TimeKernel(timing), linalg::UnknownBackendError);
+}
+
+// A team of 65536 copies would crash inside the OpenMP runtime: refused before it opens.
+TEST(RoutineTraining, MoreCopiesThanTheThreadLimitAreRefused) {
+  KernelTiming timing;
+  timing.size = 4;
+  timing.routines = {Routine::kSolve};
+  timing.concurrent = 65536;
+  EXPECT_THROW(TimeKernel(timing), UsageError);
+  timing.concurrent = 2;
+  timing.implicit_threads = model::kMaxThreads;
+  EXPECT_THROW(TimeKernel(timing), UsageError);
 }
 
 }  // namespace
