@@ -1,7 +1,6 @@
 // gesim report --db FILE [--table 2|3|5] [--format md|csv|json] [--model NAME|HASH]: the source
 // paper's Tables 2, 3 and 5 from the results database (tuning/report.h).
 #include <cstdio>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -53,12 +52,10 @@ int CommandReport(const Arguments& arguments) {
   }
   if (tables.empty()) tables = {2, 3, 5};
   const std::string path = args.Value("db");
-  // Reading a report must not create an empty database where there was none.
-  if (!std::filesystem::is_regular_file(path)) {
-    throw InputError(path + ": no such database (the modes of 'gesim run' create it)");
-  }
   const bool all = args.Has("all-machines");
-  const store::Database db = store::Database::Open(path, tuning::ThisMachineFingerprint());
+  // A report writes nothing: a read-only file or folder, or one another user owns, reads too.
+  const store::Database db =
+      store::Database::OpenForReading(path, tuning::ThisMachineFingerprint());
   store::RunFilter filter;
   filter.this_machine_only = !all;
   const std::vector<store::RunRecord> runs =

@@ -11,7 +11,7 @@ target_include_directories(gesim_store PRIVATE ${SQLite3_INCLUDE_DIRS})
 
 gesim_add_test(store_test
   SOURCES sqlite_connection_test.cc database_test.cc database_resume_test.cc
-          database_doc_test.cc
+          database_doc_test.cc database_read_only_test.cc
   DEPS gesim::store ${SQLite3_LIBRARIES})
 if(TARGET store_test)
   target_include_directories(store_test PRIVATE ${SQLite3_INCLUDE_DIRS})

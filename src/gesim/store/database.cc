@@ -216,8 +216,25 @@ std::string MachineFingerprint::Key() const {
 struct Database::Impl {
   SqliteConnection db;
   int64_t machine_id = 0;
+  bool for_reading = false;  // OpenForReading: every write is refused before SQLite sees it
 
-  Impl(const std::string& path, std::chrono::milliseconds busy_timeout) : db(path, busy_timeout) {}
+  Impl(const std::string& path, std::chrono::milliseconds busy_timeout,
+       OpenMode mode = OpenMode::kReadWrite)
+      : db(path, busy_timeout, mode), for_reading(mode == OpenMode::kReadOnly) {}
+
+  // A write through a database opened for reading is the caller's bug, not the file's fault.
+  void RequireWritable(const char* what) const {
+    if (for_reading) {
+      throw Error(db.path() + ": " + what + " on a database opened for reading (a bug)");
+    }
+  }
+
+  // This machine's row, or 0 when it has none (nothing in the file is this machine's).
+  int64_t FindMachine(const MachineFingerprint& machine) {
+    Query found(db, "SELECT id FROM machines WHERE fingerprint = ?1");
+    found.Bind(1, machine.Key());
+    return found.Step() ? found.Int64(0) : 0;
+  }
 
   // The ids of the model, configuration and scenario rows, inserted when missing. Inside the
   // caller's transaction.
@@ -264,22 +281,16 @@ struct Database::Impl {
   }
 
   void RecordMachine(const MachineFingerprint& machine) {
-    const std::string key = machine.Key();
-    auto find = [&] {
-      Query found(db, "SELECT id FROM machines WHERE fingerprint = ?1");
-      found.Bind(1, key);
-      return found.Step() ? found.Int64(0) : 0;
-    };
     // Reading first: opening a known machine's database takes no write lock.
-    machine_id = find();
+    machine_id = FindMachine(machine);
     if (machine_id != 0) return;
     Transaction transaction(db);
-    machine_id = find();
+    machine_id = FindMachine(machine);
     if (machine_id == 0) {
       Query(db,
             "INSERT INTO machines (fingerprint, cpu_model, logical_cores, gpus, libraries, "
             "hostname, first_seen) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)")
-          .Bind(1, key)
+          .Bind(1, machine.Key())
           .Bind(2, machine.cpu_model)
           .Bind(3, machine.logical_cores)
           .Bind(4, machine.gpus)
@@ -326,6 +337,37 @@ Database Database::Open(const std::string& path, const MachineFingerprint& machi
   return Database(std::move(impl));
 }
 
+Database Database::OpenForReading(const std::string& path, const MachineFingerprint& machine,
+                                  std::chrono::milliseconds busy_timeout) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (fs::is_directory(path, error)) {
+    throw InputError(path + " is a folder, not a database: give the database file in it (e.g. " +
+                     path + "/gesim.db)");
+  }
+  // Reading must not create an empty database where there was none.
+  if (!fs::exists(path, error)) {
+    throw InputError(path + ": no such database (the modes of 'gesim run' create it)");
+  }
+  if (!fs::is_regular_file(path, error)) {
+    throw InputError(path + " is not a regular file: give the database file");
+  }
+  auto impl = std::make_unique<Impl>(path, busy_timeout, OpenMode::kReadOnly);
+  SqliteConnection& db = impl->db;
+  const FileKind kind = Classify(db);
+  if (kind == FileKind::kEmpty) {
+    throw InputError(path + " is an empty database: no gesim run has stored anything in it yet");
+  }
+  if (kind == FileKind::kOther) {
+    throw InputError(path +
+                     " is a SQLite database but not a gesim results database: choose the "
+                     "database that gesim run wrote");
+  }
+  CheckVersion(db);
+  impl->machine_id = impl->FindMachine(machine);
+  return Database(std::move(impl));
+}
+
 Database::Database(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Database::Database(Database&&) noexcept = default;
 Database& Database::operator=(Database&&) noexcept = default;
@@ -347,6 +389,7 @@ std::vector<MachineFingerprint> Database::ForeignMachines() const {
 }
 
 int64_t Database::StoreModel(const ModelRecord& model) {
+  impl_->RequireWritable("storing a model");
   const std::string hash = model.hash.empty() ? Sha256Hex(model.text) : model.hash;
   if (!model.text.empty() && hash != Sha256Hex(model.text)) {
     throw Error("model " + model.name + ": hash " + hash +
@@ -402,6 +445,7 @@ bool Database::HasRun(const RunKey& key) const {
 }
 
 int64_t Database::InsertRun(const RunRecord& run) {
+  impl_->RequireWritable("storing a run");
   if (run.key.model_hash.empty()) {
     throw Error("InsertRun: the run of model " + run.model_name + " has no model hash (a bug)");
   }
@@ -540,6 +584,7 @@ bool Database::HasTrainingJob(const std::string& job) const {
 
 void Database::InsertTrainingSamples(const std::string& job,
                                      const std::vector<TrainingSample>& samples) {
+  impl_->RequireWritable("storing training samples");
   SqliteConnection& db = impl_->db;
   Transaction transaction(db);
   {

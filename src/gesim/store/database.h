@@ -119,6 +119,15 @@ class Database {
   static Database Open(const std::string& path, const MachineFingerprint& machine,
                        std::chrono::milliseconds busy_timeout = kDefaultBusyTimeout);
 
+  // Opens an existing gesim database for reading only (the reading commands: gesim report):
+  // nothing is written or created — no machine row, no schema, no journal mode, no -wal or
+  // -shm file — so a read-only file, one in a read-only folder and one on a read-only file
+  // system all open (sqlite_connection.h, OpenMode::kReadOnly). machine_id() is 0 when this
+  // machine has never stored anything there. The writing methods throw Error. Throws InputError
+  // for a folder, a missing file, an empty database, a foreign or newer one.
+  static Database OpenForReading(const std::string& path, const MachineFingerprint& machine,
+                                 std::chrono::milliseconds busy_timeout = kDefaultBusyTimeout);
+
   Database(Database&&) noexcept;
   Database& operator=(Database&&) noexcept;
   ~Database();

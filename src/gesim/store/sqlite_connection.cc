@@ -3,28 +3,70 @@
 #include <sqlite3.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
+#include <string>
+#include <system_error>
 
 #include "gesim/core/error.h"
 
 namespace gesim::store {
 
-SqliteConnection::SqliteConnection(const std::string& path, std::chrono::milliseconds busy_timeout)
-    : path_(path), busy_timeout_(busy_timeout) {
-  const int rc =
-      sqlite3_open_v2(path.c_str(), &db_,
-                      SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX, nullptr);
+namespace {
+
+// A file: URI for `path` (RFC 3986 as SQLite reads it): '%', '?' and '#' percent-encoded, and an
+// empty authority when the path itself starts with "//".
+std::string FileUri(const std::string& path, const char* query) {
+  std::string uri = path.rfind("//", 0) == 0 ? "file://" : "file:";
+  static const char kHex[] = "0123456789ABCDEF";
+  for (const char c : path) {
+    if (c == '%' || c == '?' || c == '#') {
+      uri += '%';
+      uri += kHex[static_cast<unsigned char>(c) >> 4];
+      uri += kHex[static_cast<unsigned char>(c) & 15];
+    } else {
+      uri += c;
+    }
+  }
+  return uri + query;
+}
+
+bool Exists(const std::string& path) {
+  std::error_code error;
+  return std::filesystem::exists(path, error);
+}
+
+}  // namespace
+
+SqliteConnection::SqliteConnection(const std::string& path, std::chrono::milliseconds busy_timeout,
+                                   OpenMode mode)
+    : path_(path), busy_timeout_(busy_timeout), mode_(mode) {
+  const bool read_only = mode == OpenMode::kReadOnly;
+  // Without a -wal file, immutable=1: SQLite takes no lock and opens no -shm, so nothing is
+  // created beside the file and a read-only folder is no obstacle (a WAL database opened plainly
+  // for reading creates -wal and -shm when its folder lets it, and fails when it does not).
+  const std::string name =
+      !read_only ? path
+                 : FileUri(path, Exists(path + "-wal") ? "?mode=ro" : "?mode=ro&immutable=1");
+  const int flags = read_only ? SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX
+                              : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX;
+  const int rc = sqlite3_open_v2(name.c_str(), &db_, flags, nullptr);
   if (rc != SQLITE_OK) {
     // sqlite3_open_v2 hands back a connection even when it fails; it carries the message.
     std::string message = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
     sqlite3_close(db_);
     db_ = nullptr;
-    throw InputError(path + ": cannot open or create the database (" + message +
-                     "): check that its folder exists and is writable, or choose another "
-                     "database file");
+    throw InputError(path + (read_only ? ": cannot open the database for reading (" + message +
+                                             "): check that the file exists and is readable"
+                                       : ": cannot open or create the database (" + message +
+                                             "): check that its folder exists and is writable, "
+                                             "or choose another database file"));
   }
   sqlite3_extended_result_codes(db_, 1);
   sqlite3_busy_timeout(db_, static_cast<int>(busy_timeout.count()));
+  // A second guard: even a statement that SQLite would let a read-only connection run (a
+  // PRAGMA that changes the file header) is refused.
+  if (read_only) Execute("PRAGMA query_only = 1", "opening the database for reading");
 }
 
 SqliteConnection::~SqliteConnection() {
@@ -68,6 +110,12 @@ void SqliteConnection::Fail(int rc, std::string_view doing) const {
                        ": the file or its folder is read-only; make both writable or "
                        "choose a database file in a writable folder");
     case SQLITE_CANTOPEN:
+      if (mode_ == OpenMode::kReadOnly) {
+        throw InputError(what +
+                         ": a -wal file lies beside the database (a gesim run has it open, or "
+                         "one was stopped) and its -shm cannot be read or made; wait for the run "
+                         "to end, or open the database once where its folder is writable");
+      }
       throw InputError(what +
                        ": cannot open the file or its -wal/-shm companions; check that "
                        "the folder exists and is writable");

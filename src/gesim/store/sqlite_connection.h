@@ -16,18 +16,32 @@ struct sqlite3_stmt;
 
 namespace gesim::store {
 
+enum class OpenMode {
+  kReadWrite,  // creates an empty file if there is none
+  // Never writes, never creates a file (not the database, not its -wal or -shm), works on a
+  // read-only file in a read-only folder. With no -wal file beside the database (no writer has
+  // it open, none was killed mid-run) every committed page is in the file, and SQLite reads it
+  // as immutable: no lock and no -shm. With a -wal file it reads with locks through the -wal and
+  // -shm that are there (SQLite reads a read-only -shm since 3.22).
+  kReadOnly,
+};
+
 class SqliteConnection {
  public:
-  // Opens `path` for reading and writing, creating an empty file if there is none. A writer
-  // waits up to `busy_timeout` for another process's lock before failing. Throws InputError.
-  SqliteConnection(const std::string& path, std::chrono::milliseconds busy_timeout);
+  // Opens `path`: for reading and writing (kReadWrite), creating an empty file if there is
+  // none, or for reading only (kReadOnly; the file must exist, and any statement that would
+  // write fails with SQLITE_READONLY). A writer waits up to `busy_timeout` for another
+  // process's lock before failing. Throws InputError.
+  SqliteConnection(const std::string& path, std::chrono::milliseconds busy_timeout,
+                   OpenMode mode = OpenMode::kReadWrite);
   ~SqliteConnection();
   SqliteConnection(const SqliteConnection&) = delete;
   SqliteConnection& operator=(const SqliteConnection&) = delete;
 
   const std::string& path() const { return path_; }
   sqlite3* handle() { return db_; }
-  // True when SQLite could only open the file for reading (file permissions).
+  // True when SQLite could only open the file for reading (file permissions), or it was opened
+  // with kReadOnly.
   bool read_only() const;
 
   // Runs statements that return no rows ("BEGIN IMMEDIATE", "CREATE TABLE ...; ...").
@@ -44,6 +58,7 @@ class SqliteConnection {
  private:
   std::string path_;
   std::chrono::milliseconds busy_timeout_;
+  OpenMode mode_;
   sqlite3* db_ = nullptr;
   std::unordered_map<std::string, sqlite3_stmt*> statements_;
 };
