@@ -61,6 +61,20 @@ class NestedLevels {
   int saved_;
 };
 
+// Hands the run's cancel flag to the workload, and takes it back when the run ends.
+class CancelScope {
+ public:
+  CancelScope(Workload& workload, const std::atomic<bool>* cancel) : workload_(workload) {
+    workload_.set_cancel(cancel);
+  }
+  ~CancelScope() { workload_.set_cancel(nullptr); }
+  CancelScope(const CancelScope&) = delete;
+  CancelScope& operator=(const CancelScope&) = delete;
+
+ private:
+  Workload& workload_;
+};
+
 }  // namespace
 
 ExecutionResult Execute(Workload& workload, const ExecutionOptions& options) {
@@ -104,10 +118,28 @@ ExecutionResult Execute(Workload& workload, const ExecutionOptions& options) {
   result.group_times.assign(groups.size(), RoutineTimes{});
   result.group_wall_seconds.assign(groups.size(), 0.0);
 
+  // A cancel during the set-up (a large scenario's matrices take minutes to generate) ends the
+  // run as one during the steps does: cancelled, no step done.
+  const auto cancelled_now = [&] { return options.cancel != nullptr && options.cancel->load(); };
+  if (cancelled_now()) {
+    result.cancelled = true;
+    return result;
+  }
+  // The workload holds the flag for this run only (a later Prepare outside Execute must not
+  // poll a flag that may be gone).
+  const CancelScope cancel_scope(workload, options.cancel);
   workload.Prepare(backends, config.implicit_threads, schedule.devices());
+  if (cancelled_now()) {
+    result.cancelled = true;
+    return result;
+  }
   const Clock::time_point init_start = Clock::now();
   const bool initialised = workload.Initialise();
   result.initialise_seconds = Seconds(init_start, Clock::now());
+  if (cancelled_now()) {
+    result.cancelled = true;
+    return result;
+  }
   if (!initialised) {
     result.ok = false;
     result.failure = workload.FailureMessage();

@@ -29,7 +29,9 @@ struct ExecutionOptions {
   double progress_interval = 0.1;
   // Called on the calling thread after every step (EndStep), e.g. to record a trajectory.
   std::function<void(int step)> after_step;
-  // Checked between steps; a cancelled run ends with `cancelled` set.
+  // Checked between steps, and during the set-up (the workload's Prepare and Initialise poll
+  // it: a synthetic scenario while it generates its matrices); a cancelled run ends with
+  // `cancelled` set (and `steps` = 0 when it was cancelled before the first step).
   const std::atomic<bool>* cancel = nullptr;
 };
 

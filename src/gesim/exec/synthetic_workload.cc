@@ -52,22 +52,28 @@ void SyntheticWorkload::Prepare(const std::vector<std::string>& backends, int im
   run_.reset();
   solver_names_.assign(groups_.size(), "");
   const auto& infos = system_.groups();
-  run_ = std::make_unique<synthetic::SyntheticRun>(
-      system_,
-      [&](const synthetic::SyntheticGroup& group, const linalg::SparsityPattern&) {
-        // Names are unique; the run may hand the factory its own copy of the group.
-        std::size_t g = 0;
-        while (g < infos.size() && infos[g].name != group.name) ++g;
-        std::unique_ptr<linalg::LinearSolver> solver =
-            registry.Create(backends.at(g), g < devices.size() ? devices[g] : -1);
-        solver->SetThreads(implicit_threads);
-        solver_names_.at(g) = solver->name();
-        return solver;
-      },
-      implicit_threads);
+  try {
+    run_ = std::make_unique<synthetic::SyntheticRun>(
+        system_,
+        [&](const synthetic::SyntheticGroup& group, const linalg::SparsityPattern&) {
+          // Names are unique; the run may hand the factory its own copy of the group.
+          std::size_t g = 0;
+          while (g < infos.size() && infos[g].name != group.name) ++g;
+          std::unique_ptr<linalg::LinearSolver> solver =
+              registry.Create(backends.at(g), g < devices.size() ? devices[g] : -1);
+          solver->SetThreads(implicit_threads);
+          solver_names_.at(g) = solver->name();
+          return solver;
+        },
+        implicit_threads, cancel());
+  } catch (const synthetic::SetupCancelled&) {
+    // Execute sees the flag and ends the run as cancelled; what was generated is freed here.
+    run_.reset();
+  }
 }
 
 bool SyntheticWorkload::Initialise() {
+  if (!run_ && cancel() != nullptr && cancel()->load()) return true;  // Execute ends the run
   if (!run_) throw std::logic_error("SyntheticWorkload: Initialise() before Prepare()");
   run_->Initialise();
   return true;

@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "gesim/core/error.h"
@@ -57,6 +60,40 @@ TEST(SyntheticWorkload, PrepareChecksTheBackends) {
   EXPECT_THROW(w.Initialise(), std::logic_error);
   w.Prepare(std::vector<std::string>(5, "dense-small"), 1, {});
   EXPECT_EQ(w.solver_names(), std::vector<std::string>(5, "dense-small"));
+}
+
+// The case: a signal while the matrices are generated ends the run as cancelled, as one
+// during the steps does, with no step done and nothing left allocated.
+TEST(SyntheticWorkload, ACancelDuringTheSetUpEndsTheRunAsCancelled) {
+  // Generating and warming up these groups takes a few hundred milliseconds at least.
+  SyntheticWorkload w(Scenario(6, 1000, 800));
+  std::atomic<bool> cancel{false};
+  ExecutionOptions o;
+  o.configuration.backend = "dense-small";
+  o.cancel = &cancel;
+  // The flag comes from another thread while the workload generates its matrices.
+  std::thread signal([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    cancel.store(true);
+  });
+  const auto start = std::chrono::steady_clock::now();
+  const ExecutionResult r = Execute(w, o);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  signal.join();
+  EXPECT_TRUE(r.cancelled);
+  EXPECT_TRUE(r.ok);
+  EXPECT_EQ(r.steps, 0);
+  EXPECT_LT(seconds, 1.5);
+  // A flag set before the run: nothing is generated.
+  SyntheticWorkload again(Scenario());
+  const ExecutionResult before = Execute(again, o);
+  EXPECT_TRUE(before.cancelled);
+  EXPECT_EQ(before.steps, 0);
+  EXPECT_TRUE(again.State().empty());
+  // And unset, the run runs.
+  cancel.store(false);
+  EXPECT_EQ(Execute(again, o).steps, 20);
 }
 
 TEST(SyntheticWorkload, StepsThroughTheInterfaceAsTheRunItselfDoes) {

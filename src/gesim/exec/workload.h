@@ -5,6 +5,7 @@
 #ifndef GESIM_EXEC_WORKLOAD_H_
 #define GESIM_EXEC_WORKLOAD_H_
 
+#include <atomic>
 #include <span>
 #include <string>
 #include <vector>
@@ -33,6 +34,13 @@ class Workload {
   virtual const std::vector<GroupNode>& groups() const = 0;
   virtual int step_count() const = 0;  // external iterations: round(tEnd / tIncr)
 
+  // The flag Prepare and Initialise poll while they build (a synthetic scenario generates its
+  // matrices there, seconds to minutes for large ones): once it is set they stop early and the
+  // workload cannot run until the next Prepare. Execute sets it to ExecutionOptions::cancel for
+  // the run and back to null when the run ends.
+  void set_cancel(const std::atomic<bool>* cancel) { cancel_ = cancel; }
+  const std::atomic<bool>* cancel() const { return cancel_; }
+
   // Creates every group's solver: backends[g] is a linalg::BackendRegistry name for group g,
   // each library call uses `implicit_threads` threads, and a GPU backend runs on GPU
   // devices[g] (exec::Schedule::devices(): -1 for a CPU group; empty: every GPU group on device
@@ -60,6 +68,9 @@ class Workload {
   // The full numerical state (positions, velocities, accelerations; or every group's results)
   // for bit-identity checks between configurations.
   virtual std::vector<double> State() const = 0;
+
+ private:
+  const std::atomic<bool>* cancel_ = nullptr;
 };
 
 }  // namespace gesim::exec

@@ -1,5 +1,6 @@
 // One synthetic group's matrices and routines (GroupKernel in synthetic_system.h).
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <stdexcept>
 #include <string>
@@ -36,12 +37,13 @@ struct alignas(128) GroupKernel::Impl {
 
 GroupKernel::GroupKernel(int size, int sparsity, Pattern pattern, uint64_t seed,
                          std::unique_ptr<linalg::LinearSolver> solver, int implicit_threads,
-                         bool dense_routines)
+                         bool dense_routines, const std::atomic<bool>* cancel)
     : impl_(std::make_unique<Impl>()) {
   if (!solver) throw std::invalid_argument("GroupKernel: no solver");
   Impl& k = *impl_;
   k.n = size;
-  k.pattern = MakePattern(size, sparsity, pattern, seed);
+  // Between the buffers: zeroing one n x n matrix of n = 20000 (3.2 GB) takes about a second.
+  k.pattern = MakePattern(size, sparsity, pattern, seed, cancel);
   k.key_a = StreamKey(seed, Stream::kMatrixA);
   k.key_b = StreamKey(seed, Stream::kMatrixB);
   k.key_rhs = StreamKey(seed, Stream::kRightHandSide);
@@ -52,17 +54,21 @@ GroupKernel::GroupKernel(int size, int sparsity, Pattern pattern, uint64_t seed,
   k.b.assign(nnz, 0.0);
   k.rhs.assign(static_cast<size_t>(size), 0.0);
   k.x.assign(static_cast<size_t>(size), 0.0);
+  ThrowIfCancelled(cancel);
   if (k.dense) {
     k.offsets = k.pattern.DenseOffsets("synthetic group");
     const size_t nn = static_cast<size_t>(size) * static_cast<size_t>(size);
     // The zeros of the pattern stay zero for the whole run: Assemble scatters the nonzeros only.
-    k.a_dense.assign(nn, 0.0);
-    k.b_dense.assign(nn, 0.0);
-    k.c.assign(nn, 0.0);
+    for (std::vector<double>* m : {&k.a_dense, &k.b_dense, &k.c}) {
+      ThrowIfCancelled(cancel);
+      m->assign(nn, 0.0);
+    }
   }
+  ThrowIfCancelled(cancel);
   k.solver = std::move(solver);
   k.solver->SetThreads(k.threads);
   k.solver->Analyse(k.pattern);
+  ThrowIfCancelled(cancel);
   Assemble(0);
 }
 

@@ -2,6 +2,7 @@
 #include "gesim/synthetic/pattern.h"
 
 #include <algorithm>
+#include <atomic>
 #include <stdexcept>
 #include <string>
 
@@ -62,11 +63,13 @@ void EndColumn(linalg::SparsityPattern& p) {
   p.column_starts.push_back(static_cast<int>(p.row_indices.size()));
 }
 
-linalg::SparsityPattern Random(int n, int64_t wanted, uint64_t key) {
+linalg::SparsityPattern Random(int n, int64_t wanted, uint64_t key,
+                               const std::atomic<bool>* cancel) {
   linalg::SparsityPattern p = Empty(n, wanted);
   const int64_t nn = static_cast<int64_t>(n) * n;
   Selection pick(key, nn - n, wanted - n);
   for (int j = 0; j < n; ++j) {
+    ThrowIfCancelled(cancel);  // a column of n = 20000 draws takes well under a millisecond
     for (int i = 0; i < n; ++i) {
       if (i == j || pick.Next()) p.row_indices.push_back(i);
     }
@@ -75,7 +78,8 @@ linalg::SparsityPattern Random(int n, int64_t wanted, uint64_t key) {
   return p;
 }
 
-linalg::SparsityPattern Banded(int n, int sparsity, int64_t wanted) {
+linalg::SparsityPattern Banded(int n, int sparsity, int64_t wanted,
+                               const std::atomic<bool>* cancel) {
   linalg::SparsityPattern p = Empty(n, wanted);
   const int k = BandHalfWidth(n, sparsity);
   const int64_t rest = wanted - BandNonzeros(n, k);
@@ -83,6 +87,7 @@ linalg::SparsityPattern Banded(int n, int sparsity, int64_t wanted) {
   const int64_t lower = (rest + 1) / 2;  // entries (j + d, j), j < lower
   const int64_t upper = rest / 2;        // entries (i, i + d), i < upper
   for (int j = 0; j < n; ++j) {
+    ThrowIfCancelled(cancel);
     if (j - d >= 0 && j - d < upper) p.row_indices.push_back(j - d);
     for (int i = std::max(0, j - k); i <= std::min(n - 1, j + k); ++i) p.row_indices.push_back(i);
     if (j < lower && j + d < n) p.row_indices.push_back(j + d);
@@ -91,7 +96,8 @@ linalg::SparsityPattern Banded(int n, int sparsity, int64_t wanted) {
   return p;
 }
 
-linalg::SparsityPattern Block(int n, int sparsity, int64_t wanted, uint64_t key) {
+linalg::SparsityPattern Block(int n, int sparsity, int64_t wanted, uint64_t key,
+                              const std::atomic<bool>* cancel) {
   linalg::SparsityPattern p = Empty(n, wanted);
   const int b = BlockSize(n, sparsity);
   const int64_t structure = BlockNonzeros(n, b);
@@ -108,6 +114,7 @@ linalg::SparsityPattern Block(int n, int sparsity, int64_t wanted, uint64_t key)
   const int64_t nn = static_cast<int64_t>(n) * n;
   Selection pick(key, nn - structure, wanted - structure);
   for (int j = 0; j < n; ++j) {
+    ThrowIfCancelled(cancel);
     for (int i = 0; i < n; ++i) {
       if (InBlockStructure(i, j, b) || pick.Next()) p.row_indices.push_back(i);
     }
@@ -183,19 +190,21 @@ bool ParsePattern(const std::string& text, Pattern* pattern) {
   return false;
 }
 
-linalg::SparsityPattern MakePattern(int n, int sparsity, Pattern pattern, uint64_t seed) {
+linalg::SparsityPattern MakePattern(int n, int sparsity, Pattern pattern, uint64_t seed,
+                                    const std::atomic<bool>* cancel) {
   CheckArguments(n, sparsity);
+  ThrowIfCancelled(cancel);
   const int64_t wanted = TargetNonzeros(n, sparsity);
   const uint64_t key = StreamKey(seed, Stream::kPattern);
   switch (pattern) {
     case Pattern::kBanded:
-      return Banded(n, sparsity, wanted);
+      return Banded(n, sparsity, wanted, cancel);
     case Pattern::kBlock:
-      return Block(n, sparsity, wanted, key);
+      return Block(n, sparsity, wanted, key, cancel);
     case Pattern::kRandom:
       break;
   }
-  return Random(n, wanted, key);
+  return Random(n, wanted, key, cancel);
 }
 
 }  // namespace gesim::synthetic

@@ -1,4 +1,5 @@
 // A run of a synthetic system (SyntheticRun in synthetic_system.h).
+#include <atomic>
 #include <cstdio>
 #include <exception>
 #include <limits>
@@ -36,12 +37,14 @@ struct SyntheticRun::Impl {
   int internal_iterations = 1;
   double t_incr = 0.0;
   long step = 0;
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 SyntheticRun::SyntheticRun(const SyntheticSystem& system, const SolverFactory& solvers,
-                           int implicit_threads)
+                           int implicit_threads, const std::atomic<bool>* cancel)
     : impl_(std::make_unique<Impl>()) {
   Impl& r = *impl_;
+  r.cancel = cancel;
   r.groups = system.groups();
   r.routines = system.routines();
   r.internal_iterations = system.scenario().n_int_iter;
@@ -53,9 +56,10 @@ SyntheticRun::SyntheticRun(const SyntheticSystem& system, const SolverFactory& s
     const SyntheticGroup& group = r.groups[g];
     // The group's seed: its index in topological order under the scenario's seed.
     const uint64_t seed = Mix(system.scenario().seed, g);
-    linalg::SparsityPattern p = MakePattern(group.size, group.sparsity, pattern, seed);
+    ThrowIfCancelled(cancel);
+    linalg::SparsityPattern p = MakePattern(group.size, group.sparsity, pattern, seed, cancel);
     r.kernels.emplace_back(group.size, group.sparsity, pattern, seed, solvers(group, p),
-                           implicit_threads, dense);
+                           implicit_threads, dense, cancel);
   }
   r.failures.resize(r.groups.size());
 }
@@ -69,6 +73,8 @@ void SyntheticRun::Initialise() {
   // its buffers and tables (BLIS's packing memory, a first full factorisation) once, before
   // the loop, not inside the first timed step. A failure here shows again, reported, in step 1.
   for (GroupKernel& k : r.kernels) {
+    // A warm-up pass of a large group takes long (an LU of n = 20000): stop between groups.
+    if (r.cancel != nullptr && r.cancel->load(std::memory_order_relaxed)) break;
     try {
       k.Assemble(0);
       k.RunRoutines(r.routines, nullptr);

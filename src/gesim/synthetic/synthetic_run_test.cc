@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -157,6 +158,39 @@ TEST(SyntheticRun, TheFactoryGetsEachGroupAndItsPattern) {
       },
       1);
   EXPECT_EQ(seen, (std::vector<std::string>{"T:12:43", "SG1:15:68", "SG2:15:68"}));
+}
+
+// Ctrl-C while a large scenario's matrices were generated was ignored for 30-80 s: the set-up
+// polls the cancel flag between groups and inside each group's generation.
+TEST(SyntheticRun, ACancelDuringTheSetUpStopsBeforeTheNextGroup) {
+  const SyntheticSystem system =
+      SyntheticSystem::Compile(Scenario(5, 12, 15, 70, Pattern::kRandom));
+  std::atomic<bool> cancel{false};
+  int built = 0;
+  const SolverFactory cancel_at_the_third = [&](const SyntheticGroup&,
+                                                const linalg::SparsityPattern&) {
+    if (++built == 3) cancel.store(true);  // as the signal handler would, mid-way
+    return linalg::BackendRegistry::Instance().Create("dense-small");
+  };
+  EXPECT_THROW(SyntheticRun(system, cancel_at_the_third, 1, &cancel), SetupCancelled);
+  EXPECT_EQ(built, 3);  // the fourth group's matrices were never generated
+  // Unset, the flag changes nothing.
+  cancel.store(false);
+  built = -100;
+  SyntheticRun run(system, cancel_at_the_third, 1, &cancel);
+  EXPECT_EQ(built, -94);
+}
+
+TEST(SyntheticRun, EveryPieceOfTheSetUpHonoursASetFlag) {
+  std::atomic<bool> cancel{true};
+  for (Pattern p : {Pattern::kRandom, Pattern::kBanded, Pattern::kBlock}) {
+    EXPECT_THROW(MakePattern(200, 70, p, 1, &cancel), SetupCancelled) << ToString(p);
+    EXPECT_EQ(MakePattern(20, 70, p, 1).cols, 20);  // no flag: as before
+  }
+  EXPECT_THROW(
+      GroupKernel(50, 70, Pattern::kRandom, 1,
+                  linalg::BackendRegistry::Instance().Create("dense-small"), 1, true, &cancel),
+      SetupCancelled);
 }
 
 // A solver whose factorisation fails at step 3, to see the failure reported.

@@ -6,6 +6,7 @@
 #ifndef GESIM_SYNTHETIC_SYNTHETIC_SYSTEM_H_
 #define GESIM_SYNTHETIC_SYNTHETIC_SYSTEM_H_
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -13,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "gesim/core/error.h"
 #include "gesim/core/routine_times.h"
 #include "gesim/linalg/linear_solver.h"
 #include "gesim/linalg/sparsity_pattern.h"
@@ -21,14 +23,29 @@
 namespace gesim::synthetic {
 
 using Pattern = model::Scenario::Pattern;
+
+// Thrown by the set-up of a run (MakePattern, GroupKernel, SyntheticRun) once the cancel flag it
+// was given is set: generating the matrices of a large scenario takes seconds to minutes, and a
+// Ctrl-C must stop it as it stops the steps (the flag is polled at least once per column of a
+// pattern and between the buffers of a group, each well under a second for n <= 20000).
+class SetupCancelled : public Error {
+ public:
+  SetupCancelled() : Error("the run was cancelled while its matrices were generated") {}
+};
+
+// Throws SetupCancelled when `cancel` is set (null: never).
+inline void ThrowIfCancelled(const std::atomic<bool>* cancel) {
+  if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) throw SetupCancelled();
+}
 const char* ToString(Pattern pattern);  // "random", "banded", "block"
 bool ParsePattern(const std::string& text, Pattern* pattern);
 
 // An n x n pattern (CSC) with `sparsity` percent zeros, diagonal always present. random: the
 // off-diagonal entries at random (as the paper); banded: the nearest diagonals; block: dense
 // diagonal blocks plus coupling blocks below them (as an MBS Jacobian). Depends only on the
-// arguments.
-linalg::SparsityPattern MakePattern(int n, int sparsity, Pattern pattern, uint64_t seed);
+// arguments. Throws SetupCancelled once `cancel` is set.
+linalg::SparsityPattern MakePattern(int n, int sparsity, Pattern pattern, uint64_t seed,
+                                    const std::atomic<bool>* cancel = nullptr);
 
 // The values of `pattern` at time step `step`: a counter-based hash of (seed, step, entry), so
 // any thread may fill any group at any time with the same result; diagonally dominant (every
@@ -42,12 +59,12 @@ void FillValues(const linalg::SparsityPattern& pattern, uint64_t seed, long step
 // built, so they nest inside explicit threads as the solvers do). The constructor analyses the
 // pattern and allocates everything; `dense_routines` false leaves out the three n x n buffers
 // of multiply and add (a solve-only group of n = 20000 then needs no 9.6 GB), and Multiply and
-// Add throw std::logic_error.
+// Add throw std::logic_error. Throws SetupCancelled once `cancel` is set.
 class GroupKernel {
  public:
   GroupKernel(int size, int sparsity, Pattern pattern, uint64_t seed,
               std::unique_ptr<linalg::LinearSolver> solver, int implicit_threads,
-              bool dense_routines = true);
+              bool dense_routines = true, const std::atomic<bool>* cancel = nullptr);
   ~GroupKernel();
   GroupKernel(GroupKernel&&) noexcept;
   GroupKernel& operator=(GroupKernel&&) noexcept;
@@ -114,10 +131,15 @@ using SolverFactory = std::function<std::unique_ptr<linalg::LinearSolver>(
 // iterations of the scenario's routines. RunGroup of distinct groups may run concurrently.
 class SyntheticRun {
  public:
-  SyntheticRun(const SyntheticSystem& system, const SolverFactory& solvers, int implicit_threads);
+  // Generates every group's matrices; throws SetupCancelled once `cancel` is set (polled
+  // between groups and inside each group's generation).
+  SyntheticRun(const SyntheticSystem& system, const SolverFactory& solvers, int implicit_threads,
+               const std::atomic<bool>* cancel = nullptr);
   ~SyntheticRun();
-  void Initialise();  // step 0
-  void BeginStep();   // step + 1
+  // Step 0: one untimed pass of every group's routines. Returns early, between two groups, once
+  // the constructor's `cancel` is set.
+  void Initialise();
+  void BeginStep();  // step + 1
   // False (and FailureMessage set) when a routine fails (a singular matrix, say).
   bool RunGroup(int group, RoutineTimes* times);
   std::string FailureMessage() const;
