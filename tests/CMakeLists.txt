@@ -6,6 +6,12 @@ target_compile_definitions(cli_test PRIVATE GESIM_CLI="$<TARGET_FILE:gesim>"
                                             GESIM_EXPECTED_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_test gesim)
 
+# The limits a run meets (threads, memory, signals during the set-up, read-only databases).
+gesim_add_test(cli_limits_test SOURCES cli_limits_test.cc)
+target_compile_definitions(cli_limits_test PRIVATE GESIM_CLI="$<TARGET_FILE:gesim>"
+                           GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli_limits_test_tmp")
+add_dependencies(cli_limits_test gesim)
+
 # The example files in models/: coherent, solvable, equal to their generators.
 gesim_add_test(example_models_test SOURCES example_models_test.cc
                DEPS gesim::kinematics gesim::mechanisms gesim::model)

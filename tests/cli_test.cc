@@ -184,13 +184,15 @@ TEST_F(CliTest, StewartNewCheckRunPlot) {
 
   r = Gesim({"check", "stewart.yaml"});
   ASSERT_EQ(r.rc, 0) << r.err;
-  // "stewart.yaml: coherent: N coordinates, 7 groups, DAG depth 2"
+  // "stewart.yaml: coherent: N coordinates, 7 groups, DAG depth 2", then the estimate's line
+  const std::string first = r.out.substr(0, r.out.find('\n') + 1);
+  EXPECT_EQ(r.out.find("stewart.yaml: estimate: ", first.size()), first.size()) << r.out;
   const std::string head = "stewart.yaml: coherent: ";
   const std::string tail = " coordinates, 7 groups, DAG depth 2\n";
-  ASSERT_EQ(r.out.rfind(head, 0), 0u) << r.out;
-  ASSERT_GT(r.out.size(), head.size() + tail.size()) << r.out;
-  ASSERT_EQ(r.out.substr(r.out.size() - tail.size()), tail) << r.out;
-  const int coordinates = std::stoi(r.out.substr(head.size()));
+  ASSERT_EQ(first.rfind(head, 0), 0u) << r.out;
+  ASSERT_GT(first.size(), head.size() + tail.size()) << r.out;
+  ASSERT_EQ(first.substr(first.size() - tail.size()), tail) << r.out;
+  const int coordinates = std::stoi(first.substr(head.size()));
 
   r = Gesim({"run", "stewart.yaml", "--out", "out"});
   ASSERT_EQ(r.rc, 0) << r.err;
@@ -269,7 +271,8 @@ TEST_F(CliTest, FourBarNewCheckRunPlot) {
   ASSERT_EQ(r.rc, 0) << r.err;
   r = Gesim({"check", "fb.yaml"});
   ASSERT_EQ(r.rc, 0) << r.err;
-  EXPECT_EQ(r.out, "fb.yaml: coherent: 4 coordinates, 2 groups, DAG depth 2\n");  // B, C
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n') + 1),
+            "fb.yaml: coherent: 4 coordinates, 2 groups, DAG depth 2\n");  // B, C
 
   r = Gesim({"run", "fb.yaml"});  // default folder: out/<model name>
   ASSERT_EQ(r.rc, 0) << r.err;
@@ -753,7 +756,8 @@ TEST_F(CliTest, SimpleModeRunsAScenarioThroughTheExecutor) {
   r = Gesim({"check", "s.yaml"});
   ASSERT_EQ(r.rc, 0) << r.err;
   // The terminal, then three structural groups after it: two levels.
-  EXPECT_EQ(r.out, "s.yaml: coherent: synthetic scenario, 4 groups, DAG depth 2, 5 steps\n");
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n') + 1),
+            "s.yaml: coherent: synthetic scenario, 4 groups, DAG depth 2, 5 steps\n");
   r = Gesim({"run", "s.yaml", "--out", "out", "--threads", "2x1", "--backend", "sparse-klu",
              "--progress", "none"});
   ASSERT_EQ(r.rc, 0) << r.err;

@@ -1,15 +1,44 @@
 // gesim check FILE: the coherence check (structure, then numerics when the structure is clean).
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 #include "args.h"
 #include "commands.h"
 #include "exit_codes.h"
 #include "gesim/kinematics/system.h"
 #include "gesim/synthetic/synthetic_system.h"
+#include "gesim/tuning/run_memory.h"
+#include "gesim/tuning/runnable_model.h"
 #include "model_input.h"
 
 namespace gesim::cli {
+
+namespace {
+
+// The second line of a coherent model: its run's steps and memory with the config section's
+// threads; a run that would not fit the machine exits 1 (before anything is allocated), as
+// 'gesim run' refuses it.
+int ReportEstimate(const tuning::RunnableModel& model, const std::string& file, bool allow_large) {
+  exec::Configuration threads;
+  threads.explicit_threads = std::max(1, model.model().config.explicit_threads);
+  threads.implicit_threads = std::max(1, model.model().config.implicit_threads);
+  const tuning::MemoryEstimate estimate = tuning::EstimateMemory(model, threads);
+  const double machine = tuning::MachineMemoryBytes();
+  std::printf("%s: estimate: %d step%s, memory %s; this machine has %s\n", file.c_str(),
+              estimate.steps, estimate.steps == 1 ? "" : "s", tuning::Describe(estimate).c_str(),
+              machine > 0.0 ? tuning::FormatBytes(machine).c_str() : "an unknown amount");
+  const std::string why = tuning::MemoryRefusal(model, estimate, machine);
+  if (why.empty()) return kExitOk;
+  if (allow_large) {
+    std::fprintf(stderr, "%s: warning: %s\n", file.c_str(), why.c_str());
+    return kExitOk;
+  }
+  std::fprintf(stderr, "%s: error: %s (--allow-large)\n", file.c_str(), why.c_str());
+  return kExitFailure;
+}
+
+}  // namespace
 
 int CommandCheck(const Arguments& arguments) {
   ArgParser parser(
@@ -19,10 +48,16 @@ int CommandCheck(const Arguments& arguments) {
       "square, the DAG has no cycle and respects what each group uses, the drivers match the "
       "mobility, and the initial configuration assembles at t = 0.\n"
       "Each problem is printed on stderr as FILE:LINE: error: what is wrong; how to fix it.\n"
-      "Exit code 0 when coherent (one line on stdout), 3 when not, 1 when the file cannot be "
-      "read.");
+      "A coherent model gets two lines on stdout: what it is, then the estimate of a run "
+      "(steps, memory: matrices, factorisations, trajectory, threads, against this machine's "
+      "memory).\n"
+      "Exit code 0 when coherent, 3 when not, 1 when the file cannot be read or the run would "
+      "not fit this machine's memory (unless --allow-large).");
   parser
       .Option("set", 0, "KEY=VALUE", "override a setting or a parameter, as 'gesim run' does", true)
+      .Flag("allow-large", 0,
+            "report a run that would not fit this machine's memory without failing (as 'gesim "
+            "run --allow-large' runs it)")
       .Positionals(1, 1, "FILE (the model file to check)");
   const Args args = parser.Parse(arguments);
   if (args.help) {
@@ -40,23 +75,23 @@ int CommandCheck(const Arguments& arguments) {
                  errors == 1 ? "" : "s");
     return kExitIncoherent;
   }
-  if (checked.model.is_synthetic()) {
-    const auto system = synthetic::SyntheticSystem::Compile(checked.model, file);
+  const tuning::RunnableModel runnable = tuning::RunnableModel::Compile(checked.model, file);
+  if (const synthetic::SyntheticSystem* scenario = runnable.synthetic_system()) {
     int depth = 0;
-    for (const auto& g : system.groups()) depth = std::max(depth, g.level + 1);
-    const std::size_t groups = system.groups().size();
+    for (const auto& g : scenario->groups()) depth = std::max(depth, g.level + 1);
+    const std::size_t groups = scenario->groups().size();
     std::printf("%s: coherent: synthetic scenario, %zu group%s, DAG depth %d, %d steps\n",
-                file.c_str(), groups, groups == 1 ? "" : "s", depth, system.step_count());
-    return kExitOk;
+                file.c_str(), groups, groups == 1 ? "" : "s", depth, scenario->step_count());
+  } else {
+    const kinematics::System& system = *runnable.system();
+    int unknowns = 0;
+    for (const auto& c : system.coordinates()) unknowns += c.fixed ? 0 : 1;
+    const auto levels = system.levels();
+    const std::size_t groups = system.groups().size();
+    std::printf("%s: coherent: %d coordinate%s, %zu group%s, DAG depth %zu\n", file.c_str(),
+                unknowns, unknowns == 1 ? "" : "s", groups, groups == 1 ? "" : "s", levels.size());
   }
-  const kinematics::System system = kinematics::System::Compile(checked.model, file);
-  int unknowns = 0;
-  for (const auto& c : system.coordinates()) unknowns += c.fixed ? 0 : 1;
-  const auto levels = system.levels();
-  const std::size_t groups = system.groups().size();
-  std::printf("%s: coherent: %d coordinate%s, %zu group%s, DAG depth %zu\n", file.c_str(), unknowns,
-              unknowns == 1 ? "" : "s", groups, groups == 1 ? "" : "s", levels.size());
-  return kExitOk;
+  return ReportEstimate(runnable, file, args.Has("allow-large"));
 }
 
 }  // namespace gesim::cli

@@ -14,8 +14,10 @@
 #include "gesim/core/error.h"
 #include "gesim/exec/backend_choice.h"
 #include "gesim/exec/configuration.h"
+#include "gesim/model/model.h"
 #include "gesim/output/progress.h"
 #include "gesim/tuning/configuration_space.h"
+#include "gesim/tuning/run_memory.h"
 #include "gesim/tuning/runnable_model.h"
 #include "gesim/tuning/simple_run.h"
 #include "model_input.h"
@@ -47,6 +49,23 @@ std::pair<int, int> ParseThreads(const std::string& text) {
   }
   return {ParseInt("--threads", text.substr(0, x), 1),
           ParseInt("--threads", text.substr(x + 1), 1)};
+}
+
+// Before any matrix is generated: the largest estimate over the configurations to run (they
+// differ in their threads only) against this machine's memory (tuning/run_memory.h).
+void RefuseWhatDoesNotFit(const tuning::RunnableModel& model,
+                          const std::vector<exec::Configuration>& configurations,
+                          bool allow_large) {
+  tuning::MemoryEstimate largest;
+  for (const auto& c : configurations) {
+    // Above the thread limit the executor refuses the configuration, saying why.
+    if (static_cast<long>(c.explicit_threads) * c.implicit_threads > model::kMaxThreads) continue;
+    const tuning::MemoryEstimate e = tuning::EstimateMemory(model, c);
+    if (e.total() > largest.total()) largest = e;
+  }
+  if (allow_large) return;
+  const std::string why = tuning::MemoryRefusal(model, largest, tuning::MachineMemoryBytes());
+  if (!why.empty()) throw Error(model.file() + ": " + why + " (--allow-large)");
 }
 
 // A path of the model's config section is relative to the model file's folder.
@@ -117,6 +136,8 @@ int CommandRun(const Arguments& arguments) {
       .Flag("allow-foreign", 0,
             "autotuning: use training samples of other machines when this one has none")
       .Flag("allow-oversubscription", 0, "let E x I exceed the logical cores")
+      .Flag("allow-large", 0,
+            "run even when the estimate of the run's memory exceeds this machine's")
       .Positionals(1, 1, "FILE (the model file to run)")
       .Epilog(
           "examples:\n  gesim new stewart -o stewart.yaml\n"
@@ -204,6 +225,7 @@ int CommandRun(const Arguments& arguments) {
     if (args.Has("gpu-interface")) choices.gpu_interface = interface;
     // A backend naming a group the model lacks: exit 2 before any output.
     request.configuration = tuning::SimpleConfiguration(runnable, choices);
+    RefuseWhatDoesNotFit(runnable, {request.configuration}, args.Has("allow-large"));
     request.out_dir = args.Value("out", (std::filesystem::path("out") / runnable.name()).string());
     return RunSimple(runnable, request);
   }
@@ -216,6 +238,7 @@ int CommandRun(const Arguments& arguments) {
   for (const auto& c : space.configurations) {
     exec::BackendChoice::Parse({c.backend}).Validate(runnable.groups());
   }
+  RefuseWhatDoesNotFit(runnable, space.configurations, args.Has("allow-large"));
   if (mode == "normal") return RunNormal(runnable, space, request);
   if (mode == "training") return RunTraining(runnable, space, request);
   return RunAutotuning(runnable, space, request);
