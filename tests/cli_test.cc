@@ -185,13 +185,15 @@ TEST_F(CliTest, StewartNewCheckRunPlot) {
 
   r = Gesim({"check", "stewart.yaml"});
   ASSERT_EQ(r.rc, 0) << r.err;
-  // "stewart.yaml: coherent: N coordinates, 7 groups, DAG depth 2"
+  // "stewart.yaml: coherent: N coordinates, 7 groups, DAG depth 2", then the estimate's line
+  const std::string first = r.out.substr(0, r.out.find('\n') + 1);
+  EXPECT_EQ(r.out.find("stewart.yaml: estimate: ", first.size()), first.size()) << r.out;
   const std::string head = "stewart.yaml: coherent: ";
   const std::string tail = " coordinates, 7 groups, DAG depth 2\n";
-  ASSERT_EQ(r.out.rfind(head, 0), 0u) << r.out;
-  ASSERT_GT(r.out.size(), head.size() + tail.size()) << r.out;
-  ASSERT_EQ(r.out.substr(r.out.size() - tail.size()), tail) << r.out;
-  const int coordinates = std::stoi(r.out.substr(head.size()));
+  ASSERT_EQ(first.rfind(head, 0), 0u) << r.out;
+  ASSERT_GT(first.size(), head.size() + tail.size()) << r.out;
+  ASSERT_EQ(first.substr(first.size() - tail.size()), tail) << r.out;
+  const int coordinates = std::stoi(first.substr(head.size()));
 
   r = Gesim({"run", "stewart.yaml", "--out", "out"});
   ASSERT_EQ(r.rc, 0) << r.err;
@@ -270,7 +272,8 @@ TEST_F(CliTest, FourBarNewCheckRunPlot) {
   ASSERT_EQ(r.rc, 0) << r.err;
   r = Gesim({"check", "fb.yaml"});
   ASSERT_EQ(r.rc, 0) << r.err;
-  EXPECT_EQ(r.out, "fb.yaml: coherent: 4 coordinates, 2 groups, DAG depth 2\n");  // B, C
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n') + 1),
+            "fb.yaml: coherent: 4 coordinates, 2 groups, DAG depth 2\n");  // B, C
 
   r = Gesim({"run", "fb.yaml"});  // default folder: out/<model name>
   ASSERT_EQ(r.rc, 0) << r.err;
@@ -754,7 +757,8 @@ TEST_F(CliTest, SimpleModeRunsAScenarioThroughTheExecutor) {
   r = Gesim({"check", "s.yaml"});
   ASSERT_EQ(r.rc, 0) << r.err;
   // The terminal, then three structural groups after it: two levels.
-  EXPECT_EQ(r.out, "s.yaml: coherent: synthetic scenario, 4 groups, DAG depth 2, 5 steps\n");
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n') + 1),
+            "s.yaml: coherent: synthetic scenario, 4 groups, DAG depth 2, 5 steps\n");
   r = Gesim({"run", "s.yaml", "--out", "out", "--threads", "2x1", "--backend", "sparse-klu",
              "--progress", "none"});
   ASSERT_EQ(r.rc, 0) << r.err;
@@ -920,8 +924,13 @@ TEST_F(CliTest, DecomposeWritesTheAutomaticGroupsAndRunsTheSame) {
 
   r = Gesim({"check", "bare.yaml"});
   ASSERT_EQ(r.rc, 0) << r.err;
-  EXPECT_EQ(r.out,
-            "bare.yaml: coherent: 8 coordinates, 4 groups, DAG depth 4\n"
+  // The summary line, the estimate's line, then the groups.
+  const std::string summary = "bare.yaml: coherent: 8 coordinates, 4 groups, DAG depth 4\n";
+  ASSERT_EQ(r.out.rfind(summary, 0), 0u) << r.out;
+  const std::size_t estimate_end = r.out.find('\n', summary.size());
+  ASSERT_NE(estimate_end, std::string::npos) << r.out;
+  EXPECT_EQ(r.out.substr(summary.size(), 20), "bare.yaml: estimate:") << r.out;
+  EXPECT_EQ(r.out.substr(estimate_end + 1),
             "automatic groups: 4 in 4 levels (widths 1 x 4)\n"
             "  level 0: B0 (2 unknown coordinates)\n"
             "  level 1: B1 (2 unknown coordinates)\n"
