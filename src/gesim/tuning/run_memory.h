@@ -1,6 +1,6 @@
 // What a run will hold in memory, estimated from the compiled model before anything is
 // allocated, for both model kinds: `gesim check` reports it, and `gesim run` refuses a run that
-// cannot fit the machine (docs/reliability-limits.md, "Memory"). A synthetic scenario of
+// cannot fit the machine (docs/reliability.md, "Memory"). A synthetic scenario of
 // dimT = dimSG = 20000 and numSG = 50 wants some 800 GB; without this it grew until it ran out
 // of memory or the kernel killed it.
 #ifndef GESIM_TUNING_RUN_MEMORY_H_
