@@ -23,38 +23,9 @@ namespace fs = std::filesystem;
 using testing::Quote;
 using testing::Slurp;
 
-struct Result {
-  int rc = -1;
-  std::string out, err;
-};
+using Result = testing::CliResult;
 
-class CliLimitsTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(GESIM_TEST_TMP) / (std::string(info->test_suite_name()) + "." + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-
-  Result Gesim(const std::vector<std::string>& args) const {
-    std::string command = "cd " + Quote(dir_.string()) + " && " + Quote(GESIM_CLI);
-    for (const auto& a : args) command += " " + Quote(a);
-    command += " >stdout.txt 2>stderr.txt";
-    const int status = std::system(command.c_str());
-    Result r;
-    r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = Slurp(dir_ / "stdout.txt");
-    r.err = Slurp(dir_ / "stderr.txt");
-    return r;
-  }
-
-  void Write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-  }
-
-  fs::path dir_;
-};
+class CliLimitsTest : public testing::CliFolderTest {};
 
 // 65536 threads crashed inside the OpenMP runtime; now a usage error before any thread starts.
 TEST_F(CliLimitsTest, HugeThreadCountsAreRefusedWithAMessage) {

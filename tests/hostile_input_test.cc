@@ -24,45 +24,10 @@ using nlohmann::json;
 using testing::Quote;
 using testing::Slurp;
 
-struct Result {
-  int rc = -1;
-  bool signalled = false;  // killed by a signal (a crash) rather than exiting
-  std::string out;
-  std::string err;
-};
+using Result = testing::CliResult;
 
-class HostileInputTest : public ::testing::Test {
+class HostileInputTest : public testing::CliFolderTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(GESIM_TEST_TMP) / (std::string(info->test_suite_name()) + "." + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-
-  // Runs gesim in the test's folder; `timeout` ends a command that would block forever, so a
-  // regression fails the test instead of hanging it.
-  Result Gesim(const std::vector<std::string>& args, int timeout_s = 120) const {
-    std::string command = "cd " + Quote(dir_.string()) + " && timeout -s KILL " +
-                          std::to_string(timeout_s) + " " + Quote(GESIM_CLI);
-    for (const auto& a : args) command += " " + Quote(a);
-    command += " >stdout.txt 2>stderr.txt";
-    const int status = std::system(command.c_str());
-    Result r;
-    r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    // The shell reports a child killed by signal N as exit 128 + N.
-    r.signalled = !WIFEXITED(status) || r.rc > 128;
-    r.out = Slurp(dir_ / "stdout.txt");
-    r.err = Slurp(dir_ / "stderr.txt");
-    return r;
-  }
-
-  fs::path Path(const std::string& name) const { return dir_ / name; }
-
-  void Write(const std::string& name, const std::string& text) const {
-    std::ofstream(Path(name), std::ios::binary) << text;
-  }
-
   // A reproducer of tests/data/hostile/, copied into the test's folder.
   std::string Data(const std::string& name) const {
     fs::copy_file(fs::path(GESIM_HOSTILE_DATA) / name, Path(name),
@@ -78,8 +43,6 @@ class HostileInputTest : public ::testing::Test {
     Write(name, model);
     return name;
   }
-
-  fs::path dir_;
 };
 
 std::string Repeat(const std::string& piece, int count) {
