@@ -371,7 +371,15 @@ TEST_F(CliTest, ProgressJsonlEventsParse) {
   Result r = Gesim({"run", "circle.yaml", "--out", "out", "--progress=jsonl", "--set", "x0=0.95",
                     "--set", "rate=1", "--on-failure", "continue"});
   ASSERT_EQ(r.rc, 0) << r.err;
-  const auto events = JsonLines(r.err);
+  std::vector<json> events = JsonLines(r.err);  // every line is JSON
+  ASSERT_GE(events.size(), 3u) << r.err;
+  // x0 = 0.95 moves B far from its guess: the check's warning is an event, before the start.
+  ASSERT_EQ(events.front()["event"], "diagnostic") << r.err;
+  EXPECT_EQ(events.front()["severity"], "warning");
+  EXPECT_EQ(events.front()["file"], "circle.yaml");
+  EXPECT_EQ(events.front()["element"], "B");
+  EXPECT_NE(events.front()["message"].get<std::string>().find("assembled"), std::string::npos);
+  while (!events.empty() && events.front()["event"] == "diagnostic") events.erase(events.begin());
   ASSERT_GE(events.size(), 3u) << r.err;
   EXPECT_EQ(events.front()["event"], "start");
   EXPECT_EQ(events.front()["model"], "circle");
@@ -937,7 +945,9 @@ TEST_F(CliTest, DecomposeWritesTheAutomaticGroupsAndRunsTheSame) {
 
   r = Gesim({"check", "groups.yaml"});
   ASSERT_EQ(r.rc, 0) << r.err;
-  EXPECT_EQ(r.out, "groups.yaml: coherent: 8 coordinates, 4 groups, DAG depth 4\n");
+  // Written groups: no list of automatic ones after the summary and the estimate.
+  EXPECT_EQ(r.out.rfind("groups.yaml: coherent: 8 coordinates, 4 groups, DAG depth 4\n", 0), 0u);
+  EXPECT_EQ(r.out.find("automatic groups"), std::string::npos) << r.out;
   ASSERT_EQ(Gesim({"run", "bare.yaml", "--out", "a"}).rc, 0);
   ASSERT_EQ(Gesim({"run", "groups.yaml", "--out", "b"}).rc, 0);
   const std::string a = Slurp(Path("a/trajectory.csv"));

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -178,7 +179,24 @@ int CommandRun(const Arguments& arguments) {
   // Read and check.
   const auto start = Clock::now();
   CheckedModel checked = ReadAndCheck(file, overrides);
-  PrintDiagnostics(checked.diagnostics, file);
+  if (style == output::ProgressStyle::kJsonl) {
+    // The stream stays one JSON object per line: the check's findings are events too.
+    for (const Diagnostic& d : checked.diagnostics) {
+      const nlohmann::ordered_json event = {
+          {"event", "diagnostic"},
+          {"severity", d.severity == Diagnostic::Severity::kError ? "error" : "warning"},
+          {"file", file},
+          {"line", d.line},
+          {"element", d.element},
+          {"message", d.message},
+          {"hint", d.hint}};
+      std::fprintf(
+          stderr, "%s\n",
+          event.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace).c_str());
+    }
+  } else {
+    PrintDiagnostics(checked.diagnostics, file);
+  }
   if (!checked.coherent()) {
     std::fprintf(stderr, "%s: incoherent model; nothing was run (see 'gesim check %s')\n",
                  file.c_str(), file.c_str());

@@ -110,7 +110,7 @@ TEST(MainWindow, ANonSquareGroupIsShownWithItsLine) {
   MessagesPanel* panel = window.messages();
   int row = -1;
   for (int i = 0; i < panel->MessageCount(); ++i) {
-    if (panel->topLevelItem(i)->text(MessagesPanel::kMessage).contains("not square")) row = i;
+    if (panel->topLevelItem(i)->text(MessagesPanel::kMessage).contains("too few equations")) row = i;
   }
   ASSERT_GE(row, 0);
   EXPECT_EQ(panel->topLevelItem(row)->text(MessagesPanel::kLine), QString::number(line));

@@ -319,11 +319,11 @@ TEST(Executor, ANumericalFailureEndsTheRunWithTheWorkloadsMessage) {
 
 TEST(Executor, ABranchFlipEndsTheRunAfterItsStep) {
   const kinematics::System system = kinematics::System::Compile(kinematics::testing::CircleDriven(
-      kinematics::testing::Harmonic(0.0, 1.0, 1.0, M_PI / 2), {0.5, 0.8}, 4.0, 0.01));
+      kinematics::testing::Harmonic(0.0, 1.0, 1.0, 3.0 * M_PI / 4.0), {0.7, 0.7}, 4.0, 0.01));
   MechanismWorkload workload(system);
   const ExecutionResult r = Execute(workload, Options(1, 1, "dense-small", -1));
   EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.steps, 314);
+  EXPECT_EQ(r.steps, 235);
   EXPECT_NE(r.failure.find("branch"), std::string::npos) << r.failure;
 }
 

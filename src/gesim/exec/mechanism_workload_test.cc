@@ -101,9 +101,10 @@ TEST(MechanismWorkload, AFailedAssemblyIsReported) {
 }
 
 TEST(MechanismWorkload, ABranchFlipIsReportedByEndStep) {
-  // C.x = cos t: the solution crosses y = 0 at t = pi, the step after reports the flip.
+  // C.x = cos(t + pi/4): the solution crosses y = 0 at t = 3 pi / 4, the step after (t = 2.36)
+  // reports the flip. (Starting away from the dead point, where the Jacobian is singular.)
   const kinematics::System system = kinematics::System::Compile(kinematics::testing::CircleDriven(
-      kinematics::testing::Harmonic(0.0, 1.0, 1.0, M_PI / 2), {0.5, 0.8}, 4.0, 0.01));
+      kinematics::testing::Harmonic(0.0, 1.0, 1.0, 3.0 * M_PI / 4.0), {0.7, 0.7}, 4.0, 0.01));
   MechanismWorkload w(system);
   w.Prepare({"dense-small"}, 1, {});
   ASSERT_TRUE(w.Initialise());
@@ -116,7 +117,7 @@ TEST(MechanismWorkload, ABranchFlipIsReportedByEndStep) {
     ended = w.EndStep();
   }
   EXPECT_FALSE(ended);
-  EXPECT_EQ(step, 315);
+  EXPECT_EQ(step, 236);
   EXPECT_EQ(w.failure().failure, kinematics::StepStatus::Failure::kBranchFlip);
   EXPECT_NE(w.FailureMessage().find("branch"), std::string::npos) << w.FailureMessage();
   // Initialise forgets it.

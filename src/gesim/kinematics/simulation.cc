@@ -34,6 +34,9 @@ constexpr double kStagnationStep = 1e-11;
 // damping factor tried before giving up.
 constexpr double kMaxAssemblyStep = 0.1;
 
+// A residual this small relative to the size of each equation's terms is rounding.
+constexpr double kRoundingResidual = 32.0 * std::numeric_limits<double>::epsilon();
+
 // A group with redundant equations whose residual, relative to the size of each equation's
 // terms, exceeds this after convergence has equations that are no longer consistent.
 constexpr double kInconsistent = 1e-8;
@@ -56,7 +59,7 @@ struct GroupState {
   std::vector<double> base;   // ConstantPart
   std::vector<double> delta;  // the Newton step while a damped assembly tries fractions of it
   std::vector<double> start;  // the own unknowns where that step starts
-  std::vector<double> row_value, row_size;  // redundant groups: Phi_r and the size of its terms
+  std::vector<double> row_value, row_size;  // Phi_r and the size of its terms (RowSizes)
   int sign = 0;  // determinant sign at the last converged step; 0 before the first
 };
 
@@ -86,10 +89,8 @@ class SimulationState {
       gs.jacobian.assign(pattern.nonzeros() + 1, 0.0);
       gs.rhs.assign(d.groups[g].equations.size(), 0.0);
       gs.base.assign(d.groups[g].equations.size(), 0.0);
-      if (pattern.rows != pattern.cols) {
-        gs.row_value.assign(pattern.rows, 0.0);
-        gs.row_size.assign(pattern.rows, 0.0);
-      }
+      gs.row_value.assign(pattern.rows, 0.0);
+      gs.row_size.assign(pattern.rows, 0.0);
       gs.delta.assign(d.groups[g].unknowns.size(), 0.0);
       gs.start.assign(d.groups[g].unknowns.size(), 0.0);
     }
@@ -260,41 +261,43 @@ class SimulationState {
     return std::isfinite(sum) ? norm : std::numeric_limits<double>::quiet_NaN();
   }
 
-  // ||Phi_g||_inf at the current q (returned), and in `relative` the largest |Phi_r| relative to
-  // the sum of the magnitudes of row r's terms (at q or at the coordinates' scales, whichever is
-  // larger): what rounding alone leaves is a few epsilon.
-  double RedundantResidual(int g, double* relative) {
+  // Phi_r of every row of group g at the current q into gs.row_value, and into gs.row_size the
+  // size of its terms: each term's magnitude at q, or at the coordinates' scales when that is
+  // larger (a term that vanishes at the solution, u.x = 0, still has the rounding of its scale).
+  // What rounding alone leaves of Phi_r is a few epsilon of that size, whatever the units.
+  void RowSizes(int g) {
     const GroupData& gd = d_.group_data[g];
     GroupState& gs = groups[g];
-    const int m = static_cast<int>(gs.rhs.size());
     const double* x = q.data();
-    std::vector<double>& residual_value = gs.row_value;
-    std::vector<double>& residual_size = gs.row_size;
-    std::fill(residual_value.begin(), residual_value.end(), 0.0);
-    std::fill(residual_size.begin(), residual_size.end(), 0.0);
+    std::fill(gs.row_value.begin(), gs.row_value.end(), 0.0);
+    std::fill(gs.row_size.begin(), gs.row_size.end(), 0.0);
     for (const auto* list : {&gd.terms, &gd.squares}) {
       const bool square = list == &gd.squares;
       for (const Term& t : *list) {
         const double c = t.coef * slots[t.slot].value;
         const double dq = x[t.a] - x[t.b];
         const double v = c * (square ? dq * dq : x[t.a] * x[t.b]);
-        residual_value[t.row] += v;
-        // The term's size at the coordinates' scales too: a term that vanishes at the solution
-        // (u.x = 0) still has the rounding of its scale.
         const double sized =
             std::abs(c) * (square ? scale[t.a] * scale[t.a] : scale[t.a] * scale[t.b]);
-        residual_size[t.row] += std::max(std::abs(v), sized);
+        gs.row_value[t.row] += v;
+        gs.row_size[t.row] += std::max(std::abs(v), sized);
       }
     }
-    double norm = 0.0;
-    *relative = 0.0;
-    for (int r = 0; r < m; ++r) {
-      norm = std::max(norm, std::abs(residual_value[r]));
-      if (residual_size[r] > 0.0) {
-        *relative = std::max(*relative, std::abs(residual_value[r]) / residual_size[r]);
+  }
+
+  // The largest |Phi_r| of group g relative to its row's size (RowSizes), and ||Phi_g||_inf.
+  double RelativeResidual(int g, double* norm) {
+    RowSizes(g);
+    const GroupState& gs = groups[g];
+    double relative = 0.0;
+    *norm = 0.0;
+    for (size_t r = 0; r < gs.row_value.size(); ++r) {
+      *norm = std::max(*norm, std::abs(gs.row_value[r]));
+      if (gs.row_size[r] > 0.0) {
+        relative = std::max(relative, std::abs(gs.row_value[r]) / gs.row_size[r]);
       }
     }
-    return norm;
+    return relative;
   }
 
   // -(dPhi/dt) with the group's own velocities zero: the velocity right-hand side.
@@ -382,6 +385,13 @@ class SimulationState {
       // An exact solution (or one within an absolute residual tolerance the model asks for)
       // needs no step: the factorisation belongs to the solution.
       if (residual <= res_tol) break;
+      // Slow convergence (a configuration near a singular one converges linearly): a residual
+      // at the rounding of every equation's own terms is as converged as q can be. Not tested
+      // before, where the step test decides at no extra cost.
+      if (iter >= 2) {
+        double norm = 0.0;
+        if (RelativeResidual(g, &norm) <= kRoundingResidual) break;
+      }
       if (iter >= iteration_limit) return Fail(st, StepStatus::Failure::kNoConvergence);
       {
         Timer timer(times, Routine::kSolve);
@@ -444,9 +454,9 @@ class SimulationState {
     if (gs.rhs.size() > static_cast<size_t>(n)) {
       // Redundant equations are satisfied by the least-squares solution only while they stay
       // dependent: a residual that is not rounding means the mechanism left that family.
-      double worst = 0.0;
-      st.residual = RedundantResidual(g, &worst);
-      if (worst > kInconsistent) return Fail(st, StepStatus::Failure::kInconsistent);
+      if (RelativeResidual(g, &st.residual) > kInconsistent) {
+        return Fail(st, StepStatus::Failure::kInconsistent);
+      }
     }
     GroupStats& gst = stats[g];
     gst.last_iterations = st.iterations;

@@ -270,9 +270,10 @@ TEST(ModelCheckTest, EachToleranceMayBeZeroButNotAll) {
   auto d = Check(
       Edit(kFourBar, "{tEnd: 1, tIncr: 0.01}", "{tEnd: 1, tIncr: 0.01, residualTolerance: 0}"));
   EXPECT_TRUE(d.empty()) << Dump(d);
-  // Step test off: the residual test decides.
+  // Step test off: the residual test (off by default) decides.
   d = Check(Edit(kFourBar, "{tEnd: 1, tIncr: 0.01}",
-                 "{tEnd: 1, tIncr: 0.01, absoluteTolerance: 0, relativeTolerance: 0}"));
+                 "{tEnd: 1, tIncr: 0.01, absoluteTolerance: 0, relativeTolerance: 0, "
+                 "residualTolerance: 1e-10}"));
   EXPECT_TRUE(d.empty()) << Dump(d);
   // Both off: nothing but an exact zero could converge.
   d = Check(Edit(kFourBar, "{tEnd: 1, tIncr: 0.01}",
@@ -412,49 +413,33 @@ TEST(ModelCheckTest, NonSquareGroup) {
   // phi is then in no group as well.
   auto d = Check(Edit(kFourBar, "equations: [crank, phi]", "equations: [crank]"));
   EXPECT_TRUE(Has(d, 23, "input",
-                  "not square: 2 unknown coordinates (1 unknown x 2) but 1 equation (crank: 1);"));
+                  "the group has too few equations: 2 unknown coordinates (1 unknown x 2) but 1 "
+                  "equation (crank: 1);"))
+      << Dump(d);
 }
 
-TEST(ModelCheckTest, AnExtraDriverInAGroupIsNamed) {
-  // A second driver on B: the input group has 3 equations for 2 coordinates. The lines after
-  // the new driver move down by one.
+// More equations than unknowns may be redundant constraints of a mechanism that still moves,
+// or drivers beyond its mobility: only the Jacobian's rank tells them apart, so the structural
+// check leaves both to the numerical one (kinematics/model_check_numeric_test.cc names the
+// surplus driver, the redundant constraint, or the conflict).
+TEST(ModelCheckTest, MoreEquationsThanUnknownsAreLeftToTheNumericalCheck) {
+  // A second driver on B: the input group has 3 equations for 2 coordinates.
   const std::string extra =
       "  - {name: phi2, kind: coordinate, point: B, axis: y, law: {type: constant, value: 1}}\n";
   auto d = Check(Edit(Edit(kFourBar, "groups:\n", extra + "groups:\n"), "equations: [crank, phi]",
                       "equations: [crank, phi, phi2]"));
-  EXPECT_TRUE(Has(d, 24, "input",
-                  "the group is not square: 3 equations for 2 unknown coordinates (1 unknown x 2) "
-                  "(crank: 1, phi: 1, phi2: 1): 2 driver equations where the mechanism has 1 "
-                  "degree of freedom (2 coordinates - 1 constraint equation); remove a driver "
-                  "(phi2, line 22), or add unknowns"))
-      << Dump(d);
-  EXPECT_EQ(d.size(), 1u) << Dump(d);
-}
-
-TEST(ModelCheckTest, AnExtraDriverInAGlobalModelIsNamed) {
-  auto d = Check(Edit(kFrame, "settings:",
-                      "  - {name: px, kind: coordinate, point: P, axis: x, law: {type: constant, "
-                      "value: 0}}\nsettings:"));
-  EXPECT_TRUE(Has(d, 22, "",
-                  "the model is not square: 13 equations for 12 unknown coordinates (4 unknowns "
-                  "x 3) (9 constraint equations, 4 driver equations): 4 driver equations where "
-                  "the mechanism has 3 degrees of freedom (12 coordinates - 9 constraint "
-                  "equations); remove a driver (px, line 22), or add unknowns"))
-      << Dump(d);
-  EXPECT_EQ(d.size(), 1u) << Dump(d);
-}
-
-TEST(ModelCheckTest, TooManyConstraintsAndNoDriverToBlame) {
-  // A fourth constraint in the dyad (line 20; the lines after it move down by one).
-  auto d = Check(Edit(Edit(kFourBar, "drivers:\n",
-                           "  - {name: extra, kind: distance, points: [A, C], length: 3}\n"
-                           "drivers:\n"),
-                      "equations: [coupler, rocker]", "equations: [coupler, rocker, extra]"));
-  EXPECT_TRUE(Has(d, 25, "dyad",
-                  "3 equations for 2 unknown coordinates (1 unknown x 2) (coupler: 1, rocker: 1, "
-                  "extra: 1); remove 1 constraint equation (redundant constraints), or add "
-                  "unknowns"))
-      << Dump(d);
+  EXPECT_TRUE(d.empty()) << Dump(d);
+  // The same in a model without groups.
+  d = Check(Edit(kFrame, "settings:",
+                 "  - {name: px, kind: coordinate, point: P, axis: x, law: {type: constant, "
+                 "value: 0}}\nsettings:"));
+  EXPECT_TRUE(d.empty()) << Dump(d);
+  // A fourth constraint in the dyad.
+  d = Check(Edit(Edit(kFourBar, "drivers:\n",
+                      "  - {name: extra, kind: distance, points: [A, C], length: 3}\n"
+                      "drivers:\n"),
+                 "equations: [coupler, rocker]", "equations: [coupler, rocker, extra]"));
+  EXPECT_TRUE(d.empty()) << Dump(d);
 }
 
 TEST(ModelCheckTest, CycleNamesTheGroupsOnIt) {
@@ -728,13 +713,14 @@ namespace {
 TEST(ModelCheckTest, GroupsAutoIsForMechanismsOnly) {
   EXPECT_TRUE(Has(Check("gesim: 1\nscenario: {}\ngroups: auto\n"), 3, "",
                   "'groups: auto' decomposes a mechanism's equations"));
-  // A mechanism with `groups: auto` is checked as one without groups: square as a whole.
+  // A mechanism with `groups: auto` is checked as one without groups: as many equations as
+  // unknowns at least.
   const std::string planar =
       "gesim: 1\ndimension: 2\npoints:\n  - {name: A, fixed: [0, 0]}\n"
       "  - {name: B, at: [1, 0]}\n"
       "constraints:\n  - {name: AB, kind: distance, points: [A, B], "
       "length: 1}\ngroups: auto\n";
-  EXPECT_TRUE(Has(Check(planar), 7, "", "the model is not square"));
+  EXPECT_TRUE(Has(Check(planar), 7, "", "the model has too few equations")) << Dump(Check(planar));
 }
 
 }  // namespace

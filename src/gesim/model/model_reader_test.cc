@@ -95,7 +95,7 @@ TEST(ModelReaderTest, ReadsElementsValuesTextsAndLines) {
   EXPECT_EQ(m.settings.max_iterations, 7);
   EXPECT_FALSE(m.settings.stop_on_failure);
   EXPECT_FALSE(m.settings.write_coordinates);
-  EXPECT_EQ(m.settings.relative_tolerance.value, 1e-12);  // default
+  EXPECT_EQ(m.settings.relative_tolerance.value, 1e-13);  // default
   EXPECT_EQ(m.settings.where.line, 21);
 }
 

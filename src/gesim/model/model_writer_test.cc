@@ -129,8 +129,8 @@ TEST(ModelWriterTest, ModelBuiltInCodeIsWrittenExactly) {
             "  - {name: B, at: [0.3333333333333333, 1e-12]}\n"
             "constraints:\n"
             "  - {name: c, kind: distance, points: [A, B], length: 1.5}\n"
-            "settings: {tEnd: 2, tIncr: 0.001, absoluteTolerance: 1e-12, relativeTolerance: "
-            "1e-12, residualTolerance: 1e-10, maxIterations: 25, onFailure: stop, trajectory: "
+            "settings: {tEnd: 2, tIncr: 0.001, absoluteTolerance: 0, relativeTolerance: "
+            "1e-13, residualTolerance: 0, maxIterations: 25, onFailure: stop, trajectory: "
             "coordinates}\n");
 }
 
