@@ -34,6 +34,11 @@ constexpr double kStagnationStep = 1e-11;
 // damping factor tried before giving up.
 constexpr double kMaxAssemblyStep = 0.1;
 
+// The largest curvature (||J^-1|| ||Phi''|| in the coordinates' scales) the quadratic shortcut
+// of the step test assumes: a step below sqrt(relativeTolerance / kCurvatureBound) of the
+// scales ends the iteration without the next solve.
+constexpr double kCurvatureBound = 1e3;
+
 // A residual this small relative to the size of each equation's terms is rounding.
 constexpr double kRoundingResidual = 32.0 * std::numeric_limits<double>::epsilon();
 
@@ -98,6 +103,7 @@ class SimulationState {
     dt = s.t_incr.value;
     steps = dt > 0.0 ? static_cast<int>(std::lround(s.t_end.value / dt)) : 0;
     res_tol = s.residual_tolerance.value;
+    quadratic_step = std::sqrt(s.relative_tolerance.value / kCurvatureBound);
     max_iterations = s.max_iterations;
     scale = CoordinateScales(d);
     inverse_scale.resize(scale.size());
@@ -385,6 +391,13 @@ class SimulationState {
       // An exact solution (or one within an absolute residual tolerance the model asks for)
       // needs no step: the factorisation belongs to the solution.
       if (residual <= res_tol) break;
+      // Quadratic convergence: after a step this small the next one would be about its square
+      // (times the group's curvature, bounded by kCurvatureBound), far below the tolerance. The
+      // factorisation is at the result itself, and the step it would cost is saved: time
+      // stepping from the predictor then costs what a residual test did.
+      if constexpr (!kDamped) {
+        if (previous_step <= quadratic_step) break;
+      }
       // Slow convergence (a configuration near a singular one converges linearly): a residual
       // at the rounding of every equation's own terms is as converged as q can be. Not tested
       // before, where the step test decides at no extra cost.
@@ -572,6 +585,7 @@ class SimulationState {
   double dt = 0.0;
   int steps = 0;
   double res_tol = 0.0;
+  double quadratic_step = 0.0;         // sqrt(relativeTolerance / kCurvatureBound)
   std::vector<double> scale;           // per coordinate (and the sentinel): CoordinateScales
   std::vector<double> inverse_scale;   // 1 / scale
   std::vector<double> step_threshold;  // relativeTolerance * scale + absoluteTolerance
