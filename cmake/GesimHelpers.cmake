@@ -21,6 +21,17 @@ if(GESIM_SANITIZE)
     target_compile_options(gesim_options INTERFACE -Wno-maybe-uninitialized)
   endif()
 endif()
+# The `fuzz` preset (clang): coverage for libFuzzer and the sanitizers on every gesim target;
+# fuzz/ links its targets with -fsanitize=fuzzer (docs/reliability.md, "Fuzzing").
+option(GESIM_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
+if(GESIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GESIM_FUZZ needs clang (libFuzzer): configure with the fuzz preset")
+  endif()
+  target_compile_options(gesim_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(gesim_options INTERFACE -fsanitize=address,undefined)
+endif()
 install(TARGETS gesim_options EXPORT gesimTargets)
 
 # gesim_add_library(NAME SOURCES ... DEPS ...): library gesim_NAME exported as gesim::NAME.
