@@ -32,6 +32,12 @@ if(GESIM_FUZZ)
                          -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(gesim_options INTERFACE -fsanitize=address,undefined)
 endif()
+# The `tsan` preset (clang, LLVM's libomp; docs/reliability.md, "ThreadSanitizer").
+option(GESIM_TSAN "Build with ThreadSanitizer (clang with libomp)" OFF)
+if(GESIM_TSAN)
+  target_compile_options(gesim_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(gesim_options INTERFACE -fsanitize=thread)
+endif()
 install(TARGETS gesim_options EXPORT gesimTargets)
 
 # gesim_add_library(NAME SOURCES ... DEPS ...): library gesim_NAME exported as gesim::NAME.
