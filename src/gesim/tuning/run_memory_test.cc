@@ -43,7 +43,20 @@ double AllocatedByARun(const RunnableModel& model) {
   return HeapBytes() - before;
 }
 
+// Whether HeapBytes sees allocations: not under AddressSanitizer, whose allocator glibc's
+// mallinfo2 does not know.
+bool HeapIsMeasurable() {
+  const double before = HeapBytes();
+  std::vector<char> block(8 << 20, 1);
+  const double during = HeapBytes();
+  return block.back() == 1 && during - before >= (4 << 20);
+}
+
 TEST(RunMemory, TheEstimateOfASmallScenarioIsWithinAFactorOfTwoOfWhatItAllocates) {
+  if (!HeapIsMeasurable()) {
+    GTEST_SKIP() << "mallinfo2 does not see this build's allocator (AddressSanitizer): the heap "
+                    "cannot be measured; the release build runs this test";
+  }
   // The BLAS keeps its packing buffers for the process once a first multiply made them (the
   // per-thread part of the estimate): made here first, by a product large enough for BLIS's
   // packed path, so that the groups' own bytes are measured alike whichever test ran before.
