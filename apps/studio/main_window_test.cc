@@ -110,7 +110,8 @@ TEST(MainWindow, ANonSquareGroupIsShownWithItsLine) {
   MessagesPanel* panel = window.messages();
   int row = -1;
   for (int i = 0; i < panel->MessageCount(); ++i) {
-    if (panel->topLevelItem(i)->text(MessagesPanel::kMessage).contains("too few equations")) row = i;
+    if (panel->topLevelItem(i)->text(MessagesPanel::kMessage).contains("too few equations"))
+      row = i;
   }
   ASSERT_GE(row, 0);
   EXPECT_EQ(panel->topLevelItem(row)->text(MessagesPanel::kLine), QString::number(line));
@@ -221,12 +222,6 @@ TEST(MainWindow, EveryNewChoiceMakesAModel) {
   EXPECT_EQ(window.graph_view()->SelectedGroup(), "SG2");
   EXPECT_EQ(window.group_tree()->SelectedGroup(), "SG2");
 }
-
-}  // namespace
-}  // namespace gesim::studio
-
-namespace gesim::studio {
-namespace {
 
 // The Decompose action replaces a model's groups by its automatic decomposition, which the graph
 // view then draws; one undo step takes it back.

@@ -262,12 +262,6 @@ TEST(ModelActions, ARefusedActionPushesNoEdit) {
   EXPECT_EQ(doc.undo_stack()->undoText(), "remove output AB_length");
 }
 
-}  // namespace
-}  // namespace gesim::studio
-
-namespace gesim::studio {
-namespace {
-
 TEST(ModelActions, DecomposeWritesTheAutomaticGroupsInOneUndoStep) {
   EnsureApplication();
   model::Model bare = mechanisms::MakeMechanism("four-bar");

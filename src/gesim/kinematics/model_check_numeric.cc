@@ -95,30 +95,13 @@ constexpr double kFarFromGuess = 0.1;
 // to the model's sizes, are worth a warning.
 constexpr double kLooseTolerance = 1e-13;
 
-// The diagonal of the box around every point (fixed ones and initial guesses); 1 without points.
-double MechanismSize(const SystemData& d) {
-  std::map<std::string, bool> is_point;
-  for (const model::Point& p : d.model.points) is_point[p.name] = true;
-  double low[3] = {1e300, 1e300, 1e300}, high[3] = {-1e300, -1e300, -1e300};
-  for (const Coordinate& c : d.coordinates) {
-    if (!is_point[c.element] || !std::isfinite(c.initial)) continue;
-    const int k = std::clamp(c.axis, 0, 2);
-    low[k] = std::min(low[k], c.initial);
-    high[k] = std::max(high[k], c.initial);
-  }
-  double size2 = 0.0;
-  for (int k = 0; k < 3; ++k) {
-    if (high[k] >= low[k]) size2 += (high[k] - low[k]) * (high[k] - low[k]);
-  }
-  return size2 > 0.0 ? std::sqrt(size2) : 1.0;
-}
-
 // The equations of group g that do not hold at x (residual beyond rounding relative to the
 // size of their terms), as "NAME (line N), ...", with the largest residual.
 std::string UnsatisfiedEquations(const SystemData& d, const GroupInfo& g,
                                  const std::vector<double>& x, const std::vector<Jet>& slots) {
-  // Each term's size at q, or at the coordinates' scales (the mechanism's size for points, 1 for
-  // vectors) when that is larger, as the simulation measures it.
+  // Each term's size at q, or at the coordinates' scales when that is larger, as the simulation
+  // measures it, but with the whole mechanism's size for points (the simulation uses each
+  // group's own) and 1 for vectors.
   const double size_of_points = MechanismSize(d);
   std::map<std::string, bool> is_point;
   for (const model::Point& p : d.model.points) is_point[p.name] = true;

@@ -147,15 +147,7 @@ class SimulationState {
       }
       return std::sqrt(size2);
     };
-    std::vector<int> all(d.coordinates.size());
-    for (size_t c = 0; c < all.size(); ++c) all[c] = static_cast<int>(c);
-    double mechanism = box_diagonal(all);
-    if (!(mechanism > 0.0)) {
-      for (size_t c = 0; c < d.coordinates.size(); ++c) {
-        if (is_point[c]) mechanism = std::max(mechanism, std::abs(d.coordinates[c].initial));
-      }
-    }
-    if (!(mechanism > 0.0) || !std::isfinite(mechanism)) mechanism = 1.0;
+    const double mechanism = MechanismSize(d);
 
     std::vector<double> scales(d.coordinates.size() + 1, 1.0);
     std::unordered_map<std::string, double> vector_length2;
@@ -634,6 +626,27 @@ std::string StepStatus::Describe(const System& system) const {
       break;
   }
   return where + buffer;
+}
+
+double MechanismSize(const SystemData& d) {
+  std::unordered_map<std::string, bool> is_point;
+  for (const model::Point& p : d.model.points) is_point[p.name] = true;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double low[3] = {kInf, kInf, kInf}, high[3] = {-kInf, -kInf, -kInf}, largest = 0.0;
+  for (const Coordinate& c : d.coordinates) {
+    if (!is_point[c.element] || !std::isfinite(c.initial)) continue;
+    const int k = std::clamp(c.axis, 0, 2);
+    low[k] = std::min(low[k], c.initial);
+    high[k] = std::max(high[k], c.initial);
+    largest = std::max(largest, std::abs(c.initial));
+  }
+  double size2 = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    if (high[k] >= low[k]) size2 += (high[k] - low[k]) * (high[k] - low[k]);
+  }
+  const double size = std::sqrt(size2);
+  if (size > 0.0 && std::isfinite(size)) return size;
+  return largest > 0.0 && std::isfinite(largest) ? largest : 1.0;
 }
 
 const linalg::SparsityPattern& JacobianPattern(const System& system, int group) {

@@ -117,6 +117,11 @@ class SystemData {
   void EvaluateSlots(double t, Jet* out) const;
 };
 
+// What point coordinates are measured against: the diagonal of the box around every point
+// (fixed ones and initial guesses); when that box is empty, the largest |coordinate| of a point;
+// 1 without points. Used by the step test's scales and by the numerical check's warnings.
+double MechanismSize(const SystemData& data);
+
 // Coordinates, equations and their terms, outputs; throws ModelError.
 std::unique_ptr<SystemData> CompileEquations(const model::Model& model, const std::string& file);
 // Groups (the model's, or the automatic decomposition when it has none), topological order,
