@@ -1,21 +1,21 @@
 # Trajectory recording and CSV, summary JSON, SVG and PNG charts and progress reporting for the
 # applications (gesim run / plot / bench and the studio).
-# PNG needs only zlib (compression and CRC); the text comes from a built-in glyph atlas.
-find_package(ZLIB REQUIRED)
+# PNG charts are drawn and encoded by Cairo (text through FreeType and fontconfig); SVG charts are
+# text written here, the viewer draws them.
 gesim_add_library(output
                   SOURCES trajectory_table.cc trajectory_csv.cc trajectory_recorder.cc
                           run_statistics.cc run_summary.cc progress.cc nice_ticks.cc chart.cc
-                          svg_plot.cc font_atlas.cc raster_canvas.cc png_writer.cc png_plot.cc
+                          svg_plot.cc plot_font.cc cairo_plot.cc
                   DEPS gesim::kinematics gesim::core nlohmann_json::nlohmann_json
-                  PRIVATE_DEPS ZLIB::ZLIB)
+                       PkgConfig::CAIRO)
 target_compile_definitions(gesim_output PRIVATE GESIM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 gesim_add_test(output_test
                SOURCES trajectory_table_test.cc trajectory_csv_test.cc trajectory_recorder_test.cc
                        run_statistics_test.cc run_summary_test.cc nice_ticks_test.cc
-                       chart_test.cc svg_plot_test.cc font_atlas_test.cc raster_canvas_test.cc
-                       png_writer_test.cc png_plot_test.cc progress_test.cc
-               DEPS gesim::output nlohmann_json::nlohmann_json ZLIB::ZLIB)
+                       chart_test.cc svg_plot_test.cc plot_font_test.cc cairo_plot_test.cc
+                       progress_test.cc
+               DEPS gesim::output nlohmann_json::nlohmann_json)
 # Its own binary: gesim_allocation_counter replaces the global operator new.
 gesim_add_test(output_allocation_test SOURCES output_allocation_test.cc
                DEPS gesim::output gesim_allocation_counter)

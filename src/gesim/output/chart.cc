@@ -7,8 +7,8 @@
 #include <limits>
 
 #include "gesim/core/error.h"
-#include "gesim/output/font_atlas.h"
 #include "gesim/output/nice_ticks.h"
+#include "gesim/output/plot_font.h"
 
 namespace gesim::output {
 
@@ -67,12 +67,12 @@ Chart LayOutChart(const TrajectoryTable& table, const std::vector<std::string>& 
   const double pad = 0.05 * (y_hi - y_lo);
   const Ticks yt = NiceTicks(y_lo - pad, y_hi + pad, 7, /*expand=*/false);
 
-  const Font& font = SansFont(12);
-  int legend_text = 0;
-  for (const auto& name : ys) legend_text = std::max(legend_text, font.TextWidth(name));
-  int tick_text = 0;
-  for (double v : yt.values)
-    tick_text = std::max(tick_text, font.TextWidth(FormatTick(v, yt.step)));
+  double legend_text = 0.0;
+  for (const auto& name : ys) legend_text = std::max(legend_text, PlotTextWidth(name, 12.0));
+  double tick_text = 0.0;
+  for (double v : yt.values) {
+    tick_text = std::max(tick_text, PlotTextWidth(FormatTick(v, yt.step), 12.0));
+  }
 
   Chart chart;
   chart.width = options.width;
