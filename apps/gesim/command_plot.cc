@@ -9,7 +9,7 @@
 #include "exit_codes.h"
 #include "gesim/core/atomic_file.h"
 #include "gesim/core/error.h"
-#include "gesim/output/png_plot.h"
+#include "gesim/output/cairo_plot.h"
 #include "gesim/output/svg_plot.h"
 #include "gesim/output/trajectory_csv.h"
 

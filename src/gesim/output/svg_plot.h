@@ -1,4 +1,6 @@
-// A chart (chart.h) as SVG text.
+// A chart (chart.h) as SVG text. Written here rather than through Cairo's SVG surface, which
+// turns every label into glyph outlines: this SVG keeps its labels as <text> (searchable,
+// selectable, drawn by the viewer's font) and names each series (data-name).
 #ifndef GESIM_OUTPUT_SVG_PLOT_H_
 #define GESIM_OUTPUT_SVG_PLOT_H_
 
