@@ -71,3 +71,22 @@ double PlotTextWidth(const std::string& text, double pixel_size) {
 }
 
 }  // namespace gesim::output
+
+// Fontconfig keeps its parsed configuration, and Cairo the font patterns it asked fontconfig for,
+// for the life of the process and never frees them (FcFini would pull fontconfig from under Qt in
+// the studio), so LeakSanitizer would fail every sanitizer build's test and `gesim plot` at exit.
+// These hooks, linked wherever the chart font is, suppress exactly those and keep quiet about it
+// (gesim's stderr is part of what the tests check).
+#if defined(__SANITIZE_ADDRESS__)
+#define GESIM_LEAK_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define GESIM_LEAK_SANITIZER 1
+#endif
+#endif
+#ifdef GESIM_LEAK_SANITIZER
+extern "C" const char* __lsan_default_suppressions();
+extern "C" const char* __lsan_default_suppressions() { return "leak:libfontconfig.so\n"; }
+extern "C" const char* __lsan_default_options();
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
+#endif
