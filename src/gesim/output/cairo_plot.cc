@@ -1,5 +1,7 @@
 #include "gesim/output/cairo_plot.h"
 
+#include <cairo.h>
+
 #include <algorithm>
 #include <cmath>
 #include <memory>

@@ -3,13 +3,15 @@
 #ifndef GESIM_OUTPUT_CAIRO_PLOT_H_
 #define GESIM_OUTPUT_CAIRO_PLOT_H_
 
-#include <cairo.h>
-
 #include <string>
 #include <vector>
 
 #include "gesim/output/chart.h"
 #include "gesim/output/trajectory_table.h"
+
+// Cairo's own declaration of its drawing context (cairo.h), so that this header needs no Cairo
+// include path: Cairo stays a private dependency of gesim::output.
+typedef struct _cairo cairo_t;
 
 namespace gesim::output {
 

@@ -1,5 +1,6 @@
 #include "gesim/output/cairo_plot.h"
 
+#include <cairo.h>
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,7 @@
 #include "gesim/output/plot_font.h"
 
+#include <cairo.h>
+
 #include <memory>
 
 namespace gesim::output {

@@ -4,9 +4,11 @@
 #ifndef GESIM_OUTPUT_PLOT_FONT_H_
 #define GESIM_OUTPUT_PLOT_FONT_H_
 
-#include <cairo.h>
-
 #include <string>
+
+// Cairo's own declaration of its drawing context (cairo.h), so that this header needs no Cairo
+// include path: Cairo stays a private dependency of gesim::output.
+typedef struct _cairo cairo_t;
 
 namespace gesim::output {
 
