@@ -47,13 +47,5 @@ if(GESIM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Exported targets: gesim::core, gesim::model, ...
-install(EXPORT gesimTargets NAMESPACE gesim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gesim)
-include(CMakePackageConfigHelpers)
-configure_package_config_file(cmake/gesimConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/gesimConfig.cmake
-                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gesim)
-write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gesimConfigVersion.cmake
-                                 COMPATIBILITY SameMinorVersion)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gesimConfig.cmake
-              ${CMAKE_CURRENT_BINARY_DIR}/gesimConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gesim)
+# The installed package: gesim::gesim and the module targets, headers, gesim.pc.
+include(cmake/GesimPackage.cmake)

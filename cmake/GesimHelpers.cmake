@@ -38,7 +38,7 @@ if(GESIM_TSAN)
   target_compile_options(gesim_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
   target_link_options(gesim_options INTERFACE -fsanitize=thread)
 endif()
-install(TARGETS gesim_options EXPORT gesimTargets)
+install(TARGETS gesim_options EXPORT gesimTargets COMPONENT library)
 
 # gesim_add_library(NAME SOURCES ... DEPS ...): library gesim_NAME exported as gesim::NAME.
 function(gesim_add_library name)
@@ -50,7 +50,22 @@ function(gesim_add_library name)
   target_include_directories(gesim_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(gesim_${name} PUBLIC ${ARG_DEPS} PRIVATE gesim_options ${ARG_PRIVATE_DEPS})
-  install(TARGETS gesim_${name} EXPORT gesimTargets)
+  # The headers need C++20: a consumer of the installed package gets it from the target.
+  target_compile_features(gesim_${name} PUBLIC cxx_std_20)
+  # Everything the installed package holds is in the component "library" (the rest is in
+  # cmake/GesimPackage.cmake), so that it installs without building the applications.
+  install(TARGETS gesim_${name} EXPORT gesimTargets COMPONENT library)
+  # The module's headers, as they are included: gesim/NAME/x.h. Headers only the tests use and
+  # the CUDA backends' private ones (they include the toolkit's headers) are not installed.
+  file(RELATIVE_PATH header_folder ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${header_folder} COMPONENT library
+          FILES_MATCHING PATTERN "*.h"
+          PATTERN "testing" EXCLUDE PATTERN "tools" EXCLUDE PATTERN "*test*" EXCLUDE
+          PATTERN "cuda_*.h" EXCLUDE
+          PATTERN "allocation_counter.h" EXCLUDE)
+  # The umbrella target gesim::gesim, the pkg-config file and the module graph check read this.
+  set_property(GLOBAL APPEND PROPERTY GESIM_LIBRARIES gesim_${name})
 endfunction()
 
 # gesim_add_test(NAME SOURCES ... DEPS ... [LABELS ...]): a GoogleTest executable under ctest.

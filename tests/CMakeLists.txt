@@ -30,3 +30,19 @@ target_compile_definitions(hostile_input_test PRIVATE
                            GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/hostile_input_test_tmp"
                            GESIM_HOSTILE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data/hostile")
 add_dependencies(hostile_input_test gesim)
+
+# The installed package: `cmake --install` into a fresh prefix, then tests/consumer built with
+# find_package(gesim) and with pkg-config, run on a four-bar model (label "install").
+set(gesim_consumer_launcher)
+if(CMAKE_CXX_COMPILER_LAUNCHER)
+  set(gesim_consumer_launcher -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
+endif()
+add_test(NAME install_test
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test_tmp
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DMODEL=${PROJECT_SOURCE_DIR}/models/four-bar.yaml
+                 -DVERSION=${PROJECT_VERSION} -DCXX=${CMAKE_CXX_COMPILER}
+                 -DGENERATOR=${CMAKE_GENERATOR} ${gesim_consumer_launcher}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/install_test.cmake)
+set_tests_properties(install_test PROPERTIES LABELS install TIMEOUT 300)

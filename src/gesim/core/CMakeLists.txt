@@ -2,6 +2,8 @@ configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/gesim/core/version.h
 gesim_add_library(core SOURCES error.cc diagnostic.cc machine.cc atomic_file.cc routine_times.cc
                           sha256.cc)
 target_include_directories(gesim_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
+install(FILES ${PROJECT_BINARY_DIR}/generated/gesim/core/version.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gesim/core COMPONENT library)
 gesim_add_test(core_test SOURCES diagnostic_test.cc machine_test.cc atomic_file_test.cc
                sha256_test.cc
                DEPS gesim::core)

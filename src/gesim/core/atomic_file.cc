@@ -90,8 +90,10 @@ void WriteFileAtomically(const std::string& path, std::string_view content) {
   struct stat existing {};
   const bool exists = ::stat(target.c_str(), &existing) == 0;
 
+  // A name no other writer (thread or process) has, and a descriptor a process started
+  // meanwhile does not inherit.
   std::string tmp = target + ".tmp.XXXXXX";
-  const int fd = ::mkstemp(tmp.data());
+  const int fd = ::mkostemp(tmp.data(), O_CLOEXEC);
   if (fd < 0) {
     throw InputError(path + ": cannot write: " + std::strerror(errno) +
                      "; check that the folder exists and is writable");

@@ -1,12 +1,16 @@
 #include "gesim/core/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "gesim/core/error.h"
 
@@ -130,6 +134,64 @@ TEST_F(AtomicFileFolder, UniqueTemporariesAndKeptPermissions) {
   WriteFileAtomically(path, "third");
   EXPECT_EQ(ReadFile(path), "third");
   EXPECT_EQ(Entries(), 2);
+}
+
+// Writers of one file on several threads (one process id) never share a temporary: every
+// write succeeds, the file ends as one writer's whole content, and no temporary is left.
+TEST_F(AtomicFileFolder, ConcurrentWritersEachWriteAWholeFile) {
+  const std::string path = Path("shared.txt");
+  constexpr int kWriters = 8;
+  constexpr int kWrites = 50;
+  auto content = [](int writer) {
+    return std::string(4096 + writer, static_cast<char>('a' + writer));
+  };
+  std::vector<std::thread> writers;
+  std::vector<int> failures(kWriters, 0);
+  for (int w = 0; w < kWriters; ++w) {
+    writers.emplace_back([&, w] {
+      for (int i = 0; i < kWrites; ++i) {
+        try {
+          WriteFileAtomically(path, content(w));
+        } catch (const InputError&) {
+          ++failures[w];
+        }
+      }
+    });
+  }
+  for (std::thread& t : writers) t.join();
+  for (int w = 0; w < kWriters; ++w) EXPECT_EQ(failures[w], 0) << "writer " << w;
+  const std::string written = ReadFile(path);
+  bool whole = false;
+  for (int w = 0; w < kWriters; ++w) whole = whole || written == content(w);
+  EXPECT_TRUE(whole) << written.size() << " bytes, not one writer's content";
+  EXPECT_EQ(Entries(), 1);
+}
+
+// A write that fails half-way (here: the file size limit) leaves the earlier file as it was,
+// and no temporary.
+TEST_F(AtomicFileFolder, AFailedWriteKeepsTheEarlierFile) {
+  const std::string path = Path("result.csv");
+  WriteFileAtomically(path, "earlier");
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  // Over the limit write() fails with EFBIG instead of raising SIGXFSZ.
+  const auto previous = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = saved;
+  small.rlim_cur = 1024;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  bool threw = false;
+  try {
+    WriteFileAtomically(path, std::string(1 << 20, 'x'));
+  } catch (const InputError& e) {
+    threw = true;
+    EXPECT_NE(std::string(e.what()).find("result.csv: cannot write"), std::string::npos)
+        << e.what();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, previous);
+  EXPECT_TRUE(threw);
+  EXPECT_EQ(ReadFile(path), "earlier");
+  EXPECT_EQ(Entries(), 1);
 }
 
 TEST(AtomicFileTest, UnwritableFolderIsAnInputError) {

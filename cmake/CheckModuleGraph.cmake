@@ -1,0 +1,88 @@
+# module_graph_test: the module graph of docs/architecture.md (the block between the markers
+# "<!-- module-graph -->" and "<!-- /module-graph -->") against the one CMake wrote from the
+# targets' link dependencies (GesimPackage.cmake: ${build}/module_graph.txt).
+#   cmake -DGRAPH=build/module_graph.txt -DDOC=docs/architecture.md -P CheckModuleGraph.cmake
+# Both list one node a line, "NAME → DEP, DEP" ("—" for none). A node the build did not
+# configure (apps/studio without Qt 6) is not compared; every difference is reported as an edge.
+
+cmake_minimum_required(VERSION 3.25)
+
+# "NAME → A, B" lines of `text` as the list of edges "NAME → A" (and "NAME" for each node).
+function(gesim_graph_edges text nodes_out edges_out)
+  string(REPLACE "\n" ";" lines "${text}")
+  set(nodes)
+  set(edges)
+  foreach(line IN LISTS lines)
+    string(STRIP "${line}" line)
+    if(line STREQUAL "" OR line MATCHES "^```")
+      continue()
+    endif()
+    if(NOT line MATCHES "^([^ ]+) +→ *(.*)$")
+      message(FATAL_ERROR "module graph: cannot read the line \"${line}\" (NAME → DEP, DEP)")
+    endif()
+    set(node ${CMAKE_MATCH_1})
+    set(deps "${CMAKE_MATCH_2}")
+    list(APPEND nodes ${node})
+    if(NOT deps STREQUAL "—")
+      string(REPLACE "," ";" deps "${deps}")
+      foreach(dep IN LISTS deps)
+        string(STRIP "${dep}" dep)
+        list(APPEND edges "${node} → ${dep}")
+      endforeach()
+    endif()
+  endforeach()
+  set(${nodes_out} ${nodes} PARENT_SCOPE)
+  set(${edges_out} ${edges} PARENT_SCOPE)
+endfunction()
+
+file(READ "${GRAPH}" built)
+file(READ "${DOC}" doc)
+string(FIND "${doc}" "<!-- module-graph -->" begin)
+string(FIND "${doc}" "<!-- /module-graph -->" end)
+if(begin EQUAL -1 OR end EQUAL -1 OR end LESS begin)
+  message(FATAL_ERROR "${DOC}: no module graph block (<!-- module-graph --> ... "
+                      "<!-- /module-graph -->)")
+endif()
+string(LENGTH "<!-- module-graph -->" marker)
+math(EXPR begin "${begin} + ${marker}")
+math(EXPR length "${end} - ${begin}")
+string(SUBSTRING "${doc}" ${begin} ${length} block)
+
+gesim_graph_edges("${built}" built_nodes built_edges)
+gesim_graph_edges("${block}" doc_nodes doc_edges)
+
+set(differences)
+foreach(node IN LISTS built_nodes)
+  if(NOT node IN_LIST doc_nodes)
+    list(APPEND differences "  the module ${node} is missing from the doc")
+  endif()
+endforeach()
+foreach(node IN LISTS doc_nodes)
+  if(NOT node IN_LIST built_nodes)
+    if(node MATCHES "^apps/")
+      message(STATUS "module graph: ${node} is not configured in this build: not checked")
+    else()
+      list(APPEND differences "  the doc lists ${node}, which CMake does not build")
+    endif()
+  endif()
+endforeach()
+foreach(edge IN LISTS built_edges)
+  if(NOT edge IN_LIST doc_edges)
+    list(APPEND differences "  missing from the doc:  ${edge}  (CMake links it)")
+  endif()
+endforeach()
+foreach(edge IN LISTS doc_edges)
+  string(REGEX REPLACE " → .*" "" node "${edge}")
+  if(node IN_LIST built_nodes AND NOT edge IN_LIST built_edges)
+    list(APPEND differences "  only in the doc:       ${edge}  (CMake does not link it)")
+  endif()
+endforeach()
+
+if(differences)
+  list(JOIN differences "\n" text)
+  message(FATAL_ERROR "${DOC}'s module graph differs from the CMake targets' link dependencies:\n"
+                      "${text}\nUpdate the block between <!-- module-graph --> and "
+                      "<!-- /module-graph --> (CMake's version: ${GRAPH}).")
+endif()
+list(LENGTH built_edges count)
+message(STATUS "module graph: ${count} edges, as docs/architecture.md draws them")
