@@ -1,3 +1,14 @@
-# benchmarks
+# The Google Benchmark executables (never tests; docs/performance.md). The code `gesim bench`
+# runs is the library gesim_bench (src/gesim/bench/).
 gesim_add_benchmark(kinematics_benchmark SOURCES kinematics_benchmark.cc
                     DEPS gesim::kinematics gesim::mechanisms)
+# Time per group per routine for every backend (docs/synthetic.md).
+gesim_add_benchmark(synthetic_routines_benchmark SOURCES synthetic_routines_benchmark.cc
+                    DEPS gesim::synthetic gesim::linalg)
+# The studio graph layout's speed on 100- and 400-node DAGs. Its own copy of dag_layout.cc,
+# which is plain C++: the benchmark needs no Qt.
+gesim_add_benchmark(dag_layout_benchmark
+                    SOURCES dag_layout_benchmark.cc ${PROJECT_SOURCE_DIR}/apps/studio/dag_layout.cc)
+if(TARGET dag_layout_benchmark)
+  target_include_directories(dag_layout_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/apps/studio)
+endif()

@@ -4,7 +4,7 @@ add_executable(gesim main.cc args.cc settings_override.cc model_input.cc command
                      command_check.cc command_decompose.cc command_run.cc command_plot.cc command_bench.cc
                      command_bench_tuning.cc command_backends.cc command_report.cc interrupt.cc
                      run_simple.cc run_sweeps.cc)
-target_link_libraries(gesim PRIVATE gesim::tuning gesim::exec gesim::store
+target_link_libraries(gesim PRIVATE gesim::bench gesim::tuning gesim::exec gesim::store
                                     gesim::output gesim::mechanisms gesim::synthetic
                                     gesim::kinematics gesim::linalg gesim::model gesim::core nlohmann_json::nlohmann_json
                                     gesim_options)

@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "gesim/core/machine.h"
+#include "gesim/core/text.h"
 #include "gesim/linalg/backend_registry.h"
 
 #ifndef GESIM_BUILD_TYPE
@@ -20,12 +21,6 @@
 namespace gesim::cli {
 
 namespace {
-
-std::string Join(const std::vector<std::string>& items, const char* separator) {
-  std::string out;
-  for (const auto& s : items) out += (out.empty() ? "" : separator) + s;
-  return out;
-}
 
 // "KLU 1.3.9 (SuiteSparse 5.12.0)"; a bare number gets the library's name in front.
 std::string VersionWithLibrary(const linalg::BackendInfo& b) {

@@ -1,8 +1,7 @@
 // gesim bench model FILE: times the time-step loop alone (no recording, no files).
 // gesim bench solvers: the best-library map of this machine (issue #3); the measuring is in
-// gesim/linalg/solver_benchmark.h, this file parses and formats.
+// gesim/bench/solver_benchmark.h, this file parses and formats.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -12,6 +11,8 @@
 #include "args.h"
 #include "commands.h"
 #include "exit_codes.h"
+#include "gesim/bench/solver_benchmark.h"
+#include "gesim/core/clock.h"
 #include "gesim/core/error.h"
 #include "gesim/core/machine.h"
 #include "gesim/core/version.h"
@@ -19,15 +20,13 @@
 #include "gesim/kinematics/simulation.h"
 #include "gesim/kinematics/system.h"
 #include "gesim/linalg/backend_registry.h"
-#include "gesim/linalg/solver_benchmark.h"
 #include "gesim/output/machine_json.h"
+#include "gesim/tuning/table.h"
 #include "model_input.h"
 
 namespace gesim::cli {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 constexpr double kMaxMinTimeS = 3600.0;  // the longest --min-time of bench model
 
@@ -54,7 +53,7 @@ double Pass(const kinematics::System& system, kinematics::Simulation& sim, int s
     throw NumericalError(file + ": " + initial.Describe(system) +
                          "; bench needs a model that runs cleanly ('gesim run' shows more)");
   }
-  const auto start = Clock::now();
+  const SteadyClock::time_point start = SteadyClock::now();
   for (int k = 0; k < steps; ++k) {
     const kinematics::StepStatus status = sim.Step();
     if (!status.ok()) {
@@ -63,7 +62,7 @@ double Pass(const kinematics::System& system, kinematics::Simulation& sim, int s
                            "'gesim run')");
     }
   }
-  return std::chrono::duration<double>(Clock::now() - start).count();
+  return SecondsSince(start);
 }
 
 int BenchModel(const Arguments& arguments) {
@@ -194,6 +193,237 @@ std::string Us(double seconds) {
   return buf;
 }
 
+// The report as JSON: every table's rows as objects, the notes, the machine and the build.
+nlohmann::ordered_json SolversJson(const bench::SolverBenchReport& r) {
+  nlohmann::ordered_json timings = nlohmann::ordered_json::array();
+  for (const auto& t : r.timings) {
+    timings.push_back({{"size", t.size},
+                       {"sparsity", t.sparsity},
+                       {"nonzeros", t.nonzeros},
+                       {"threads", t.threads},
+                       {"threads_used", t.threads_used},
+                       {"backend", t.backend},
+                       {"seconds", t.seconds},
+                       {"min", t.min},
+                       {"max", t.max},
+                       {"repeats", t.repeats},
+                       {"fastest", t.fastest},
+                       {"skipped", t.skipped}});
+  }
+  nlohmann::ordered_json overheads = nlohmann::ordered_json::array();
+  for (const auto& h : r.overheads) {
+    overheads.push_back({{"backend", h.backend},
+                         {"direct", h.direct},
+                         {"size", h.size},
+                         {"sparsity", h.sparsity},
+                         {"backend_seconds", h.backend_seconds},
+                         {"direct_seconds", h.direct_seconds},
+                         {"overhead", h.overhead()}});
+  }
+  nlohmann::ordered_json peaks = nlohmann::ordered_json::array();
+  for (const auto& p : r.peaks) {
+    peaks.push_back({{"size", p.size},
+                     {"threads", p.threads},
+                     {"dgemm_gflops", p.dgemm_gflops},
+                     {"blis_lu_gflops", p.blis_lu_gflops},
+                     {"lapack_lu_gflops", p.lapack_lu_gflops},
+                     {"ratio", p.ratio()}});
+  }
+  nlohmann::ordered_json nested = nlohmann::ordered_json::array();
+  for (const auto& e : r.nested) {
+    nested.push_back({{"size", e.size},
+                      {"explicit_threads", e.explicit_threads},
+                      {"implicit_threads", e.implicit_threads},
+                      {"explicit_threads_used", e.explicit_threads_used},
+                      {"implicit_threads_used", e.implicit_threads_used},
+                      {"oversubscribed", e.oversubscribed},
+                      {"calls", e.calls},
+                      {"repeats", e.repeats},
+                      {"wall_seconds", e.wall_seconds},
+                      {"cpu_seconds", e.cpu_seconds},
+                      {"calls_per_second", e.calls_per_second()},
+                      {"speedup", e.speedup},
+                      {"busy_cores", e.busy_cores()}});
+  }
+  return {{"timings", timings},
+          {"overheads", overheads},
+          {"dgemm_rate", peaks},
+          {"nested", nested},
+          {"notes", r.notes},
+          {"machine", output::MachineJson(ThisMachine())},
+          {"gesim", {{"version", kVersion}, {"build", BuildDescription()}}}};
+}
+
+std::string Printf(const char* format, auto... values) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, format, values...);
+  return buf;
+}
+
+// The report as one CSV table: the kind of row first, then the timing columns; what does not
+// fit them in the last column, always quoted (as spreadsheets have read it so far).
+std::string SolversCsv(const bench::SolverBenchReport& r) {
+  std::string out =
+      "table,size,sparsity,nonzeros,threads,threads_used,backend,seconds,min,max,"
+      "repeats,fastest,skipped\n";
+  const auto quoted = [](const std::string& text) { return "\"" + text + "\""; };
+  for (const auto& t : r.timings) {
+    out += Printf("timing,%d,%d,%d,%d,%d,", t.size, t.sparsity, t.nonzeros, t.threads,
+                  t.threads_used) +
+           t.backend +
+           Printf(",%.6g,%.6g,%.6g,%d,%d,", t.seconds, t.min, t.max, t.repeats, t.fastest ? 1 : 0) +
+           quoted(t.skipped) + "\n";
+  }
+  for (const auto& h : r.overheads) {
+    out += Printf("overhead,%d,%d,,1,1,", h.size, h.sparsity) + h.backend +
+           Printf(",%.6g,%.6g,,,,", h.backend_seconds, h.direct_seconds) +
+           quoted("direct: " + h.direct) + "\n";
+  }
+  for (const auto& p : r.peaks) {
+    out += Printf("dgemm_rate,%d,0,,%d,%d,dense-blis,%.6g,%.6g,,,,", p.size, p.threads, p.threads,
+                  p.blis_lu_seconds, p.dgemm_seconds) +
+           quoted(Printf("GFLOP/s: dgemm %.2f, LU %.2f", p.dgemm_gflops, p.blis_lu_gflops)) + "\n";
+  }
+  for (const auto& e : r.nested) {
+    out += Printf("nested,%d,0,,%d,%d,dense-blis,%.6g,,,%d,,", e.size,
+                  e.explicit_threads * e.implicit_threads,
+                  e.explicit_threads_used * e.implicit_threads_used, e.wall_seconds, e.repeats) +
+           quoted(Printf("E %d x I %d%s: speed-up %.2f, busy cores %.2f", e.explicit_threads,
+                         e.implicit_threads, e.oversubscribed ? " oversubscribed" : "", e.speedup,
+                         e.busy_cores())) +
+           "\n";
+  }
+  return out;
+}
+
+// `count` right-aligned columns after `first`.
+std::vector<tuning::ColumnAlign> Aligned(tuning::ColumnAlign first, std::size_t count,
+                                         tuning::ColumnAlign rest) {
+  std::vector<tuning::ColumnAlign> align(count + 1, rest);
+  align.front() = first;
+  return align;
+}
+
+// The report as markdown: the map (fastest per size and sparsity, one thread and all threads),
+// then every timing, each backend against its library, the dgemm rate and the E x I table.
+std::string SolversMarkdown(const bench::SolverBenchOptions& o, const bench::SolverBenchReport& r) {
+  using tuning::ColumnAlign;
+  using tuning::FormatMarkdownTable;
+  const ColumnAlign kL = ColumnAlign::kLeft, kR = ColumnAlign::kRight;
+  const int all = *std::max_element(o.threads.begin(), o.threads.end());
+  std::string out = "### Fastest backend (factorise + solve, µs per call)\n\n";
+  for (int threads : {1, all}) {
+    tuning::Table map;
+    map.columns = {"n"};
+    for (int s : o.sparsity) map.columns.push_back(std::to_string(s) + " % zeros");
+    map.align = Aligned(kR, o.sparsity.size(), kL);
+    for (int n : o.sizes) {
+      std::vector<std::string> row = {std::to_string(n)};
+      for (int s : o.sparsity) {
+        std::string cell = "—";
+        for (const auto& t : r.timings) {
+          if (t.size == n && t.sparsity == s && t.threads == threads && t.fastest) {
+            cell = t.backend + " (" + Us(t.seconds) + ")";
+          }
+        }
+        row.push_back(cell);
+      }
+      map.rows.push_back(row);
+    }
+    out += "\n" + std::to_string(threads) + " thread(s) per call:\n\n" + FormatMarkdownTable(map);
+    if (all == 1) break;
+  }
+
+  std::vector<std::string> names = o.backends;
+  if (names.empty()) {
+    for (const auto& b : linalg::BackendRegistry::Instance().backends()) names.push_back(b.name);
+  }
+  tuning::Table timings;
+  timings.columns = {"n", "zeros %", "threads"};
+  timings.columns.insert(timings.columns.end(), names.begin(), names.end());
+  timings.align.assign(timings.columns.size(), kR);
+  for (int s : o.sparsity) {
+    for (int n : o.sizes) {
+      for (int threads : o.threads) {
+        std::vector<std::string> row = {std::to_string(n), std::to_string(s),
+                                        std::to_string(threads)};
+        for (const auto& b : names) {
+          std::string cell = " ";
+          for (const auto& t : r.timings) {
+            if (t.size != n || t.sparsity != s || t.threads != threads || t.backend != b) continue;
+            cell = t.skipped.empty() ? Us(t.seconds) + (t.fastest ? "*" : "") +
+                                           (t.threads_used != threads ? " (1 thr)" : "")
+                                     : "skipped";
+          }
+          row.push_back(cell);
+        }
+        timings.rows.push_back(row);
+      }
+    }
+  }
+  out += "\n### All timings (µs per call, median; * = fastest)\n\n" + FormatMarkdownTable(timings);
+
+  if (!r.overheads.empty()) {
+    tuning::Table t;
+    t.columns = {"backend", "direct calls", "n", "zeros %", "backend µs", "direct µs", "overhead"};
+    t.align = {kL, kL, kR, kR, kR, kR, kR};
+    for (const auto& h : r.overheads) {
+      t.rows.push_back({h.backend, h.direct, std::to_string(h.size), std::to_string(h.sparsity),
+                        Us(h.backend_seconds), Us(h.direct_seconds),
+                        Printf("%+.1f %%", 100.0 * h.overhead())});
+    }
+    out += "\n### Backend against its library called directly\n\n" + FormatMarkdownTable(t);
+  }
+  if (!r.peaks.empty()) {
+    tuning::Table t;
+    t.columns = {"n",
+                 "threads",
+                 "bli_dgemm GFLOP/s",
+                 "dense-blis LU GFLOP/s",
+                 "ratio",
+                 "dense-lapack LU GFLOP/s"};
+    t.align.assign(t.columns.size(), kR);
+    for (const auto& p : r.peaks) {
+      t.rows.push_back(
+          {std::to_string(p.size), std::to_string(p.threads), Printf("%.2f", p.dgemm_gflops),
+           Printf("%.2f", p.blis_lu_gflops), Printf("%.0f %%", 100.0 * p.ratio()),
+           p.lapack_lu_gflops > 0.0 ? std::to_string(p.lapack_lu_gflops).substr(0, 5) : "—"});
+    }
+    out += "\n### Dense LU against BLIS's dgemm rate\n\n" + FormatMarkdownTable(t);
+  }
+  if (!r.nested.empty()) {
+    tuning::Table t;
+    t.columns = {"n",      "E",       "I",        "threads used (E x I)", "calls per thread",
+                 "wall s", "calls/s", "speed-up", "busy cores",           "CPU ms per call"};
+    t.align.assign(t.columns.size(), kR);
+    for (const auto& e : r.nested) {
+      const int all_calls = e.explicit_threads_used * e.calls;
+      t.rows.push_back(
+          {std::to_string(e.size), std::to_string(e.explicit_threads),
+           std::to_string(e.implicit_threads) + (e.oversubscribed ? " (oversubscribed)" : ""),
+           std::to_string(e.explicit_threads_used) + " x " +
+               std::to_string(e.implicit_threads_used),
+           std::to_string(e.calls), Printf("%.3f", e.wall_seconds),
+           Printf("%.1f", e.calls_per_second()), Printf("%.2f", e.speedup),
+           Printf("%.2f", e.busy_cores()),
+           Printf("%.2f", all_calls > 0 ? 1e3 * e.cpu_seconds / all_calls : 0.0)});
+    }
+    out +=
+        "\n### E explicit x I implicit threads (dense-blis)\n\n"
+        "E threads each run `calls` factorise + solve of their own n x n matrix with I threads "
+        "per call; wall time for all of them (median of the repeats), speed-up in calls per "
+        "second against E = 1, I = 1, busy cores = process CPU time / wall time, CPU ms per call "
+        "= process CPU time / all calls (what the threads cost, whatever the load).\n\n" +
+        FormatMarkdownTable(t);
+  }
+  for (const auto& note : r.notes) out += "\nnote: " + note + "\n";
+  const MachineInfo& machine = ThisMachine();
+  out += "\nmachine: " + machine.cpu_model + ", " + std::to_string(machine.logical_cores) +
+         " logical cores, " + machine.os + "; gesim " + kVersion + " (" + BuildDescription() +
+         ")\n";
+  return out;
+}
+
 int BenchSolvers(const Arguments& arguments) {
   ArgParser parser(
       "gesim bench solvers",
@@ -227,7 +457,7 @@ int BenchSolvers(const Arguments& arguments) {
   if (format != "md" && format != "json" && format != "csv") {
     throw UsageError("gesim bench solvers: --format must be md, json or csv, not '" + format + "'");
   }
-  linalg::SolverBenchOptions o;
+  bench::SolverBenchOptions o;
   if (args.Has("sizes")) o.sizes = ParseIntList("--sizes", args.Value("sizes"), 1);
   if (args.Has("sparsity")) o.sparsity = ParseIntList("--sparsity", args.Value("sparsity"), 0);
   for (int s : o.sparsity) {
@@ -255,199 +485,16 @@ int BenchSolvers(const Arguments& arguments) {
       o.backends.push_back(b);
     }
   }
-  const linalg::SolverBenchReport r = linalg::RunSolverBenchmark(o, [](const std::string& line) {
+  const bench::SolverBenchReport r = bench::RunSolverBenchmark(o, [](const std::string& line) {
     std::fprintf(stderr, "bench solvers: %s\n", line.c_str());
   });
-  const MachineInfo& machine = ThisMachine();
-  const int all = *std::max_element(o.threads.begin(), o.threads.end());
-
   if (format == "json") {
-    nlohmann::ordered_json timings = nlohmann::ordered_json::array();
-    for (const auto& t : r.timings) {
-      timings.push_back({{"size", t.size},
-                         {"sparsity", t.sparsity},
-                         {"nonzeros", t.nonzeros},
-                         {"threads", t.threads},
-                         {"threads_used", t.threads_used},
-                         {"backend", t.backend},
-                         {"seconds", t.seconds},
-                         {"min", t.min},
-                         {"max", t.max},
-                         {"repeats", t.repeats},
-                         {"fastest", t.fastest},
-                         {"skipped", t.skipped}});
-    }
-    nlohmann::ordered_json overheads = nlohmann::ordered_json::array();
-    for (const auto& h : r.overheads) {
-      overheads.push_back({{"backend", h.backend},
-                           {"direct", h.direct},
-                           {"size", h.size},
-                           {"sparsity", h.sparsity},
-                           {"backend_seconds", h.backend_seconds},
-                           {"direct_seconds", h.direct_seconds},
-                           {"overhead", h.overhead()}});
-    }
-    nlohmann::ordered_json peaks = nlohmann::ordered_json::array();
-    for (const auto& p : r.peaks) {
-      peaks.push_back({{"size", p.size},
-                       {"threads", p.threads},
-                       {"dgemm_gflops", p.dgemm_gflops},
-                       {"blis_lu_gflops", p.blis_lu_gflops},
-                       {"lapack_lu_gflops", p.lapack_lu_gflops},
-                       {"ratio", p.ratio()}});
-    }
-    nlohmann::ordered_json nested = nlohmann::ordered_json::array();
-    for (const auto& e : r.nested) {
-      nested.push_back({{"size", e.size},
-                        {"explicit_threads", e.explicit_threads},
-                        {"implicit_threads", e.implicit_threads},
-                        {"explicit_threads_used", e.explicit_threads_used},
-                        {"implicit_threads_used", e.implicit_threads_used},
-                        {"oversubscribed", e.oversubscribed},
-                        {"calls", e.calls},
-                        {"repeats", e.repeats},
-                        {"wall_seconds", e.wall_seconds},
-                        {"cpu_seconds", e.cpu_seconds},
-                        {"calls_per_second", e.calls_per_second()},
-                        {"speedup", e.speedup},
-                        {"busy_cores", e.busy_cores()}});
-    }
-    const nlohmann::ordered_json out = {
-        {"timings", timings},
-        {"overheads", overheads},
-        {"dgemm_rate", peaks},
-        {"nested", nested},
-        {"notes", r.notes},
-        {"machine", output::MachineJson(machine)},
-        {"gesim", {{"version", kVersion}, {"build", BuildDescription()}}}};
-    std::printf("%s\n", out.dump(2).c_str());
-    return kExitOk;
+    std::printf("%s\n", SolversJson(r).dump(2).c_str());
+  } else if (format == "csv") {
+    std::fputs(SolversCsv(r).c_str(), stdout);
+  } else {
+    std::fputs(SolversMarkdown(o, r).c_str(), stdout);
   }
-  if (format == "csv") {
-    std::printf(
-        "table,size,sparsity,nonzeros,threads,threads_used,backend,seconds,min,max,"
-        "repeats,fastest,skipped\n");
-    for (const auto& t : r.timings) {
-      std::printf("timing,%d,%d,%d,%d,%d,%s,%.6g,%.6g,%.6g,%d,%d,\"%s\"\n", t.size, t.sparsity,
-                  t.nonzeros, t.threads, t.threads_used, t.backend.c_str(), t.seconds, t.min, t.max,
-                  t.repeats, t.fastest ? 1 : 0, t.skipped.c_str());
-    }
-    for (const auto& h : r.overheads) {
-      std::printf("overhead,%d,%d,,1,1,%s,%.6g,%.6g,,,,\"direct: %s\"\n", h.size, h.sparsity,
-                  h.backend.c_str(), h.backend_seconds, h.direct_seconds, h.direct.c_str());
-    }
-    for (const auto& p : r.peaks) {
-      std::printf(
-          "dgemm_rate,%d,0,,%d,%d,dense-blis,%.6g,%.6g,,,,\"GFLOP/s: dgemm %.2f, LU %.2f\"\n",
-          p.size, p.threads, p.threads, p.blis_lu_seconds, p.dgemm_seconds, p.dgemm_gflops,
-          p.blis_lu_gflops);
-    }
-    for (const auto& e : r.nested) {
-      std::printf(
-          "nested,%d,0,,%d,%d,dense-blis,%.6g,,,%d,,\"E %d x I %d%s: speed-up %.2f, busy cores "
-          "%.2f\"\n",
-          e.size, e.explicit_threads * e.implicit_threads,
-          e.explicit_threads_used * e.implicit_threads_used, e.wall_seconds, e.repeats,
-          e.explicit_threads, e.implicit_threads, e.oversubscribed ? " oversubscribed" : "",
-          e.speedup, e.busy_cores());
-    }
-    return kExitOk;
-  }
-  // markdown: the map (fastest per size and sparsity, one thread and all threads), then all
-  std::printf("### Fastest backend (factorise + solve, µs per call)\n\n");
-  for (int threads : {1, all}) {
-    std::printf("\n%d thread(s) per call:\n\n| n |", threads);
-    for (int s : o.sparsity) std::printf(" %d %% zeros |", s);
-    std::printf("\n|---:|");
-    for (std::size_t k = 0; k < o.sparsity.size(); ++k) std::printf("---|");
-    std::printf("\n");
-    for (int n : o.sizes) {
-      std::printf("| %d |", n);
-      for (int s : o.sparsity) {
-        std::string cell = " — ";
-        for (const auto& t : r.timings) {
-          if (t.size == n && t.sparsity == s && t.threads == threads && t.fastest) {
-            cell = " " + t.backend + " (" + Us(t.seconds) + ") ";
-          }
-        }
-        std::printf("%s|", cell.c_str());
-      }
-      std::printf("\n");
-    }
-    if (all == 1) break;
-  }
-  std::printf("\n### All timings (µs per call, median; * = fastest)\n\n| n | zeros %% | threads |");
-  const auto& backends = linalg::BackendRegistry::Instance().backends();
-  std::vector<std::string> names = o.backends;
-  if (names.empty()) {
-    for (const auto& b : backends) names.push_back(b.name);
-  }
-  for (const auto& b : names) std::printf(" %s |", b.c_str());
-  std::printf("\n|---:|---:|---:|");
-  for (std::size_t k = 0; k < names.size(); ++k) std::printf("---:|");
-  std::printf("\n");
-  for (int s : o.sparsity) {
-    for (int n : o.sizes) {
-      for (int threads : o.threads) {
-        std::printf("| %d | %d | %d |", n, s, threads);
-        for (const auto& b : names) {
-          std::string cell = " ";
-          for (const auto& t : r.timings) {
-            if (t.size != n || t.sparsity != s || t.threads != threads || t.backend != b) continue;
-            cell = t.skipped.empty() ? Us(t.seconds) + (t.fastest ? "*" : "") +
-                                           (t.threads_used != threads ? " (1 thr)" : "")
-                                     : "skipped";
-          }
-          std::printf(" %s |", cell.c_str());
-        }
-        std::printf("\n");
-      }
-    }
-  }
-  if (!r.overheads.empty()) {
-    std::printf(
-        "\n### Backend against its library called directly\n\n"
-        "| backend | direct calls | n | zeros %% | backend µs | direct µs | overhead |\n"
-        "|---|---|---:|---:|---:|---:|---:|\n");
-    for (const auto& h : r.overheads) {
-      std::printf("| %s | %s | %d | %d | %s | %s | %+.1f %% |\n", h.backend.c_str(),
-                  h.direct.c_str(), h.size, h.sparsity, Us(h.backend_seconds).c_str(),
-                  Us(h.direct_seconds).c_str(), 100.0 * h.overhead());
-    }
-  }
-  if (!r.peaks.empty()) {
-    std::printf(
-        "\n### Dense LU against BLIS's dgemm rate\n\n"
-        "| n | threads | bli_dgemm GFLOP/s | dense-blis LU GFLOP/s | ratio | dense-lapack "
-        "LU GFLOP/s |\n|---:|---:|---:|---:|---:|---:|\n");
-    for (const auto& p : r.peaks) {
-      std::printf(
-          "| %d | %d | %.2f | %.2f | %.0f %% | %s |\n", p.size, p.threads, p.dgemm_gflops,
-          p.blis_lu_gflops, 100.0 * p.ratio(),
-          p.lapack_lu_gflops > 0.0 ? std::to_string(p.lapack_lu_gflops).substr(0, 5).c_str() : "—");
-    }
-  }
-  if (!r.nested.empty()) {
-    std::printf(
-        "\n### E explicit x I implicit threads (dense-blis)\n\n"
-        "E threads each run `calls` factorise + solve of their own n x n matrix with I threads "
-        "per call; wall time for all of them (median of the repeats), speed-up in calls per "
-        "second against E = 1, I = 1, busy cores = process CPU time / wall time, CPU ms per call "
-        "= process CPU time / all calls (what the threads cost, whatever the load).\n\n"
-        "| n | E | I | threads used (E x I) | calls per thread | wall s | calls/s | speed-up | "
-        "busy cores | CPU ms per call |\n|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-    for (const auto& e : r.nested) {
-      const int all_calls = e.explicit_threads_used * e.calls;
-      std::printf("| %d | %d | %d%s | %d x %d | %d | %.3f | %.1f | %.2f | %.2f | %.2f |\n", e.size,
-                  e.explicit_threads, e.implicit_threads,
-                  e.oversubscribed ? " (oversubscribed)" : "", e.explicit_threads_used,
-                  e.implicit_threads_used, e.calls, e.wall_seconds, e.calls_per_second(), e.speedup,
-                  e.busy_cores(), all_calls > 0 ? 1e3 * e.cpu_seconds / all_calls : 0.0);
-    }
-  }
-  for (const auto& note : r.notes) std::printf("\nnote: %s\n", note.c_str());
-  std::printf("\nmachine: %s, %d logical cores, %s; gesim %s (%s)\n", machine.cpu_model.c_str(),
-              machine.logical_cores, machine.os.c_str(), kVersion, BuildDescription().c_str());
   return kExitOk;
 }
 

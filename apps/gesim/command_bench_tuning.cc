@@ -1,5 +1,5 @@
 // gesim bench tuning: the autotuner-quality benchmark (issue #4); the measuring is in
-// gesim/tuning/tuning_benchmark.h, this file parses and formats. Progress on stderr, the tables
+// gesim/bench/tuning_benchmark.h, this file parses and formats. Progress on stderr, the tables
 // on stdout.
 #include <cstdio>
 #include <sstream>
@@ -9,11 +9,11 @@
 #include "args.h"
 #include "commands.h"
 #include "exit_codes.h"
+#include "gesim/bench/tuning_benchmark.h"
 #include "gesim/core/error.h"
 #include "gesim/core/machine.h"
 #include "gesim/core/version.h"
 #include "gesim/tuning/table.h"
-#include "gesim/tuning/tuning_benchmark.h"
 #include "interrupt.h"
 
 namespace gesim::cli {
@@ -78,7 +78,7 @@ int BenchTuning(const Arguments& arguments) {
     return kExitOk;
   }
   const tuning::TableFormat format = tuning::ParseTableFormat(args.Value("format", "md"));
-  tuning::TuningBenchmarkOptions o;
+  bench::TuningBenchmarkOptions o;
   if (args.Has("steps")) o.steps = ParseInt("--steps", args.Value("steps"), 1);
   if (args.Has("repetitions")) {
     o.repetitions = ParseInt("--repetitions", args.Value("repetitions"), 1);
@@ -113,19 +113,19 @@ int BenchTuning(const Arguments& arguments) {
     o.max_threads = ParseInt("--max-threads", args.Value("max-threads"), 1);
   }
   o.database = args.Value("db");
-  tuning::CheckBenchmarkOptions(o);  // every usage error before any timing
+  bench::CheckBenchmarkOptions(o);  // every usage error before any timing
   o.cancel = &InterruptFlag();
   o.progress = [](const std::string& line) {
     std::fprintf(stderr, "bench tuning: %s\n", line.c_str());
   };
 
-  const tuning::TuningBenchmarkReport report = tuning::RunTuningBenchmark(o);
+  const bench::TuningBenchmarkReport report = bench::RunTuningBenchmark(o);
   if (report.cancelled) {
     std::fprintf(stderr, "gesim bench tuning: interrupted; nothing reported%s\n",
                  o.database.empty() ? "" : (" (finished runs are in " + o.database + ")").c_str());
     return kExitFailure;
   }
-  std::string text = tuning::FormatTables(tuning::TuningBenchmarkTables(report), format);
+  std::string text = tuning::FormatTables(bench::TuningBenchmarkTables(report), format);
   if (format == tuning::TableFormat::kMarkdown) {
     const MachineInfo& machine = ThisMachine();
     char line[512];

@@ -24,9 +24,6 @@ target_link_libraries(gesim_studio_widgets PUBLIC Qt6::Charts gesim::store gesim
 # Editing actions, element selection and the view-state file (docs/studio.md, "Editing actions").
 target_sources(gesim_studio_widgets PRIVATE model_actions.cc element_text.cc element_dialog.cc
                                             view_state.cc)
-# The graph layout's speed on 100- and 400-node DAGs (docs/performance.md; never a test). Its
-# own copy of dag_layout.cc, which is plain C++: the benchmark needs no Qt.
-gesim_add_benchmark(dag_layout_benchmark SOURCES dag_layout_benchmark.cc dag_layout.cc)
 # Execution: runs on a worker thread through the tuning module (docs/studio.md, "Execution").
 target_sources(gesim_studio_widgets PRIVATE run_worker.cc execution_panel.cc)
 target_link_libraries(gesim_studio_widgets PUBLIC gesim::tuning)

@@ -15,8 +15,6 @@ inline constexpr int kRoutineCount = 5;
 
 // "assembly", "factorisation", "solve", "multiply", "add" (the database's spelling).
 const char* ToString(Routine routine);
-// Inverse of ToString; false when `text` names no routine.
-bool ParseRoutine(const char* text, Routine* routine);
 
 struct RoutineTimes {
   std::array<double, kRoutineCount> seconds{};

@@ -129,11 +129,4 @@ kinematics::SolverFactory BackendChoice::Factory() const {
   };
 }
 
-kinematics::SolverFactory MakeSolverFactory(const std::vector<std::string>& texts,
-                                            const kinematics::System& system) {
-  const BackendChoice choice = BackendChoice::Parse(texts);
-  choice.Validate(system);
-  return choice.Factory();
-}
-
 }  // namespace gesim::exec

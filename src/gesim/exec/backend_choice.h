@@ -60,11 +60,6 @@ class BackendChoice {
   std::vector<std::pair<std::string, std::string>> by_group_;  // group name -> backend
 };
 
-// Parse, Validate and Factory in one call, for commands that only need the factory: `texts` are
-// the values of every --backend option.
-kinematics::SolverFactory MakeSolverFactory(const std::vector<std::string>& texts,
-                                            const kinematics::System& system);
-
 }  // namespace gesim::exec
 
 #endif  // GESIM_EXEC_BACKEND_CHOICE_H_

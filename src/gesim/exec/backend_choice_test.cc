@@ -108,9 +108,10 @@ TEST_F(BackendChoiceTest, FactoryMakesTheChosenSolvers) {
   const linalg::SparsityPattern pattern;  // the factory does not look at it
   EXPECT_EQ(factory(Info(terminal_.front()), pattern)->name(), "sparse-klu");
   EXPECT_EQ(factory(Info(structural_.front()), pattern)->name(), "dense-small");
-  // MakeSolverFactory: the same, in one call.
-  EXPECT_EQ(MakeSolverFactory({"sparse-klu"}, system_)(Info(structural_.back()), pattern)->name(),
-            "sparse-klu");
+  // A bare NAME reaches every group through the factory, the last structural one included.
+  EXPECT_EQ(
+      BackendChoice::Parse({"sparse-klu"}).Factory()(Info(structural_.back()), pattern)->name(),
+      "sparse-klu");
 }
 #endif
 

@@ -1,59 +1,21 @@
 #include "gesim/exec/devices.h"
 
-#include <dirent.h>
-
-#include <cctype>
-#include <cstdlib>
 #include <string>
 
 #include "gesim/core/error.h"
 #include "gesim/model/model.h"
+#ifdef GESIM_HAVE_CUDA
+#include "gesim/linalg/cuda_device.h"
+#endif
 
 namespace gesim::exec {
 
-namespace {
-
-// Entries of /proc/driver/nvidia/gpus: one folder (named by PCI address) per GPU.
-int DriverGpus() {
-  DIR* dir = opendir("/proc/driver/nvidia/gpus");
-  if (dir == nullptr) return 0;
-  int count = 0;
-  while (const dirent* e = readdir(dir)) {
-    if (e->d_name[0] != '.') ++count;
-  }
-  closedir(dir);
-  return count;
-}
-
-}  // namespace
-
-int VisibleGpus(int driver_gpus, const char* cuda_visible_devices) {
-  if (cuda_visible_devices == nullptr) return driver_gpus;
-  const std::string text = cuda_visible_devices;
-  int count = 0;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = text.find(',', start);
-    const std::string entry =
-        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    // An index; UUIDs ("GPU-...", "MIG-...") name one device each.
-    bool index = !entry.empty();
-    for (char c : entry) index = index && std::isdigit(static_cast<unsigned char>(c)) != 0;
-    if (index) {
-      if (std::atol(entry.c_str()) >= driver_gpus) break;
-    } else if (entry.rfind("GPU-", 0) != 0 && entry.rfind("MIG-", 0) != 0) {
-      break;  // "-1", "", "NoDevFiles": no further device is visible
-    }
-    ++count;
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return count < driver_gpus ? count : driver_gpus;
-}
-
 int GpuCount() {
-  static const int count = VisibleGpus(DriverGpus(), std::getenv("CUDA_VISIBLE_DEVICES"));
-  return count;
+#ifdef GESIM_HAVE_CUDA
+  return linalg::cuda::DeviceCount();
+#else
+  return 0;  // no gpu backend is built, so no GPU can be driven
+#endif
 }
 
 void CheckMachineFits(const Configuration& c, int logical_cores, int machine_gpus,

@@ -10,14 +10,10 @@
 
 namespace gesim::exec {
 
-// GPUs the CUDA runtime would see: the NVIDIA driver's GPUs (/proc/driver/nvidia/gpus), limited
-// by CUDA_VISIBLE_DEVICES when it is set. 0 on a machine without the driver. Read once.
+// GPUs this machine offers: linalg::cuda::DeviceCount() (the CUDA runtime's count, which honours
+// CUDA_VISIBLE_DEVICES), 0 in a build without CUDA. The first call opens the CUDA runtime, so
+// callers ask only when a configuration wants GPUs.
 int GpuCount();
-
-// The count CUDA_VISIBLE_DEVICES leaves of `driver_gpus`: unset (nullptr) leaves all; otherwise
-// the comma-separated entries up to the first invalid one ("-1", an index >= driver_gpus, or
-// text CUDA does not accept), as the CUDA runtime reads it.
-int VisibleGpus(int driver_gpus, const char* cuda_visible_devices);
 
 // Throws UsageError, saying what to change, when `configuration` cannot run on a machine with
 // `logical_cores` cores and `machine_gpus` GPUs: E or I below 1, E * I above

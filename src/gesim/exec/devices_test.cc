@@ -6,6 +6,9 @@
 
 #include "gesim/core/error.h"
 #include "gesim/model/model.h"
+#ifdef GESIM_HAVE_CUDA
+#include "gesim/linalg/cuda_device.h"
+#endif
 
 namespace gesim::exec {
 namespace {
@@ -81,22 +84,15 @@ TEST(Devices, EachGpuNeedsAnExplicitThread) {
   EXPECT_EQ(Refusal(Threads(2, 1, 2), 8, 4), "");
 }
 
-TEST(Devices, CudaVisibleDevicesLimitsTheDriversGpus) {
-  EXPECT_EQ(VisibleGpus(4, nullptr), 4);
-  EXPECT_EQ(VisibleGpus(0, nullptr), 0);
-  EXPECT_EQ(VisibleGpus(4, ""), 0);
-  EXPECT_EQ(VisibleGpus(4, "-1"), 0);
-  EXPECT_EQ(VisibleGpus(4, "0"), 1);
-  EXPECT_EQ(VisibleGpus(4, "2,3"), 2);
-  EXPECT_EQ(VisibleGpus(4, "1,7,2"), 1);  // CUDA stops at the first invalid index
-  EXPECT_EQ(VisibleGpus(2, "GPU-8f1c2a,MIG-1234"), 2);
-  EXPECT_EQ(VisibleGpus(1, "0,1,2"), 1);
-  EXPECT_EQ(VisibleGpus(0, "0"), 0);
-}
-
-TEST(Devices, GpuCountIsStableAndNotNegative) {
-  EXPECT_GE(GpuCount(), 0);
-  EXPECT_EQ(GpuCount(), GpuCount());
+// The count the refusals use is the one the gpu backends see: the runtime's device list, and no
+// device exactly when the runtime gives a reason.
+TEST(Devices, GpuCountIsTheCudaRuntimesDeviceList) {
+#ifdef GESIM_HAVE_CUDA
+  EXPECT_EQ(static_cast<std::size_t>(GpuCount()), linalg::cuda::Devices().size());
+  EXPECT_EQ(GpuCount() == 0, !linalg::cuda::NoDeviceReason().empty());
+#else
+  EXPECT_EQ(GpuCount(), 0);
+#endif
 }
 
 }  // namespace

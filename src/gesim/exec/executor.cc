@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <climits>
 #include <exception>
 #include <string>
 #include <vector>
 
+#include "gesim/core/clock.h"
 #include "gesim/core/error.h"
 #include "gesim/core/machine.h"
 #include "gesim/exec/backend_choice.h"
@@ -20,12 +20,6 @@
 namespace gesim::exec {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double Seconds(Clock::time_point from, Clock::time_point to) {
-  return std::chrono::duration<double>(to - from).count();
-}
 
 // Wider than a cache line and its adjacent-line prefetch: what one thread writes during the
 // step loop never shares a line with what another writes.
@@ -75,31 +69,34 @@ class CancelScope {
   Workload& workload_;
 };
 
-}  // namespace
+// The backend of every group after the GPU interface is applied, which groups run on a GPU, and
+// whether any library call takes implicit threads.
+struct GroupBackends {
+  std::vector<std::string> names;
+  std::vector<bool> on_gpu;
+  bool thread_control = false;
+};
 
-ExecutionResult Execute(Workload& workload, const ExecutionOptions& options) {
-  const Configuration& config = options.configuration;
-  CheckMachineFits(config, ThisMachine().logical_cores, GpuCount(), options.allow_oversubscription);
-  const std::vector<GroupNode>& groups = workload.groups();
-  CheckDag(groups);
-
-  // Backends per group, and which of them run on a GPU.
+// Resolves the configuration's backend text for `groups`; throws UsageError for a GPU backend
+// under gpus = 0 or a backend that cannot run on this machine.
+GroupBackends ResolveBackends(const std::vector<GroupNode>& groups, const Configuration& config) {
   const BackendChoice choice = BackendChoice::Parse({config.backend});
   choice.Validate(groups);
-  std::vector<std::string> backends = choice.Assign(groups);
+  GroupBackends out;
+  out.names = choice.Assign(groups);
+  out.on_gpu.assign(groups.size(), false);
   const linalg::BackendRegistry& registry = linalg::BackendRegistry::Instance();
-  std::vector<bool> on_gpu(groups.size(), false);
-  bool thread_control = false;  // does any library call take implicit threads?
   for (std::size_t g = 0; g < groups.size(); ++g) {
+    std::string& backend = out.names[g];
     // The host-solve interface of a GPU backend is its "-host" twin (gpu-dense-host).
     if (config.gpus > 0 && config.gpu_interface == GpuInterface::kHostSolve &&
-        RunsOnGpu(registry.Get(backends[g])) && registry.Find(backends[g] + "-host") != nullptr) {
-      backends[g] += "-host";
+        RunsOnGpu(registry.Get(backend)) && registry.Find(backend + "-host") != nullptr) {
+      backend += "-host";
     }
-    const linalg::BackendInfo& info = registry.Get(backends[g]);
-    on_gpu[g] = RunsOnGpu(info);
-    thread_control = thread_control || info.thread_control;
-    if (on_gpu[g] && config.gpus == 0) {
+    const linalg::BackendInfo& info = registry.Get(backend);
+    out.on_gpu[g] = RunsOnGpu(info);
+    out.thread_control = out.thread_control || info.thread_control;
+    if (out.on_gpu[g] && config.gpus == 0) {
       throw UsageError("configuration '" + config.Key() + "': group '" + groups[g].name +
                        "' uses " + info.name +
                        ", which runs on a GPU; set gpus >= 1 or give the group a CPU backend");
@@ -109,61 +106,66 @@ ExecutionResult Execute(Workload& workload, const ExecutionOptions& options) {
                        "': " + info.name + " cannot run here: " + why);
     }
   }
-  const Schedule schedule = MakeSchedule(groups, on_gpu, config.explicit_threads, config.gpus);
+  return out;
+}
 
-  ExecutionResult result;
-  result.configuration = config;
-  result.backends = backends;
-  result.devices = schedule.devices();
-  result.group_times.assign(groups.size(), RoutineTimes{});
-  result.group_wall_seconds.assign(groups.size(), 0.0);
-
-  // A cancel during the set-up (a large scenario's matrices take minutes to generate) ends the
-  // run as one during the steps does: cancelled, no step done.
+// Prepares and initialises the workload, polling the cancel flag between the stages (a large
+// scenario's matrices take minutes to generate). False when the run ends here: cancelled, or
+// Initialise failed (then `result` says so); `result.initialise_seconds` is set.
+bool SetUp(Workload& workload, const ExecutionOptions& options, const GroupBackends& backends,
+           const Schedule& schedule, ExecutionResult& result) {
   const auto cancelled_now = [&] { return options.cancel != nullptr && options.cancel->load(); };
   if (cancelled_now()) {
     result.cancelled = true;
-    return result;
+    return false;
   }
-  // The workload holds the flag for this run only (a later Prepare outside Execute must not
-  // poll a flag that may be gone).
-  const CancelScope cancel_scope(workload, options.cancel);
-  workload.Prepare(backends, config.implicit_threads, schedule.devices());
+  workload.Prepare(backends.names, options.configuration.implicit_threads, schedule.devices());
   if (cancelled_now()) {
     result.cancelled = true;
-    return result;
+    return false;
   }
-  const Clock::time_point init_start = Clock::now();
+  const SteadyClock::time_point init_start = SteadyClock::now();
   const bool initialised = workload.Initialise();
-  result.initialise_seconds = Seconds(init_start, Clock::now());
+  result.initialise_seconds = SecondsSince(init_start);
   if (cancelled_now()) {
     result.cancelled = true;
-    return result;
+    return false;
   }
   if (!initialised) {
     result.ok = false;
     result.failure = workload.FailureMessage();
-    return result;
+    return false;
   }
+  return true;
+}
 
-  const int steps = options.steps < 0 ? workload.step_count() : options.steps;
-  const int explicit_threads = config.explicit_threads;
-  const int implicit_threads = config.implicit_threads;
-  const int levels = schedule.levels();
-  const bool timed = options.time_routines;
-
-  // Everything the step loop writes exists before it starts.
-  std::vector<GroupSlot> group_slots(groups.size());
-  std::vector<ThreadSlot> thread_slots(static_cast<std::size_t>(explicit_threads));
-  // Level of the failure that stops the run (INT_MAX: none). Written by the threads of one level
-  // only, read by all after that level's barrier.
-  std::atomic<int> failed_level{INT_MAX};
-  int stop = 0;  // written by the master between barriers
+// What the step loop leaves: everything it wrote exists before it starts (nothing allocates
+// inside it).
+struct LoopState {
+  LoopState(std::size_t groups, int explicit_threads)
+      : group_slots(groups), thread_slots(static_cast<std::size_t>(explicit_threads)) {}
+  std::vector<GroupSlot> group_slots;
+  std::vector<ThreadSlot> thread_slots;
   int team_size = 1;
   bool failed = false, cancelled = false;
   int completed = 0;
   std::exception_ptr master_error;
-  Clock::time_point loop_start, loop_end;
+  SteadyClock::time_point loop_start, loop_end;
+};
+
+// The time-step loop: one OpenMP team of E threads for the whole run; per step the master's
+// BeginStep, the DAG level by level (a barrier after each), then the master's EndStep, progress
+// and cancel check.
+void RunSteps(Workload& workload, const ExecutionOptions& options, const Schedule& schedule,
+              bool thread_control, int steps, LoopState& state) {
+  const int explicit_threads = options.configuration.explicit_threads;
+  const int implicit_threads = options.configuration.implicit_threads;
+  const int levels = schedule.levels();
+  const bool timed = options.time_routines;
+  // Level of the failure that stops the run (INT_MAX: none). Written by the threads of one level
+  // only, read by all after that level's barrier.
+  std::atomic<int> failed_level{INT_MAX};
+  int stop = 0;  // written by the master between barriers
 
   // Nested parallelism: the library calls inside the team open their own regions.
   const NestedLevels nested(2);
@@ -171,7 +173,7 @@ ExecutionResult Execute(Workload& workload, const ExecutionOptions& options) {
   {
     const int t = omp_get_thread_num();
     const int team = omp_get_num_threads();
-    ThreadSlot& mine = thread_slots[static_cast<std::size_t>(t)];
+    ThreadSlot& mine = state.thread_slots[static_cast<std::size_t>(t)];
     // What a library call with I threads would get here (before the loop: it may allocate).
     if (thread_control && implicit_threads > 1) {
       int got = 1;
@@ -182,8 +184,8 @@ ExecutionResult Execute(Workload& workload, const ExecutionOptions& options) {
       mine.nested = got;
     }
     if (t == 0) {
-      team_size = team;
-      loop_start = Clock::now();
+      state.team_size = team;
+      state.loop_start = SteadyClock::now();
       try {
         if (steps > 0) {
           workload.BeginStep();
@@ -191,13 +193,13 @@ ExecutionResult Execute(Workload& workload, const ExecutionOptions& options) {
           stop = 1;
         }
       } catch (...) {
-        master_error = std::current_exception();
+        state.master_error = std::current_exception();
         stop = 1;
       }
-      loop_end = loop_start;
+      state.loop_end = state.loop_start;
     }
 #pragma omp barrier
-    Clock::time_point last_progress = loop_start;
+    SteadyClock::time_point last_progress = state.loop_start;
     for (int step = 1; stop == 0; ++step) {
       for (int level = 0; level < levels; ++level) {
         // A team smaller than asked for takes the missing threads' groups too.
@@ -206,10 +208,10 @@ ExecutionResult Execute(Workload& workload, const ExecutionOptions& options) {
             bool ok = false;
             try {
               if (timed) {
-                GroupSlot& gs = group_slots[static_cast<std::size_t>(g)];
-                const Clock::time_point start = Clock::now();
+                GroupSlot& gs = state.group_slots[static_cast<std::size_t>(g)];
+                const SteadyClock::time_point start = SteadyClock::now();
                 ok = workload.SolveGroup(g, &gs.times);
-                gs.wall += Seconds(start, Clock::now());
+                gs.wall += SecondsSince(start);
               } else {
                 ok = workload.SolveGroup(g, nullptr);
               }
@@ -225,16 +227,16 @@ ExecutionResult Execute(Workload& workload, const ExecutionOptions& options) {
       if (t == 0) {
         try {
           if (failed_level.load(std::memory_order_relaxed) != INT_MAX) {
-            failed = true;
+            state.failed = true;
             stop = 1;
           } else if (!workload.EndStep()) {
-            failed = true;
+            state.failed = true;
             stop = 1;
           } else {
-            completed = step;
+            state.completed = step;
             if (options.after_step) options.after_step(step);
             if (options.progress) {
-              const Clock::time_point now = Clock::now();
+              const SteadyClock::time_point now = SteadyClock::now();
               if (step == steps || Seconds(last_progress, now) >= options.progress_interval) {
                 options.progress(step, steps);
                 last_progress = now;
@@ -243,47 +245,83 @@ ExecutionResult Execute(Workload& workload, const ExecutionOptions& options) {
             if (step >= steps) {
               stop = 1;
             } else if (options.cancel != nullptr && options.cancel->load()) {
-              cancelled = true;
+              state.cancelled = true;
               stop = 1;
             } else {
               workload.BeginStep();
             }
           }
         } catch (...) {
-          master_error = std::current_exception();
+          state.master_error = std::current_exception();
           stop = 1;
         }
-        if (stop != 0) loop_end = Clock::now();
+        if (stop != 0) state.loop_end = SteadyClock::now();
       }
 #pragma omp barrier
     }
   }
+}
 
-  for (const ThreadSlot& s : thread_slots) {
+// Rethrows what a thread threw, then copies the loop's outcome into `result`.
+void CollectResult(Workload& workload, const LoopState& state, bool thread_control,
+                   int implicit_threads, ExecutionResult& result) {
+  for (const ThreadSlot& s : state.thread_slots) {
     if (s.error) std::rethrow_exception(s.error);
   }
-  if (master_error) std::rethrow_exception(master_error);
+  if (state.master_error) std::rethrow_exception(state.master_error);
 
-  result.explicit_threads_used = team_size;
+  result.explicit_threads_used = state.team_size;
   result.implicit_threads_used = 1;
   if (thread_control) {
     int nested_threads = implicit_threads;
-    for (int t = 0; t < team_size; ++t) {
-      nested_threads = std::min(nested_threads, thread_slots[static_cast<std::size_t>(t)].nested);
+    for (int t = 0; t < state.team_size; ++t) {
+      nested_threads =
+          std::min(nested_threads, state.thread_slots[static_cast<std::size_t>(t)].nested);
     }
     result.implicit_threads_used = nested_threads;
   }
-  result.steps = completed;
-  result.cancelled = cancelled;
-  result.wall_seconds = Seconds(loop_start, loop_end);
-  if (failed) {
+  result.steps = state.completed;
+  result.cancelled = state.cancelled;
+  result.wall_seconds = Seconds(state.loop_start, state.loop_end);
+  if (state.failed) {
     result.ok = false;
     result.failure = workload.FailureMessage();
   }
-  for (std::size_t g = 0; g < groups.size(); ++g) {
-    result.group_times[g] = group_slots[g].times;
-    result.group_wall_seconds[g] = group_slots[g].wall;
+  for (std::size_t g = 0; g < state.group_slots.size(); ++g) {
+    result.group_times[g] = state.group_slots[g].times;
+    result.group_wall_seconds[g] = state.group_slots[g].wall;
   }
+}
+
+}  // namespace
+
+ExecutionResult Execute(Workload& workload, const ExecutionOptions& options) {
+  const Configuration& config = options.configuration;
+  // The GPU count only when GPUs are asked for: counting opens the CUDA runtime.
+  CheckMachineFits(config, ThisMachine().logical_cores, config.gpus > 0 ? GpuCount() : 0,
+                   options.allow_oversubscription);
+  const std::vector<GroupNode>& groups = workload.groups();
+  CheckDag(groups);
+  const GroupBackends backends = ResolveBackends(groups, config);
+  const Schedule schedule =
+      MakeSchedule(groups, backends.on_gpu, config.explicit_threads, config.gpus);
+
+  ExecutionResult result;
+  result.configuration = config;
+  result.backends = backends.names;
+  result.devices = schedule.devices();
+  result.group_times.assign(groups.size(), RoutineTimes{});
+  result.group_wall_seconds.assign(groups.size(), 0.0);
+
+  // The workload holds the cancel flag for this run only (a later Prepare outside Execute must
+  // not poll a flag that may be gone).
+  const CancelScope cancel_scope(workload, options.cancel);
+  if (!SetUp(workload, options, backends, schedule, result)) return result;
+
+  const int steps = options.steps < 0 ? workload.step_count() : options.steps;
+  LoopState state(groups.size(), config.explicit_threads);
+  RunSteps(workload, options, schedule, backends.thread_control, steps, state);
+  CollectResult(workload, state, backends.thread_control, config.implicit_threads, result);
   return result;
 }
 

@@ -50,7 +50,7 @@ bool Available(const std::string& spec) {
 // The serial reference: Simulation::Step() in a loop with the same backends, I = 1.
 std::vector<double> SerialState(const kinematics::System& system, const std::string& spec,
                                 int steps) {
-  kinematics::Simulation sim(system, MakeSolverFactory({spec}, system));
+  kinematics::Simulation sim(system, BackendChoice::Parse({spec}).Factory());
   EXPECT_TRUE(sim.Initialise().ok());
   for (int k = 0; k < steps; ++k) {
     const kinematics::StepStatus st = sim.Step();

@@ -11,7 +11,7 @@ option(GESIM_WITH_CUDA
        "Build the gpu-dense, gpu-dense-host and gpu-batched backends (CUDA: cuSOLVER, cuBLAS)" ON)
 
 set(linalg_sources sparsity_pattern.cc linear_solver.cc dense_lu.cc dense_qr.cc permutation_parity.cc
-                   batched_lu.cc batched_lu_solver.cc backend_registry.cc)
+                   batched_lu.cc batched_lu_solver.cc backend_registry.cc direct_solve.cc)
 set(linalg_private_deps)
 set(linalg_public_definitions)
 set(linalg_private_definitions)
@@ -163,15 +163,6 @@ else()
   endif()
 endif()
 
-# The solver benchmark (gesim bench solvers) times the libraries directly too; its E x I table
-# needs OpenMP (without it the table has one explicit thread).
-list(APPEND linalg_sources solver_benchmark.cc)
-list(APPEND linalg_backend_tests solver_benchmark_test.cc)
-if(OpenMP_CXX_FOUND)
-  list(APPEND linalg_openmp_sources solver_benchmark.cc)
-  list(APPEND linalg_private_deps ${OpenMP_CXX_LIBRARIES})
-endif()
-
 gesim_add_library(linalg SOURCES ${linalg_sources} DEPS gesim::core
                   PRIVATE_DEPS ${linalg_private_deps})
 target_compile_definitions(gesim_linalg PUBLIC ${linalg_public_definitions}
@@ -195,7 +186,7 @@ endif()
 
 gesim_add_test(linalg_test SOURCES sparsity_pattern_test.cc linear_solver_test.cc dense_lu_test.cc
                dense_qr_test.cc permutation_parity_test.cc batched_lu_test.cc batched_lu_solver_test.cc
-               backend_registry_test.cc ${linalg_backend_tests}
+               backend_registry_test.cc direct_solve_test.cc ${linalg_backend_tests}
                DEPS gesim::linalg Eigen3::Eigen)
 if(GESIM_CUDA_FOUND AND TARGET linalg_test)
   # cuda_library_test.cc checks the entry points against the headers.

@@ -1,7 +1,9 @@
 #include "gesim/linalg/backend_registry.h"
 
 #include <utility>
+#include <vector>
 
+#include "gesim/core/text.h"
 #include "gesim/core/version.h"
 #include "gesim/linalg/dense_lu.h"
 #ifdef GESIM_HAVE_KLU
@@ -65,7 +67,8 @@ BackendRegistry::BackendRegistry() {
             .thread_control = false,
             .description = "LAPACK LU on the system BLAS, for large dense groups (the paper's "
                            "LAPACK role)",
-            .factory = [] { return std::make_unique<LapackLu>(); }});
+            .factory = [] { return std::make_unique<LapackLu>(); },
+            .direct = MakeLapackDirect});
 #else
   missing_.push_back({"dense-lapack", GESIM_LAPACK_MISSING});
 #endif
@@ -91,7 +94,8 @@ BackendRegistry::BackendRegistry() {
             .thread_control = false,
             .description = "sequential sparse LU with refactorisation in the pivot order of the "
                            "last full factorisation (the paper's MA27 role)",
-            .factory = [] { return std::make_unique<KluSolver>(); }});
+            .factory = [] { return std::make_unique<KluSolver>(); },
+            .direct = MakeKluDirect});
 #else
   missing_.push_back({"sparse-klu", GESIM_KLU_MISSING});
 #endif
@@ -104,7 +108,8 @@ BackendRegistry::BackendRegistry() {
             .thread_control = false,
             .description = "multifrontal sparse LU on BLAS, symbolic analysis reused, for large "
                            "sparse groups (the paper's PARDISO role)",
-            .factory = [] { return std::make_unique<UmfpackSolver>(); }});
+            .factory = [] { return std::make_unique<UmfpackSolver>(); },
+            .direct = MakeUmfpackDirect});
 #else
   missing_.push_back({"sparse-umfpack", GESIM_UMFPACK_MISSING});
 #endif
@@ -120,7 +125,8 @@ BackendRegistry::BackendRegistry() {
             .description = "multifrontal sparse LU, analysis once, threshold pivoting, for "
                            "large sparse groups; calls serialised process-wide (MUMPS instances "
                            "share state)",
-            .factory = [] { return std::make_unique<MumpsSolver>(); }});
+            .factory = [] { return std::make_unique<MumpsSolver>(); },
+            .direct = MakeMumpsDirect});
 #else
   missing_.push_back({"sparse-mumps", GESIM_MUMPS_MISSING});
 #endif
@@ -211,9 +217,9 @@ std::unique_ptr<LinearSolver> BackendRegistry::Create(const std::string& name, i
 }
 
 std::string BackendRegistry::Names() const {
-  std::string names;
-  for (const auto& b : backends_) names += (names.empty() ? "" : ", ") + b.name;
-  return names;
+  std::vector<std::string> names;
+  for (const auto& b : backends_) names.push_back(b.name);
+  return Join(names);
 }
 
 }  // namespace gesim::linalg

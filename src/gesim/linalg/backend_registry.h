@@ -7,11 +7,13 @@
 
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "gesim/core/error.h"
 #include "gesim/linalg/batched_lu.h"
+#include "gesim/linalg/direct_solve.h"
 #include "gesim/linalg/linear_solver.h"
 
 namespace gesim::linalg {
@@ -43,6 +45,11 @@ struct BackendInfo {
   // For backends that also solve many same-size systems in one call (gpu-batched): makes that
   // interface (batched_lu.h). Null otherwise.
   std::function<std::unique_ptr<BatchedLu>()> batched_factory = {};
+  // The backend's library called without gesim, set up on one matrix (direct_solve.h), for the
+  // overhead table of `gesim bench solvers`. Null for gesim's own backends and the GPU ones.
+  std::function<std::unique_ptr<DirectSolve>(const SparsityPattern& pattern,
+                                             std::span<const double> values)>
+      direct = {};
 
   // unavailable() when set, else empty.
   std::string WhyUnavailable() const { return unavailable ? unavailable() : std::string(); }

@@ -36,6 +36,3 @@ endif()
 gesim_add_test(synthetic_allocation_test SOURCES synthetic_allocation_test.cc
                DEPS gesim::synthetic gesim_allocation_counter)
 
-# Time per group per routine for every backend (never a test; docs/synthetic.md).
-gesim_add_benchmark(synthetic_routines_benchmark SOURCES routines_benchmark.cc
-                    DEPS gesim::synthetic gesim::linalg)

@@ -6,7 +6,7 @@ gesim_add_library(tuning
                   SOURCES configuration_space.cc cost_model.cc schedule_prediction.cc table.cc
                           report.cc runnable_model.cc run_record.cc machine_fingerprint.cc
                           normal_mode.cc routine_training.cc training_mode.cc step_overhead.cc
-                          autotuner.cc tuning_benchmark.cc recorded_mechanism.cc simple_run.cc
+                          autotuner.cc recorded_mechanism.cc simple_run.cc
                           run_memory.cc
                   DEPS gesim::exec gesim::store gesim::output gesim::synthetic gesim::kinematics
                        gesim::linalg gesim::model gesim::core
@@ -24,12 +24,5 @@ gesim_add_test(tuning_test
                DEPS gesim::tuning gesim::mechanisms nlohmann_json::nlohmann_json)
 if(TARGET tuning_test)
   target_compile_definitions(tuning_test PRIVATE
-                             GESIM_TUNING_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tuning_test_tmp")
-endif()
-
-gesim_add_test(tuning_benchmark_test SOURCES tuning_benchmark_test.cc
-               DEPS gesim::tuning gesim::mechanisms)
-if(TARGET tuning_benchmark_test)
-  target_compile_definitions(tuning_benchmark_test PRIVATE
                              GESIM_TUNING_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tuning_test_tmp")
 endif()

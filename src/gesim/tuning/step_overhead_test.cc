@@ -2,23 +2,36 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
+#include <memory>
 
+#include "gesim/exec/executor.h"
 #include "gesim/tuning/tuning_test_support.h"
 
 namespace gesim::tuning {
 namespace {
 
-TEST(StepOverhead, MeasuresTheStepWithoutTheGroupsWork) {
-  // Groups of 100 would take milliseconds per step; without their work a step takes far less.
+// Seconds per step of the model's real workload under `c`: the groups' work included.
+double RealStepSeconds(const RunnableModel& model, const exec::Configuration& c, int steps) {
+  const std::unique_ptr<exec::Workload> workload = model.MakeWorkload();
+  exec::ExecutionOptions options;
+  options.configuration = c;
+  options.steps = steps;
+  const exec::ExecutionResult result = exec::Execute(*workload, options);
+  EXPECT_TRUE(result.ok) << result.failure;
+  EXPECT_EQ(result.steps, steps);
+  return result.wall_seconds / steps;
+}
+
+TEST(StepOverhead, IsTheStepWithoutTheGroupsWork) {
+  // Groups of 100 take a fraction of a millisecond each per step (dense LU, multiply, add); the
+  // barriers, BeginStep/EndStep and timers left when their work is taken out take microseconds.
+  // Measuring the real work instead (SolveGroup not replaced) would fail this by far.
   const RunnableModel big = RunnableModel::Compile(TinyScenario(2, 100, 100, 3), "big.yaml");
-  exec::Configuration c;
+  const exec::Configuration c;
+  const double real = RealStepSeconds(big, c, 10);
   const double overhead = MeasureStepOverhead(big, c, 50, 3);
-  EXPECT_TRUE(std::isfinite(overhead));
-  EXPECT_GE(overhead, 0.0);
-  const RunnableModel fb =
-      RunnableModel::Compile(mechanisms::MakeMechanism("four-bar", {{"t-end", "0.01"}}), "fb");
-  EXPECT_GE(MeasureStepOverhead(fb, c, 20, 1), 0.0);
+  EXPECT_GT(overhead, 0.0);  // the step loop itself is timed, not skipped
+  EXPECT_LT(overhead, real / 10.0) << "overhead " << overhead << " s, real step " << real << " s";
 }
 
 }  // namespace

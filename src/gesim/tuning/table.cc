@@ -6,17 +6,11 @@
 #include <nlohmann/json.hpp>
 
 #include "gesim/core/error.h"
+#include "gesim/core/text.h"
 
 namespace gesim::tuning {
 
 namespace {
-
-std::string CsvCell(const std::string& cell) {
-  if (cell.find_first_of(",\"\n") == std::string::npos) return cell;
-  std::string quoted = "\"";
-  for (char c : cell) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
 
 std::string MarkdownCell(const std::string& cell) {
   std::string out;
@@ -69,11 +63,11 @@ std::string FormatTables(const std::vector<Table>& tables, TableFormat format) {
   if (format == TableFormat::kCsv) {
     for (const auto& t : tables) {
       out += "table";
-      for (const auto& c : t.columns) out += "," + CsvCell(c);
+      for (const auto& c : t.columns) out += "," + CsvField(c);
       out += "\n";
       for (const auto& row : t.rows) {
-        out += CsvCell(t.name);
-        for (const auto& cell : row) out += "," + CsvCell(cell);
+        out += CsvField(t.name);
+        for (const auto& cell : row) out += "," + CsvField(cell);
         out += "\n";
       }
     }
@@ -83,21 +77,24 @@ std::string FormatTables(const std::vector<Table>& tables, TableFormat format) {
     const Table& t = tables[k];
     if (k > 0) out += "\n";
     out += "### " + t.title + "\n\n";
-    if (t.rows.empty()) {
-      out += "(no data)\n";
-    } else {
-      out += "|";
-      for (const auto& c : t.columns) out += " " + MarkdownCell(c) + " |";
-      out += "\n|";
-      for (std::size_t c = 0; c < t.columns.size(); ++c) out += "---|";
-      out += "\n";
-      for (const auto& row : t.rows) {
-        out += "|";
-        for (const auto& cell : row) out += " " + MarkdownCell(cell) + " |";
-        out += "\n";
-      }
-    }
+    out += t.rows.empty() ? std::string("(no data)\n") : FormatMarkdownTable(t);
     for (const auto& note : t.notes) out += "\n" + note + "\n";
+  }
+  return out;
+}
+
+std::string FormatMarkdownTable(const Table& t) {
+  std::string out = "|";
+  for (const auto& c : t.columns) out += " " + MarkdownCell(c) + " |";
+  out += "\n|";
+  for (std::size_t c = 0; c < t.columns.size(); ++c) {
+    out += c < t.align.size() && t.align[c] == ColumnAlign::kRight ? "---:|" : "---|";
+  }
+  out += "\n";
+  for (const auto& row : t.rows) {
+    out += "|";
+    for (const auto& cell : row) out += " " + MarkdownCell(cell) + " |";
+    out += "\n";
   }
   return out;
 }

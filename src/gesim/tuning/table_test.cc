@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "gesim/core/error.h"
@@ -36,12 +37,30 @@ TEST(Table, MarkdownHasTheTitleAHeaderARuleAndEscapedPipes) {
   EXPECT_NE(FormatTables({empty}, TableFormat::kMarkdown).find("(no data)"), std::string::npos);
 }
 
+TEST(Table, MarkdownTableAlignsTheColumnsAsked) {
+  Table t = Sample();
+  t.align = {ColumnAlign::kLeft, ColumnAlign::kRight, ColumnAlign::kRight};  // "note": left
+  const std::string md = FormatMarkdownTable(t);
+  EXPECT_EQ(md.rfind("| configuration | seconds | runs | note |\n|---|---:|---:|---|\n", 0), 0u)
+      << md;
+  // The table alone is what FormatTables puts under its heading.
+  t.align.clear();
+  EXPECT_NE(FormatTables({t}, TableFormat::kMarkdown).find(FormatMarkdownTable(t)),
+            std::string::npos);
+  EXPECT_EQ(std::count(md.begin(), md.end(), '\n'), 2 + static_cast<long>(t.rows.size()));
+}
+
 TEST(Table, CsvQuotesCellsWithCommasOrQuotes) {
   const std::string csv = FormatTables({Sample()}, TableFormat::kCsv);
   EXPECT_EQ(csv,
             "table,configuration,seconds,runs,note\n"
             "table9,E=2 I=1 dense-blis,0.0125,3,\"a, \"\"quoted\"\" | piped\"\n"
             "table9,E=1 I=1 sparse-klu,1e-05,1,\n");
+  // A carriage return is quoted too, or a spreadsheet ends the row there.
+  Table cr = Sample();
+  cr.rows = {{"a\rb", "1", "2", "x"}};
+  EXPECT_NE(FormatTables({cr}, TableFormat::kCsv).find("table9,\"a\rb\",1,2,x\n"),
+            std::string::npos);
 }
 
 TEST(Table, JsonWritesNumbersAsNumbers) {

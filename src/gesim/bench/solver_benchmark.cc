@@ -1,7 +1,6 @@
-#include "gesim/linalg/solver_benchmark.h"
+#include "gesim/bench/solver_benchmark.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -13,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "gesim/core/clock.h"
+#include "gesim/core/error.h"
 #include "gesim/core/machine.h"
 #include "gesim/linalg/backend_registry.h"
 #include "gesim/linalg/linear_solver.h"
@@ -25,43 +26,19 @@
 
 #include "gesim/linalg/blis_lu.h"
 #endif
-#ifdef GESIM_HAVE_KLU
-#include <klu.h>
-#endif
-#ifdef GESIM_HAVE_UMFPACK
-#include <umfpack.h>
-#endif
-#ifdef GESIM_HAVE_MUMPS
-#include <dmumps_c.h>
+namespace gesim::bench {
 
-#include <limits>
+using linalg::BackendInfo;
+using linalg::BackendKind;
+using linalg::BackendRegistry;
+using linalg::DirectSolve;
+using linalg::LinearSolver;
+using linalg::SparsityPattern;
+#ifdef GESIM_HAVE_BLIS
+using linalg::BlisLu;
 #endif
-#ifdef GESIM_HAVE_LAPACK
-#include "gesim/linalg/lapack_lu.h"
-
-extern "C" {
-void dgetrf_(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info);
-void dgetf2_(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info);
-void dlaswp_(const int* n, double* a, const int* lda, const int* k1, const int* k2, const int* ipiv,
-             const int* incx);
-// BLAS's dtrsv_ with gfortran's hidden character lengths, as lapack_lu.cc calls it; under another
-// name, because blis.h declares dtrsv_ without them.
-void GesimDirectDtrsv(const char* uplo, const char* trans, const char* diag, const int* n,
-                      const double* a, const int* lda, double* x, const int* incx,
-                      std::size_t uplo_length, std::size_t trans_length,
-                      std::size_t diag_length) __asm__("dtrsv_");
-}
-#endif
-
-namespace gesim::linalg {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double Seconds(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double>(b - a).count();
-}
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -74,12 +51,12 @@ double Median(std::vector<double> v) {
 template <class F>
 double TimePerCall(F&& call, double min_time) {
   long calls = 0;
-  const auto start = Clock::now();
+  const auto start = SteadyClock::now();
   double elapsed = 0.0;
   do {
     call();
     ++calls;
-    elapsed = Seconds(start, Clock::now());
+    elapsed = Seconds(start, SteadyClock::now());
   } while (elapsed < min_time);
   return elapsed / static_cast<double>(calls);
 }
@@ -170,11 +147,11 @@ void Timings(const SolverBenchOptions& o, SolverBenchReport& report,
             auto solver = b->factory();
             solver->SetThreads(threads);
             solver->Analyse(c.pattern);
-            const auto start = Clock::now();
+            const auto start = SteadyClock::now();
             solver->Factorise(c.values);  // first, full factorisation: not timed
             std::copy(c.rhs.begin(), c.rhs.end(), x.begin());
             solver->Solve(x);
-            const double first_call = Seconds(start, Clock::now());
+            const double first_call = Seconds(start, SteadyClock::now());
             const int repeats = first_call > 0.2 ? std::min(o.repeat, 3) : o.repeat;
             std::vector<double> per_call;
             for (int r = 0; r < repeats; ++r)
@@ -222,30 +199,32 @@ void Interleave(F&& backend, G&& direct, const SolverBenchOptions& o, OverheadRe
   r.direct_seconds = Median(b);
 }
 
+// Each backend with a direct form in its registry entry against that form, on the same matrix:
+// the sparse ones at 85 % zeros, then the dense ones on a full matrix.
 void Overheads(const SolverBenchOptions& o, SolverBenchReport& report,
                const std::function<void(const std::string&)>& progress) {
   const int n = o.overhead_size;
-  const BackendRegistry& registry = BackendRegistry::Instance();
-  [[maybe_unused]] auto backend_call = [&](const std::string& name, const Case& c) {
-    auto solver = registry.Create(name);
+  std::vector<const BackendInfo*> backends;
+  for (const BackendKind kind : {BackendKind::kSparse, BackendKind::kDense}) {
+    for (const BackendInfo& b : BackendRegistry::Instance().backends()) {
+      if (b.direct && b.kind == kind) backends.push_back(&b);
+    }
+  }
+  for (const BackendInfo* b : backends) {
+    const int sparsity = b->kind == BackendKind::kSparse ? 85 : 0;
+    const Case c = MakeCase(n, sparsity, o.seed);
+    auto solver = b->factory();
     solver->Analyse(c.pattern);
     solver->Factorise(c.values);
-    return solver;
-  };
-#if defined(GESIM_HAVE_KLU) || defined(GESIM_HAVE_UMFPACK)
-  {
-    const int sparsity = 85;
-    Case c = MakeCase(n, sparsity, o.seed);
-    std::vector<int> ap = c.pattern.column_starts, ai = c.pattern.row_indices;
-    std::vector<double> x(n);
-#ifdef GESIM_HAVE_KLU
-    if (registry.Find("sparse-klu") != nullptr) {
-      OverheadResult r{"sparse-klu", "klu_refactor + klu_solve", n, sparsity, 0.0, 0.0};
-      auto solver = backend_call("sparse-klu", c);
-      klu_common common;
-      klu_defaults(&common);
-      klu_symbolic* symbolic = klu_analyze(n, ap.data(), ai.data(), &common);
-      klu_numeric* numeric = klu_factor(ap.data(), ai.data(), c.values.data(), symbolic, &common);
+    std::unique_ptr<DirectSolve> direct;
+    try {
+      direct = b->direct(c.pattern, c.values);
+    } catch (const NumericalError& e) {
+      report.notes.push_back("overhead: " + b->name + ": " + e.what());
+    }
+    if (direct) {
+      OverheadResult r{b->name, direct->calls(), n, sparsity, 0.0, 0.0};
+      std::vector<double> x(n);
       Interleave(
           [&] {
             solver->Factorise(c.values);
@@ -253,151 +232,14 @@ void Overheads(const SolverBenchOptions& o, SolverBenchReport& report,
             solver->Solve(x);
           },
           [&] {
-            klu_refactor(ap.data(), ai.data(), c.values.data(), symbolic, numeric, &common);
             std::copy(c.rhs.begin(), c.rhs.end(), x.begin());
-            klu_solve(symbolic, numeric, n, 1, x.data(), &common);
+            direct->FactoriseAndSolve(x);
           },
           o, r);
-      klu_free_numeric(&numeric, &common);
-      klu_free_symbolic(&symbolic, &common);
       report.overheads.push_back(r);
-      if (progress) progress("overhead: sparse-klu");
     }
-#endif
-#ifdef GESIM_HAVE_UMFPACK
-    if (registry.Find("sparse-umfpack") != nullptr) {
-      OverheadResult r{
-          "sparse-umfpack", "umfpack_di_numeric + umfpack_di_solve", n, sparsity, 0.0, 0.0};
-      auto solver = backend_call("sparse-umfpack", c);
-      void* symbolic = nullptr;
-      umfpack_di_symbolic(n, n, ap.data(), ai.data(), c.values.data(), &symbolic, nullptr, nullptr);
-      std::vector<double> b = c.rhs;
-      Interleave(
-          [&] {
-            solver->Factorise(c.values);
-            std::copy(c.rhs.begin(), c.rhs.end(), x.begin());
-            solver->Solve(x);
-          },
-          [&] {
-            void* numeric = nullptr;
-            umfpack_di_numeric(ap.data(), ai.data(), c.values.data(), symbolic, &numeric, nullptr,
-                               nullptr);
-            umfpack_di_solve(UMFPACK_A, ap.data(), ai.data(), c.values.data(), x.data(), b.data(),
-                             numeric, nullptr, nullptr);
-            umfpack_di_free_numeric(&numeric);
-          },
-          o, r);
-      umfpack_di_free_symbolic(&symbolic);
-      report.overheads.push_back(r);
-      if (progress) progress("overhead: sparse-umfpack");
-    }
-#endif
+    if (progress) progress("overhead: " + b->name);
   }
-#endif
-#ifdef GESIM_HAVE_MUMPS
-  if (registry.Find("sparse-mumps") != nullptr) {
-    const int sparsity = 85;
-    Case c = MakeCase(n, sparsity, o.seed);
-    OverheadResult r{"sparse-mumps", "dmumps_c JOB = 2 + JOB = 3", n, sparsity, 0.0, 0.0};
-    auto solver = backend_call("sparse-mumps", c);
-    // MUMPS set up as mumps_solver.cc does (1-based indices, structural analysis once, null-pivot
-    // detection, determinant), so that both run the same factorisation.
-    std::vector<int> irn, jcn;
-    for (int j = 0; j < n; ++j) {
-      for (int k = c.pattern.column_starts[j]; k < c.pattern.column_starts[j + 1]; ++k) {
-        irn.push_back(c.pattern.row_indices[k] + 1);
-        jcn.push_back(j + 1);
-      }
-    }
-    std::vector<double> values = c.values, x(n);
-    DMUMPS_STRUC_C id;
-    std::memset(&id, 0, sizeof id);
-    id.job = -1;  // initialise
-    id.par = 1;
-    id.sym = 0;
-    id.comm_fortran = -987654;  // the default communicator
-    dmumps_c(&id);
-    id.icntl[0] = -1;  // no output (ICNTL(1..4))
-    id.icntl[1] = -1;
-    id.icntl[2] = -1;
-    id.icntl[3] = 0;
-    id.icntl[5] = 1;   // ICNTL(6): structural column permutation
-    id.icntl[23] = 1;  // ICNTL(24): null-pivot detection
-    id.icntl[32] = 1;  // ICNTL(33): determinant
-    id.cntl[2] = n * std::numeric_limits<double>::epsilon();
-    id.n = n;
-    id.nnz = static_cast<MUMPS_INT8>(irn.size());
-    id.irn = irn.data();
-    id.jcn = jcn.data();
-    id.job = 1;  // analyse
-    dmumps_c(&id);
-    id.a = values.data();
-    const bool ready = id.infog[0] >= 0;
-    if (ready) {
-      Interleave(
-          [&] {
-            solver->Factorise(c.values);
-            std::copy(c.rhs.begin(), c.rhs.end(), x.begin());
-            solver->Solve(x);
-          },
-          [&] {
-            id.job = 2;
-            dmumps_c(&id);
-            std::copy(c.rhs.begin(), c.rhs.end(), x.begin());
-            id.rhs = x.data();
-            id.nrhs = 1;
-            id.lrhs = n;
-            id.job = 3;
-            dmumps_c(&id);
-          },
-          o, r);
-    }
-    id.job = -2;  // end
-    dmumps_c(&id);
-    if (ready) {
-      report.overheads.push_back(r);
-    } else {
-      report.notes.push_back("overhead: sparse-mumps: direct MUMPS analysis failed");
-    }
-    if (progress) progress("overhead: sparse-mumps");
-  }
-#endif
-#ifdef GESIM_HAVE_LAPACK
-  if (registry.Find("dense-lapack") != nullptr) {
-    Case c = DenseCase(n, o.seed);
-    // The calls dense-lapack makes for this n and one right-hand side (lapack_lu.h).
-    const bool unblocked = LapackLu::Unblocked(n);
-    const char* direct =
-        unblocked ? "memcpy + dgetf2 + dlaswp + 2 dtrsv" : "memcpy + dgetrf + dlaswp + 2 dtrsv";
-    OverheadResult r{"dense-lapack", direct, n, 0, 0.0, 0.0};
-    auto solver = backend_call("dense-lapack", c);
-    std::vector<double> a(c.values.size()), x(n);
-    std::vector<int> ipiv(n);
-    Interleave(
-        [&] {
-          solver->Factorise(c.values);
-          std::copy(c.rhs.begin(), c.rhs.end(), x.begin());
-          solver->Solve(x);
-        },
-        [&] {
-          std::memcpy(a.data(), c.values.data(), sizeof(double) * a.size());
-          int info = 0, one = 1;
-          if (unblocked) {
-            dgetf2_(&n, &n, a.data(), &n, ipiv.data(), &info);
-          } else {
-            dgetrf_(&n, &n, a.data(), &n, ipiv.data(), &info);
-          }
-          std::copy(c.rhs.begin(), c.rhs.end(), x.begin());
-          dlaswp_(&one, x.data(), &n, &one, &n, ipiv.data(), &one);
-          GesimDirectDtrsv("L", "N", "U", &n, a.data(), &n, x.data(), &one, 1, 1, 1);
-          GesimDirectDtrsv("U", "N", "N", &n, a.data(), &n, x.data(), &one, 1, 1, 1);
-        },
-        o, r);
-    report.overheads.push_back(r);
-    if (progress) progress("overhead: dense-lapack");
-  }
-#endif
-  (void)progress;
 }
 
 // Seconds of one run of `call`: that run alone when it takes over a second (a call that long is
@@ -405,9 +247,9 @@ void Overheads(const SolverBenchOptions& o, SolverBenchReport& report,
 template <class F>
 double TimeLongCall(F&& call, int& repeats) {
   auto once = [&] {
-    const auto start = Clock::now();
+    const auto start = SteadyClock::now();
     call();
-    return Seconds(start, Clock::now());
+    return Seconds(start, SteadyClock::now());
   };
   const double first = once();
   if (first > 1.0) {
@@ -491,7 +333,7 @@ NestedResult RunNestedCell(const Case& c, int e, int i, int calls) {
   NestedResult r;
   const int n = c.pattern.rows;
   std::vector<int> used(static_cast<std::size_t>(e), 0);
-  Clock::time_point start;
+  SteadyClock::time_point start;
   double cpu_start = 0.0;
 #ifdef _OPENMP
 #pragma omp parallel num_threads(e)
@@ -518,7 +360,7 @@ NestedResult RunNestedCell(const Case& c, int e, int i, int calls) {
       r.explicit_threads_used = 1;
 #endif
       cpu_start = ProcessCpuSeconds();
-      start = Clock::now();
+      start = SteadyClock::now();
     }
 #ifdef _OPENMP
 #pragma omp barrier
@@ -534,7 +376,7 @@ NestedResult RunNestedCell(const Case& c, int e, int i, int calls) {
 #pragma omp master
 #endif
     {
-      r.wall_seconds = Seconds(start, Clock::now());
+      r.wall_seconds = Seconds(start, SteadyClock::now());
       r.cpu_seconds = ProcessCpuSeconds() - cpu_start;
     }
   }
@@ -687,4 +529,4 @@ SolverBenchReport RunSolverBenchmark(const SolverBenchOptions& options,
   return report;
 }
 
-}  // namespace gesim::linalg
+}  // namespace gesim::bench

@@ -1,4 +1,4 @@
-#include "gesim/tuning/tuning_benchmark.h"
+#include "gesim/bench/tuning_benchmark.h"
 
 #include <unistd.h>
 
@@ -11,6 +11,7 @@
 #include <optional>
 #include <set>
 
+#include "gesim/core/clock.h"
 #include "gesim/core/error.h"
 #include "gesim/core/machine.h"
 #include "gesim/exec/executor.h"
@@ -24,19 +25,36 @@
 #include "gesim/tuning/runnable_model.h"
 #include "gesim/tuning/training_mode.h"
 
-namespace gesim::tuning {
+namespace gesim::bench {
+
+// The tuning module's modes and tables, which this benchmark drives.
+using tuning::Autotune;
+using tuning::AutotuneOptions;
+using tuning::AutotuneOutcome;
+using tuning::BackendNames;
+using tuning::ConfigurationSpace;
+using tuning::EnumerateConfigurations;
+using tuning::FormatPercent;
+using tuning::FormatSeconds;
+using tuning::MachineSpaceContext;
+using tuning::RunnableModel;
+using tuning::RunNormalSweep;
+using tuning::RunTraining;
+using tuning::SpaceContext;
+using tuning::SweepOptions;
+using tuning::SweepOutcome;
+using tuning::SweepProgress;
+using tuning::Table;
+using tuning::ThisMachineFingerprint;
+using tuning::TrainingJob;
+using tuning::TrainingOptions;
+using tuning::TrainingOutcome;
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 constexpr double kMeanTargetPercent = 5.0;
 constexpr double kWorstTargetPercent = 15.0;
 constexpr double kRatioTargetPercent = 25.0;
-
-double Since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 std::string ScenarioName(const BenchmarkScenario& s) {
   return "bench-n" + std::to_string(s.size) + "-s" + std::to_string(s.sparsity) + "-g" +
@@ -103,7 +121,7 @@ double SlowdownPercent(double seconds, double best) { return 100.0 * (seconds / 
 class TemporaryFile {
  public:
   TemporaryFile() {
-    const auto stamp = Clock::now().time_since_epoch().count();
+    const auto stamp = SteadyClock::now().time_since_epoch().count();
     path_ =
         (std::filesystem::temp_directory_path() /
          ("gesim-bench-tuning-" + std::to_string(::getpid()) + "-" + std::to_string(stamp) + ".db"))
@@ -286,7 +304,7 @@ TuningBenchmarkReport RunTuningBenchmark(const TuningBenchmarkOptions& options) 
   // Training: every scenario of the grid; jobs shared between scenarios are timed once.
   report.training =
       ScenarioGrid(options.train_sizes, options.train_sparsities, options.train_groups);
-  const auto training_start = Clock::now();
+  const auto training_start = SteadyClock::now();
   // Pass p times the grid's pass-p jobs only (the earlier passes are stored), so the passes of
   // one job lie a whole grid apart in time.
   const int passes = std::max(1, options.training_passes);
@@ -335,7 +353,7 @@ TuningBenchmarkReport RunTuningBenchmark(const TuningBenchmarkOptions& options) 
           std::to_string(outcome.skipped) + " shared or stored already");
     }
   }
-  const double training_seconds = Since(training_start);
+  const double training_seconds = SecondsSince(training_start);
   // A --db used before may hold samples the grid did not time: say so when they touch the
   // validation points (the autotuner would then have been trained on them).
   {
@@ -402,9 +420,9 @@ TuningBenchmarkReport RunTuningBenchmark(const TuningBenchmarkOptions& options) 
     AutotuneOptions a;
     a.run = false;  // measured from the sweep's runs, the same way as the best
     a.steps = options.steps;
-    const auto predict_start = Clock::now();
+    const auto predict_start = SteadyClock::now();
     const AutotuneOutcome tuned = Autotune(model, space, db, ThisMachineFingerprint(), a);
-    row.predict_seconds = Since(predict_start);
+    row.predict_seconds = SecondsSince(predict_start);
     row.autotuned = tuned.chosen.configuration;
     row.autotuned_predicted_seconds = tuned.chosen.seconds;
     const std::optional<double> tuned_time = LowestTime(outcome.runs, row.autotuned);
@@ -508,4 +526,4 @@ std::vector<Table> TuningBenchmarkTables(const TuningBenchmarkReport& report) {
   return {rows, summary};
 }
 
-}  // namespace gesim::tuning
+}  // namespace gesim::bench

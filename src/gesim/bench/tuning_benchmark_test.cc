@@ -1,4 +1,4 @@
-#include "gesim/tuning/tuning_benchmark.h"
+#include "gesim/bench/tuning_benchmark.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -13,7 +13,14 @@
 #include "gesim/tuning/machine_fingerprint.h"
 #include "gesim/tuning/tuning_test_support.h"
 
-namespace gesim::tuning {
+namespace gesim::bench {
+
+// The tuning module's modes and tables, which this benchmark drives.
+using tuning::FormatTables;
+using tuning::FreshTestFolder;
+using tuning::Table;
+using tuning::TableFormat;
+using tuning::ThisMachineFingerprint;
 namespace {
 
 ValidationRow Row(double best, double tuned, double baseline, bool hit, double sweep) {
@@ -240,4 +247,4 @@ TEST(TuningBenchmark, OneConfigurationIsAHitAndTheTemporaryDatabaseIsRemoved) {
 }
 
 }  // namespace
-}  // namespace gesim::tuning
+}  // namespace gesim::bench

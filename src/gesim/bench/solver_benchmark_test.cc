@@ -1,4 +1,4 @@
-#include "gesim/linalg/solver_benchmark.h"
+#include "gesim/bench/solver_benchmark.h"
 
 #include <gtest/gtest.h>
 
@@ -12,8 +12,13 @@
 
 #include "gesim/linalg/backend_registry.h"
 
-namespace gesim::linalg {
+namespace gesim::bench {
 namespace {
+
+using linalg::BackendInfo;
+using linalg::BackendKind;
+using linalg::BackendRegistry;
+using linalg::SparsityPattern;
 
 TEST(BenchPattern, HasTheRequestedShareOfZerosAndTheDiagonal) {
   std::mt19937 rng(3);
@@ -85,9 +90,16 @@ TEST(SolverBenchmark, MarksTheFastestBackendOfEachCase) {
       EXPECT_EQ(marked, best);
     }
   }
+  // The sparse backends' rows first (85 % zeros), then the dense ones (a full matrix).
+  bool dense_seen = false;
   for (const auto& h : r.overheads) {
     EXPECT_GT(h.backend_seconds, 0.0) << h.backend;
     EXPECT_GT(h.direct_seconds, 0.0) << h.backend;
+    EXPECT_FALSE(h.direct.empty()) << h.backend;
+    const bool dense = BackendRegistry::Instance().Get(h.backend).kind == BackendKind::kDense;
+    EXPECT_FALSE(dense_seen && !dense) << h.backend << " after a dense backend";
+    dense_seen = dense_seen || dense;
+    EXPECT_EQ(h.sparsity, dense ? 0 : 85) << h.backend;
   }
   // Every backend built on a library has one row against that library.
   for (const char* name : {"sparse-klu", "sparse-umfpack", "sparse-mumps", "dense-lapack"}) {
@@ -201,4 +213,4 @@ TEST(SolverBenchmark, PeakTableComparesLuWithDgemm) {
 }
 
 }  // namespace
-}  // namespace gesim::linalg
+}  // namespace gesim::bench

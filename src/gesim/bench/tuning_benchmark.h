@@ -9,8 +9,8 @@
 //
 // Everything is done by the library's modes (training_mode.h, normal_mode.h, autotuner.h), not
 // re-implemented here: this file plans the grids, calls them and does the arithmetic.
-#ifndef GESIM_TUNING_TUNING_BENCHMARK_H_
-#define GESIM_TUNING_TUNING_BENCHMARK_H_
+#ifndef GESIM_BENCH_TUNING_BENCHMARK_H_
+#define GESIM_BENCH_TUNING_BENCHMARK_H_
 
 #include <atomic>
 #include <functional>
@@ -21,7 +21,7 @@
 #include "gesim/model/model.h"
 #include "gesim/tuning/table.h"
 
-namespace gesim::tuning {
+namespace gesim::bench {
 
 struct BenchmarkScenario {
   int size = 0;  // dimT = dimSG
@@ -140,8 +140,8 @@ void CheckBenchmarkOptions(const TuningBenchmarkOptions& options);
 TuningBenchmarkReport RunTuningBenchmark(const TuningBenchmarkOptions& options);
 
 // The per-scenario table and the summary table.
-std::vector<Table> TuningBenchmarkTables(const TuningBenchmarkReport& report);
+std::vector<tuning::Table> TuningBenchmarkTables(const TuningBenchmarkReport& report);
 
-}  // namespace gesim::tuning
+}  // namespace gesim::bench
 
-#endif  // GESIM_TUNING_TUNING_BENCHMARK_H_
+#endif  // GESIM_BENCH_TUNING_BENCHMARK_H_

@@ -2,8 +2,8 @@
 // analog of the source paper's Table 2), the overhead of each backend against its library
 // called directly, dense LU against the machine's dgemm rate, and E explicit x I implicit
 // threads. It measures and returns numbers; formatting is the caller's.
-#ifndef GESIM_LINALG_SOLVER_BENCHMARK_H_
-#define GESIM_LINALG_SOLVER_BENCHMARK_H_
+#ifndef GESIM_BENCH_SOLVER_BENCHMARK_H_
+#define GESIM_BENCH_SOLVER_BENCHMARK_H_
 
 #include <functional>
 #include <random>
@@ -12,7 +12,7 @@
 
 #include "gesim/linalg/sparsity_pattern.h"
 
-namespace gesim::linalg {
+namespace gesim::bench {
 
 struct SolverBenchOptions {
   std::vector<int> sizes = {12, 36, 60, 400, 1000};
@@ -113,9 +113,10 @@ struct SolverBenchReport {
 // The paper's random pattern: diagonal always present, the off-diagonal entries present at
 // random so that `sparsity_percent` of all n^2 entries are zero (fewer when the diagonal alone
 // exceeds the budget).
-SparsityPattern BenchPattern(int n, int sparsity_percent, std::mt19937& rng);
+linalg::SparsityPattern BenchPattern(int n, int sparsity_percent, std::mt19937& rng);
 // Values on `pattern` with a dominant diagonal: |a_ii| = 1 + sum of the row's other |a_ij|.
-std::vector<double> DominantDiagonalValues(const SparsityPattern& pattern, std::mt19937& rng);
+std::vector<double> DominantDiagonalValues(const linalg::SparsityPattern& pattern,
+                                           std::mt19937& rng);
 
 // One row of the E x I table.
 struct ThreadCell {
@@ -131,6 +132,6 @@ std::vector<ThreadCell> NestedCells(int cores);
 SolverBenchReport RunSolverBenchmark(const SolverBenchOptions& options,
                                      const std::function<void(const std::string&)>& progress = {});
 
-}  // namespace gesim::linalg
+}  // namespace gesim::bench
 
-#endif  // GESIM_LINALG_SOLVER_BENCHMARK_H_
+#endif  // GESIM_BENCH_SOLVER_BENCHMARK_H_

@@ -2,7 +2,7 @@
 // each benchmark iteration one internal iteration (assembly, factorise, solve, multiply, add),
 // with every routine's mean time as a counter (microseconds).
 //
-//   build/release/src/gesim/synthetic/synthetic_routines_benchmark
+//   build/release/bench/synthetic_routines_benchmark
 //       --benchmark_filter='dense-small|sparse-klu' --benchmark_min_time=0.2   (one line)
 #include <benchmark/benchmark.h>
 
