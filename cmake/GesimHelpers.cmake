@@ -76,7 +76,19 @@ function(gesim_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} gesim_options GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE GESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Only the sources that read files of the tree get its absolute path: on every other object
+  # the compile line stays the same in any checkout, so ccache shares them between checkouts.
+  foreach(source IN LISTS ARG_SOURCES)
+    get_filename_component(source_path ${source} ABSOLUTE)
+    set(uses_source_dir "")
+    if(EXISTS ${source_path})
+      file(STRINGS ${source_path} uses_source_dir REGEX "GESIM_SOURCE_DIR" LIMIT_COUNT 1)
+    endif()
+    if(uses_source_dir)
+      set_property(SOURCE ${source} TARGET_DIRECTORY ${name} APPEND PROPERTY COMPILE_DEFINITIONS
+                   GESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    endif()
+  endforeach()
   # A test is labelled "unit" unless it names its own label ("threads", "gpu", "display"), so
   # that `ctest -L threads` finds it (gtest_discover_tests passes one property value).
   set(labels unit)
