@@ -76,7 +76,7 @@ list(REVERSE gesim_pc_order)
 # The imported targets the libraries link and the pkg-config modules that stand for them.
 set(gesim_pc_requires_Eigen3::Eigen eigen3)
 set(gesim_pc_requires_yaml-cpp yaml-cpp)
-set(gesim_pc_requires_ZLIB::ZLIB zlib)
+set(gesim_pc_requires_PkgConfig::CAIRO cairo)
 set(gesim_pc_requires_nlohmann_json::nlohmann_json nlohmann_json)
 set(gesim_pc_libs)
 set(gesim_pc_external)
