@@ -7,8 +7,8 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "gesim/kinematics/system.h"
+#include "gesim/run/run_memory.h"
 #include "gesim/synthetic/synthetic_system.h"
-#include "gesim/tuning/run_memory.h"
 #include "gesim/tuning/runnable_model.h"
 #include "model_input.h"
 
@@ -56,12 +56,12 @@ int ReportEstimate(const tuning::RunnableModel& model, const std::string& file, 
   exec::Configuration threads;
   threads.explicit_threads = std::max(1, model.model().config.explicit_threads);
   threads.implicit_threads = std::max(1, model.model().config.implicit_threads);
-  const tuning::MemoryEstimate estimate = tuning::EstimateMemory(model, threads);
-  const double machine = tuning::MachineMemoryBytes();
+  const run::MemoryEstimate estimate = run::EstimateMemory(model, threads);
+  const double machine = run::MachineMemoryBytes();
   std::printf("%s: estimate: %d step%s, memory %s; this machine has %s\n", file.c_str(),
-              estimate.steps, estimate.steps == 1 ? "" : "s", tuning::Describe(estimate).c_str(),
-              machine > 0.0 ? tuning::FormatBytes(machine).c_str() : "an unknown amount");
-  const std::string why = tuning::MemoryRefusal(model, estimate, machine);
+              estimate.steps, estimate.steps == 1 ? "" : "s", run::Describe(estimate).c_str(),
+              machine > 0.0 ? run::FormatBytes(machine).c_str() : "an unknown amount");
+  const std::string why = run::MemoryRefusal(model, estimate, machine);
   if (why.empty()) return kExitOk;
   if (allow_large) {
     std::fprintf(stderr, "%s: warning: %s\n", file.c_str(), why.c_str());

@@ -1,6 +1,6 @@
 // gesim run FILE [--mode simple|normal|training|autotuning]: reads and checks the model, resolves
 // the options (the command line over the model's config section) and runs the mode
-// (run_modes.h). Every mode goes through the executor (exec::Execute).
+// through the library's run facade (gesim/run/run.h); run_modes.h prints what each mode did.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -12,15 +12,15 @@
 #include "args.h"
 #include "commands.h"
 #include "exit_codes.h"
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/exec/backend_choice.h"
 #include "gesim/exec/configuration.h"
 #include "gesim/model/model.h"
 #include "gesim/output/progress.h"
-#include "gesim/tuning/configuration_space.h"
-#include "gesim/tuning/run_memory.h"
+#include "gesim/run/mode.h"
+#include "gesim/run/run.h"
 #include "gesim/tuning/runnable_model.h"
-#include "gesim/tuning/simple_run.h"
 #include "model_input.h"
 #include "run_modes.h"
 
@@ -34,14 +34,6 @@ double Seconds(Clock::time_point from) {
   return std::chrono::duration<double>(Clock::now() - from).count();
 }
 
-std::string CheckMode(const std::string& mode, const std::string& where) {
-  if (mode == "simple" || mode == "normal" || mode == "training" || mode == "autotuning") {
-    return mode;
-  }
-  throw UsageError("gesim run: unknown mode '" + mode + "'" + where +
-                   "; modes: simple, normal, training, autotuning");
-}
-
 // "2x1" -> {2, 1}.
 std::pair<int, int> ParseThreads(const std::string& text) {
   const std::size_t x = text.find_first_of("xX");
@@ -50,30 +42,6 @@ std::pair<int, int> ParseThreads(const std::string& text) {
   }
   return {ParseInt("--threads", text.substr(0, x), 1),
           ParseInt("--threads", text.substr(x + 1), 1)};
-}
-
-// Before any matrix is generated: the largest estimate over the configurations to run (they
-// differ in their threads only) against this machine's memory (tuning/run_memory.h).
-void RefuseWhatDoesNotFit(const tuning::RunnableModel& model,
-                          const std::vector<exec::Configuration>& configurations,
-                          bool allow_large) {
-  tuning::MemoryEstimate largest;
-  for (const auto& c : configurations) {
-    // Above the thread limit the executor refuses the configuration, saying why.
-    if (static_cast<long>(c.explicit_threads) * c.implicit_threads > model::kMaxThreads) continue;
-    const tuning::MemoryEstimate e = tuning::EstimateMemory(model, c);
-    if (e.total() > largest.total()) largest = e;
-  }
-  if (allow_large) return;
-  const std::string why = tuning::MemoryRefusal(model, largest, tuning::MachineMemoryBytes());
-  if (!why.empty()) throw Error(model.file() + ": " + why + " (--allow-large)");
-}
-
-// A path of the model's config section is relative to the model file's folder.
-std::string BesideModel(const std::string& file, const std::string& path) {
-  const std::filesystem::path p(path);
-  if (p.is_absolute()) return path;
-  return (std::filesystem::path(file).parent_path() / p).string();
 }
 
 }  // namespace
@@ -156,7 +124,14 @@ int CommandRun(const Arguments& arguments) {
     std::fputs(parser.Help().c_str(), stdout);
     return kExitOk;
   }
-  if (args.Has("mode")) CheckMode(args.Value("mode"), "");
+  run::RunChoices choices;
+  if (args.Has("mode")) {
+    choices.mode = run::FindMode(args.Value("mode"));
+    if (!choices.mode) {
+      throw UsageError("gesim run: unknown mode '" + args.Value("mode") +
+                       "'; modes: " + run::ModeList());
+    }
+  }
   const output::ProgressStyle style = output::ParseProgressStyle(args.Value("progress", "bar"));
   const std::string on_failure = args.Value("on-failure");
   if (!on_failure.empty() && on_failure != "stop" && on_failure != "continue") {
@@ -204,63 +179,59 @@ int CommandRun(const Arguments& arguments) {
   }
   model::Model& m = checked.model;
   if (!on_failure.empty()) m.settings.stop_on_failure = on_failure == "stop";
-  const model::RunConfig& config = m.config;
-  const std::string mode = args.Has("mode")
-                               ? args.Value("mode")
-                               : CheckMode(config.mode.empty() ? "simple" : config.mode,
-                                           " in the config section of " + file);
-
-  RunRequest request;
-  request.file = file;
-  request.style = style;
-  request.check_seconds = Seconds(start);
-  request.allow_foreign = args.Has("allow-foreign");
-  request.allow_oversubscription = args.Has("allow-oversubscription");
-  request.repetitions = args.Has("repetitions")
-                            ? ParseInt("--repetitions", args.Value("repetitions"), 1)
-                            : std::max(1, config.repetitions);
-  if (args.Has("passes")) {
-    if (mode != "training") throw UsageError("gesim run: --passes is for --mode training");
-    request.training_passes = ParseInt("--passes", args.Value("passes"), 1);
+  choices.database = args.Value("db");
+  choices.out_dir =
+      args.Value("out", (std::filesystem::path("out") / run::ModelName(m, file)).string());
+  if (args.Has("repetitions")) {
+    choices.repetitions = ParseInt("--repetitions", args.Value("repetitions"), 1);
   }
-  if (args.Has("db")) {
-    request.database = args.Value("db");
-  } else if (!config.database.empty()) {
-    request.database = BesideModel(file, config.database);
-  } else if (mode != "simple") {
-    request.database = BesideModel(file, "gesim.db");
+  choices.threads = threads;
+  choices.backends = backend_texts;
+  if (args.Has("gpus")) choices.gpus = ParseInt("--gpus", args.Value("gpus"), 0);
+  if (args.Has("gpu-interface")) choices.gpu_interface = interface;
+  choices.allow_foreign = args.Has("allow-foreign");
+  choices.allow_oversubscription = args.Has("allow-oversubscription");
+  choices.allow_large = args.Has("allow-large");
+  run::RunPlan plan;
+  try {
+    plan = run::PlanRun(m, file, choices);
+  } catch (const ArgumentError& e) {
+    throw UsageError(std::string("gesim run: ") + e.what());  // an unknown mode in the config
+  }
+  if (args.Has("passes")) {
+    if (plan.mode != run::Mode::kTraining) {
+      throw UsageError("gesim run: --passes is for --mode training");
+    }
+    plan.training_passes = ParseInt("--passes", args.Value("passes"), 1);
   }
 
   const auto compile_start = Clock::now();
+  const double check_seconds = Seconds(start);
   const tuning::RunnableModel runnable = tuning::RunnableModel::Compile(m, file);
-  request.compile_seconds = Seconds(compile_start);
-
-  if (mode == "simple") {
-    if (threads.size() > 1) throw UsageError("gesim run: simple mode runs one --threads pair");
-    tuning::SimpleChoices choices;
-    if (!threads.empty()) choices.threads = threads.front();
-    choices.backends = backend_texts;
-    if (args.Has("gpus")) choices.gpus = ParseInt("--gpus", args.Value("gpus"), 0);
-    if (args.Has("gpu-interface")) choices.gpu_interface = interface;
+  const double compile_seconds = Seconds(compile_start);
+  if (plan.mode == run::Mode::kSimple && threads.size() > 1) {
+    throw UsageError("gesim run: simple mode runs one --threads pair");
+  }
+  run::PreparedRun prepared;
+  try {
     // A backend naming a group the model lacks: exit 2 before any output.
-    request.configuration = tuning::SimpleConfiguration(runnable, choices);
-    RefuseWhatDoesNotFit(runnable, {request.configuration}, args.Has("allow-large"));
-    request.out_dir = args.Value("out", (std::filesystem::path("out") / runnable.name()).string());
-    return RunSimple(runnable, request);
+    prepared = run::PrepareRun(runnable, plan);
+  } catch (const run::MemoryRefusalError& e) {
+    throw Error(std::string(e.what()) + " (--allow-large)");
   }
-
-  model::Scripts scripts = m.scripts;
-  if (!threads.empty()) scripts.threads = threads;
-  if (!backend_texts.empty()) scripts.backends = backend_texts;
-  const tuning::ConfigurationSpace space =
-      tuning::EnumerateConfigurations(scripts, tuning::MachineSpaceContext());
-  for (const auto& c : space.configurations) {
-    exec::BackendChoice::Parse({c.backend}).Validate(runnable.groups());
+  prepared.check_seconds = check_seconds;
+  prepared.compile_seconds = compile_seconds;
+  switch (plan.mode) {
+    case run::Mode::kSimple:
+      return RunSimple(runnable, prepared, style);
+    case run::Mode::kNormal:
+      return RunNormal(runnable, prepared, style);
+    case run::Mode::kTraining:
+      return RunTraining(runnable, prepared, style);
+    case run::Mode::kAutotuning:
+      return RunAutotuning(runnable, prepared, style);
   }
-  RefuseWhatDoesNotFit(runnable, space.configurations, args.Has("allow-large"));
-  if (mode == "normal") return RunNormal(runnable, space, request);
-  if (mode == "training") return RunTraining(runnable, space, request);
-  return RunAutotuning(runnable, space, request);
+  return kExitUsage;
 }
 
 }  // namespace gesim::cli

@@ -6,8 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "cli_messages.h"
 #include "commands.h"
 #include "exit_codes.h"
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/core/version.h"
 
@@ -84,6 +86,9 @@ int main(int argc, char** argv) {
     return Dispatch(args);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "gesim: usage error: %s\n", e.what());
+    return kExitUsage;
+  } catch (const ArgumentError& e) {  // a value the library refused, in the CLI's words
+    std::fprintf(stderr, "gesim: usage error: %s\n", InCliTerms(e).c_str());
     return kExitUsage;
   } catch (const ModelError& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -1,4 +1,5 @@
-// Reading a model file for a command: the file must be readable (else InputError, exit 1);
+// Reading a model file for a command through the library's full check
+// (gesim/run/model_check_sequence.h): the file must be readable (else InputError, exit 1);
 // --set overrides apply (an unknown key is a UsageError, exit 2); then the coherence check
 // (structure, and numerics when the structure is clean) gives the diagnostics.
 #ifndef GESIM_APPS_GESIM_MODEL_INPUT_H_
@@ -7,19 +8,16 @@
 #include <string>
 
 #include "gesim/core/diagnostic.h"
-#include "gesim/model/model.h"
+#include "gesim/run/model_check_sequence.h"
 #include "settings_override.h"
 
 namespace gesim::cli {
 
-struct CheckedModel {
-  model::Model model;
-  Diagnostics diagnostics;  // reader, structure and numerics, in that order
-  bool coherent() const { return !HasErrors(diagnostics); }
-};
+// The commands' name for the library's checked model (command_bench.cc, command_decompose.cc).
+using run::CheckedModel;
 
-// Reads the file once (model::ReadModelFileText): throws InputError naming `path` when it is
-// missing, unreadable, a folder or not a regular file.
+// Reads the file once: throws InputError naming `path` when it is missing, unreadable, a folder
+// or not a regular file.
 CheckedModel ReadAndCheck(const std::string& path, const Overrides& overrides,
                           bool numeric_check = true);
 

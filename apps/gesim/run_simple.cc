@@ -1,6 +1,6 @@
 // gesim run --mode simple: one run of one configuration through the library's simple mode
-// (gesim/tuning/simple_run.h, which gesim-studio's Execute also calls); here only the progress
-// on stderr and the closing messages.
+// through the run facade (gesim/run/run.h, which gesim-studio's Execute also calls); here only
+// the progress on stderr and the closing messages.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -10,9 +10,10 @@
 
 #include "exit_codes.h"
 #include "gesim/core/atomic_file.h"
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/output/progress.h"
-#include "gesim/tuning/simple_run.h"
+#include "gesim/run/run.h"
 #include "interrupt.h"
 #include "run_modes.h"
 
@@ -35,49 +36,48 @@ void RemoveResults(const std::string& dir) {
   }
 }
 
-std::string Where(const RunRequest& request) {
-  return request.database.empty() ? std::string() : "; stored in " + request.database;
+std::string Where(const run::RunPlan& plan) {
+  return plan.database.empty() ? std::string() : "; stored in " + plan.database;
 }
 
 }  // namespace
 
-int RunSimple(const tuning::RunnableModel& model, const RunRequest& request) {
+int RunSimple(const tuning::RunnableModel& model, const run::PreparedRun& prepared,
+              output::ProgressStyle style) {
   const auto start = Clock::now();
-  const std::string& file = request.file;
-  output::ProgressReporter progress(request.style);
-  tuning::SimpleRunOptions options;
-  options.configuration = request.configuration;
-  options.allow_oversubscription = request.allow_oversubscription;
-  options.out_dir = request.out_dir;
-  options.database = request.database;
-  options.check_seconds = request.check_seconds;
-  options.compile_seconds = request.compile_seconds;
-  options.cancel = &InterruptFlag();
-  options.on_start = [&](int steps, double t_end, double t_incr) {
+  const run::RunPlan& plan = prepared.plan;
+  const std::string& file = plan.file;
+  output::ProgressReporter progress(style);
+  run::RunObserver observer;
+  observer.cancel = &InterruptFlag();
+  observer.on_start = [&](int steps, double t_end, double t_incr) {
     progress.Start(model.name(), steps, t_end, t_incr);
   };
-  options.on_failure = [&](const tuning::SimpleRunFailure& f) {
+  observer.on_failure = [&](const run::SimpleRunFailure& f) {
     progress.Failure(f.step, f.time, f.group, f.kind, f.residual, f.message);
   };
   int steps_done = 0;
-  options.on_step = [&](int step, double t) {
+  observer.on_step = [&](int step, double t) {
     steps_done = step;
     progress.Update(step, t);
   };
-  tuning::SimpleRunOutcome outcome;
+  run::SimpleRunOutcome outcome;
   try {
-    outcome = tuning::RunSimple(model, options);
-  } catch (const UsageError&) {
+    outcome = run::ExecuteRun(model, prepared, observer).simple;
+  } catch (const ArgumentError&) {
     progress.Done("error", steps_done, 0, Seconds(start));  // refused before anything ran
     throw;
+  } catch (const UsageError&) {
+    progress.Done("error", steps_done, 0, Seconds(start));
+    throw;
   } catch (...) {
-    RemoveResults(request.out_dir);
+    RemoveResults(plan.out_dir);
     // The event stream still ends with its `done`; the error goes to stderr from main.
     progress.Done("error", steps_done, 0, Seconds(start));
     throw;
   }
   progress.Done(outcome.status, outcome.steps_completed, outcome.failures, Seconds(start),
-                request.out_dir);
+                plan.out_dir);
 
   const exec::ExecutionResult& result = outcome.result;
   if (outcome.cancelled) {
@@ -100,13 +100,13 @@ int RunSimple(const tuning::RunnableModel& model, const RunRequest& request) {
     }
     return kExitFailure;
   }
-  if (request.style == output::ProgressStyle::kJsonl) return kExitOk;
+  if (style == output::ProgressStyle::kJsonl) return kExitOk;
   if (model.synthetic()) {
     std::fprintf(stderr, "gesim run: %s: %d steps in %.3g s (%.3g us/step, %s); wrote %s%s\n",
                  model.name().c_str(), result.steps, result.wall_seconds,
                  result.wall_seconds / std::max(1, result.steps) * 1e6,
                  result.configuration.Key().c_str(), outcome.summary_path.c_str(),
-                 Where(request).c_str());
+                 Where(plan).c_str());
     return kExitOk;
   }
   if (outcome.failures > 0) {
@@ -120,8 +120,7 @@ int RunSimple(const tuning::RunnableModel& model, const RunRequest& request) {
                model.name().c_str(), outcome.steps_completed, result.wall_seconds,
                result.wall_seconds / std::max(1, outcome.steps_completed) * 1e6,
                result.explicit_threads_used, result.implicit_threads_used,
-               outcome.trajectory_path.c_str(), outcome.summary_path.c_str(),
-               Where(request).c_str());
+               outcome.trajectory_path.c_str(), outcome.summary_path.c_str(), Where(plan).c_str());
   return kExitOk;
 }
 

@@ -7,10 +7,10 @@
 #include <string>
 
 #include "exit_codes.h"
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
-#include "gesim/store/database.h"
+#include "gesim/run/run.h"
 #include "gesim/tuning/autotuner.h"
-#include "gesim/tuning/machine_fingerprint.h"
 #include "gesim/tuning/normal_mode.h"
 #include "gesim/tuning/report.h"
 #include "gesim/tuning/table.h"
@@ -22,33 +22,31 @@ namespace gesim::cli {
 
 namespace {
 
-void Event(const RunRequest& request, const nlohmann::ordered_json& event,
+void Event(output::ProgressStyle style, const nlohmann::ordered_json& event,
            const std::string& text) {
-  if (request.style == output::ProgressStyle::kJsonl) {
+  if (style == output::ProgressStyle::kJsonl) {
     std::fprintf(
         stderr, "%s\n",
         event.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace).c_str());
-  } else if (request.style != output::ProgressStyle::kNone) {
+  } else if (style != output::ProgressStyle::kNone) {
     std::fprintf(stderr, "%s\n", text.c_str());
   }
 }
 
-int Interrupted(const RunRequest& request, const std::string& what) {
+int Interrupted(const run::RunPlan& plan, const std::string& what) {
   std::fprintf(stderr, "%s: interrupted; %s is in %s: run the same command again to resume\n",
-               request.file.c_str(), what.c_str(), request.database.c_str());
+               plan.file.c_str(), what.c_str(), plan.database.c_str());
   return kExitFailure;
 }
 
 }  // namespace
 
-int RunNormal(const tuning::RunnableModel& model, const tuning::ConfigurationSpace& space,
-              const RunRequest& request) {
-  store::Database db = store::Database::Open(request.database, tuning::ThisMachineFingerprint());
-  tuning::SweepOptions options;
-  options.repetitions = request.repetitions;
-  options.allow_oversubscription = request.allow_oversubscription;
-  options.cancel = &InterruptFlag();
-  options.progress = [&](const tuning::SweepProgress& p) {
+int RunNormal(const tuning::RunnableModel& model, const run::PreparedRun& prepared,
+              output::ProgressStyle style) {
+  const run::RunPlan& plan = prepared.plan;
+  run::RunObserver observer;
+  observer.cancel = &InterruptFlag();
+  observer.on_run = [&](const tuning::SweepProgress& p) {
     char seconds[64] = "";
     if (p.run != nullptr) {
       std::snprintf(seconds, sizeof seconds, "%.4g s", p.run->wall_seconds);
@@ -67,18 +65,18 @@ int RunNormal(const tuning::RunnableModel& model, const tuning::ConfigurationSpa
       event["ok"] = p.run->ok;
       event["seconds"] = p.run->wall_seconds;
     }
-    Event(request, event,
+    Event(style, event,
           "normal [" + std::to_string(p.done) + "/" + std::to_string(p.planned) + "] " +
               p.configuration->Label() + ", repetition " + std::to_string(p.repetition + 1) + ": " +
               status);
   };
   // The points the space left out are known before the sweep: their notes come first, so that
   // `done` is the last event (docs/cli.md).
-  for (const auto& note : space.notes) {
-    Event(request, {{"event", "note"}, {"note", note}}, "note: " + note);
+  for (const auto& note : prepared.space.notes) {
+    Event(style, {{"event", "note"}, {"note", note}}, "note: " + note);
   }
-  const tuning::SweepOutcome outcome = tuning::RunNormalSweep(model, space, db, options);
-  Event(request,
+  const tuning::SweepOutcome outcome = run::ExecuteRun(model, prepared, observer).normal;
+  Event(style,
         {{"event", "done"},
          {"mode", "normal"},
          {"status", outcome.cancelled ? "cancelled" : "ok"},
@@ -90,9 +88,9 @@ int RunNormal(const tuning::RunnableModel& model, const tuning::ConfigurationSpa
          {"wall_s", outcome.seconds}},
         "normal: " + std::to_string(outcome.ran) + " runs now, " + std::to_string(outcome.skipped) +
             " stored already, " + std::to_string(outcome.failed) + " failed, of " +
-            std::to_string(outcome.planned) + " (sweep " + outcome.sweep + ", " + request.database +
+            std::to_string(outcome.planned) + " (sweep " + outcome.sweep + ", " + plan.database +
             ")");
-  if (outcome.cancelled) return Interrupted(request, "every finished run");
+  if (outcome.cancelled) return Interrupted(plan, "every finished run");
 
   tuning::Table table = tuning::LowestTimeTable(outcome.runs);
   table.title = "normal mode: " + model.name() + " (" + std::to_string(outcome.planned) +
@@ -111,15 +109,13 @@ int RunNormal(const tuning::RunnableModel& model, const tuning::ConfigurationSpa
   return outcome.best ? kExitOk : kExitFailure;
 }
 
-int RunTraining(const tuning::RunnableModel& model, const tuning::ConfigurationSpace& space,
-                const RunRequest& request) {
-  store::Database db = store::Database::Open(request.database, tuning::ThisMachineFingerprint());
-  tuning::TrainingOptions options;
-  options.repetitions = request.repetitions;
-  options.passes = request.training_passes;
-  options.cancel = &InterruptFlag();
-  options.progress = [&](int done, int planned, const tuning::TrainingJob& job, bool skipped) {
-    Event(request,
+int RunTraining(const tuning::RunnableModel& model, const run::PreparedRun& prepared,
+                output::ProgressStyle style) {
+  const run::RunPlan& plan = prepared.plan;
+  run::RunObserver observer;
+  observer.cancel = &InterruptFlag();
+  observer.on_job = [&](int done, int planned, const tuning::TrainingJob& job, bool skipped) {
+    Event(style,
           {{"event", "job"},
            {"mode", "training"},
            {"done", done},
@@ -129,11 +125,11 @@ int RunTraining(const tuning::RunnableModel& model, const tuning::ConfigurationS
           "training [" + std::to_string(done) + "/" + std::to_string(planned) + "] " + job.key +
               (skipped ? ": stored already, skipped" : ""));
   };
-  const tuning::TrainingOutcome outcome = tuning::RunTraining(model, space, db, options);
+  const tuning::TrainingOutcome outcome = run::ExecuteRun(model, prepared, observer).training;
   for (const auto& note : outcome.notes) {
-    Event(request, {{"event", "note"}, {"note", note}}, "note: " + note);
+    Event(style, {{"event", "note"}, {"note", note}}, "note: " + note);
   }
-  Event(request,
+  Event(style,
         {{"event", "done"},
          {"mode", "training"},
          {"status", outcome.cancelled ? "cancelled" : "ok"},
@@ -144,38 +140,53 @@ int RunTraining(const tuning::RunnableModel& model, const tuning::ConfigurationS
          {"samples", outcome.samples},
          {"wall_s", outcome.seconds}},
         "training: done");
-  if (outcome.cancelled) return Interrupted(request, "every finished job");
+  if (outcome.cancelled) return Interrupted(plan, "every finished job");
   std::printf(
       "training: %s: %d jobs planned, %d timed now (%d samples), %d stored already, %d left out "
       "as too slow; %.3g s; samples in %s\n",
       model.name().c_str(), outcome.planned, outcome.ran, outcome.samples, outcome.skipped,
-      outcome.too_slow, outcome.seconds, request.database.c_str());
+      outcome.too_slow, outcome.seconds, plan.database.c_str());
   return kExitOk;
 }
 
-int RunAutotuning(const tuning::RunnableModel& model, const tuning::ConfigurationSpace& space,
-                  const RunRequest& request) {
+int RunAutotuning(const tuning::RunnableModel& model, const run::PreparedRun& prepared,
+                  output::ProgressStyle /*style*/) {  // its only progress is the final table
+  const run::RunPlan& plan = prepared.plan;
   // Opening would create an empty database only to find no samples in it.
-  if (!std::filesystem::exists(request.database)) {
-    throw UsageError(request.database +
+  if (!std::filesystem::exists(plan.database)) {
+    throw UsageError(plan.database +
                      ": no such database, so no training samples; train first: "
                      "gesim run " +
-                     request.file + " --mode training --db " + request.database);
+                     plan.file + " --mode training --db " + plan.database);
   }
-  store::Database db = store::Database::Open(request.database, tuning::ThisMachineFingerprint());
-  tuning::AutotuneOptions options;
-  options.allow_foreign = request.allow_foreign;
-  options.allow_oversubscription = request.allow_oversubscription;
-  options.cancel = &InterruptFlag();
-  const tuning::AutotuneOutcome outcome =
-      tuning::Autotune(model, space, db, tuning::ThisMachineFingerprint(), options);
+  run::RunObserver observer;
+  observer.cancel = &InterruptFlag();
+  tuning::AutotuneOutcome outcome;
+  try {
+    outcome = run::ExecuteRun(model, prepared, observer).autotuning;
+  } catch (const ArgumentError& e) {
+    // The library names what is missing; the command line says which command provides it.
+    const std::string what = e.what();
+    if (e.reason() == "foreign-samples") {
+      throw UsageError(what +
+                       ". Train here with --mode training, or pass --allow-foreign to use them "
+                       "anyway");
+    }
+    if (e.reason() == "no-training-samples") {
+      throw UsageError(what + " ('gesim run MODEL --mode training --db " + plan.database + "')");
+    }
+    if (e.reason() == "unpredictable") {
+      throw UsageError(what + " ('gesim run " + plan.file + " --mode training')");
+    }
+    throw;
+  }
   if (outcome.used_foreign) {
     std::fprintf(stderr,
                  "%s: warning: predicting from other machines' training samples "
                  "(--allow-foreign)\n",
-                 request.file.c_str());
+                 plan.file.c_str());
   }
-  if (outcome.result.cancelled) return Interrupted(request, "nothing");
+  if (outcome.result.cancelled) return Interrupted(plan, "nothing");
 
   tuning::Table predictions;
   predictions.name = "predictions";
@@ -197,7 +208,7 @@ int RunAutotuning(const tuning::RunnableModel& model, const tuning::Configuratio
   char line[512];
   if (!r.ok) {
     std::fputs(text.c_str(), stdout);
-    std::fprintf(stderr, "%s: error: the autotuned run (%s) failed: %s\n", request.file.c_str(),
+    std::fprintf(stderr, "%s: error: the autotuned run (%s) failed: %s\n", plan.file.c_str(),
                  outcome.chosen.configuration.Label().c_str(), r.failure.c_str());
     return kExitFailure;
   }
@@ -206,7 +217,7 @@ int RunAutotuning(const tuning::RunnableModel& model, const tuning::Configuratio
                 "\nautotuned: %s: predicted %.4g s, measured %.4g s (%+.1f %%), %d steps; "
                 "stored in %s\n",
                 outcome.chosen.configuration.Label().c_str(), outcome.chosen.seconds,
-                r.wall_seconds, error, r.steps, request.database.c_str());
+                r.wall_seconds, error, r.steps, plan.database.c_str());
   text += line;
   std::fputs(text.c_str(), stdout);
   return kExitOk;

@@ -27,9 +27,9 @@ target_sources(gesim_studio_widgets PRIVATE model_actions.cc element_text.cc ele
 # The graph layout's speed on 100- and 400-node DAGs (docs/performance.md; never a test). Its
 # own copy of dag_layout.cc, which is plain C++: the benchmark needs no Qt.
 gesim_add_benchmark(dag_layout_benchmark SOURCES dag_layout_benchmark.cc dag_layout.cc)
-# Execution: runs on a worker thread through the tuning module (docs/studio.md, "Execution").
+# Execution: runs on a worker thread through the run facade (docs/studio.md, "Execution").
 target_sources(gesim_studio_widgets PRIVATE run_worker.cc execution_panel.cc)
-target_link_libraries(gesim_studio_widgets PUBLIC gesim::tuning)
+target_link_libraries(gesim_studio_widgets PUBLIC gesim::run gesim::tuning)
 set_target_properties(gesim_studio_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(gesim_studio_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gesim_studio_widgets

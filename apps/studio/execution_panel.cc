@@ -45,8 +45,8 @@ ExecutionPanel::ExecutionPanel(QWidget* parent)
   setObjectName("executionPanel");
   mode_->setObjectName("executionMode");
   mode_->addItem(tr("config's mode"), QString());
-  for (const char* m : {"simple", "normal", "training", "autotuning"}) {
-    mode_->addItem(QString::fromLatin1(m), QString::fromLatin1(m));
+  for (const run::Mode m : run::AllModes()) {
+    mode_->addItem(QString::fromLatin1(run::ModeName(m)), QString::fromLatin1(run::ModeName(m)));
   }
   mode_->setToolTip(tr("The execution mode (docs/tuning.md); by default the model's config mode"));
   run_->setObjectName("executionRun");
@@ -101,7 +101,7 @@ bool ExecutionPanel::Start(const model::Model& model, const QString& file) {
     AppendLine(tr("a run is going already; cancel it first"));
     return false;
   }
-  RunPlan plan;
+  run::RunPlan plan;
   try {
     plan = PlanRun(model, file.toStdString(), mode().toStdString());
   } catch (const std::exception& e) {

@@ -23,6 +23,7 @@
 #include <string>
 #include <thread>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/mechanisms/mechanisms.h"
 #include "gesim/store/database.h"
@@ -325,6 +326,9 @@ TEST(ExecutionPanel, AnErrorEndsTheRunWithItsMessageInTheLogAndExecuteWorksAgain
   EXPECT_FALSE(panel->last_cancelled());
   EXPECT_TRUE(panel->LogText().contains("simple: error: "));
   EXPECT_TRUE(panel->LogText().contains("nosuchgroup")) << panel->LogText().toStdString();
+  // The library's message names the quantity; the studio has no --backend option to point at.
+  EXPECT_TRUE(panel->LogText().contains("backend choice: ")) << panel->LogText().toStdString();
+  EXPECT_FALSE(panel->LogText().contains("--backend")) << panel->LogText().toStdString();
   EXPECT_TRUE(panel->LogText().contains("--- failed after"));
   EXPECT_TRUE(window.execute_action()->isEnabled());
   EXPECT_FALSE(QFileInfo::exists(panel->last_database()));  // nothing ran, nothing stored
@@ -333,19 +337,19 @@ TEST(ExecutionPanel, AnErrorEndsTheRunWithItsMessageInTheLogAndExecuteWorksAgain
 TEST(ExecutionPanel, PlanRunFollowsTheCliRules) {
   model::Model m = SmallScenario(5);
   m.name = "tiny";
-  RunPlan plan = PlanRun(m, "/models/tiny.yaml", "");
-  EXPECT_EQ(plan.mode, "simple");  // no config mode
+  run::RunPlan plan = PlanRun(m, "/models/tiny.yaml", "");
+  EXPECT_EQ(plan.mode, run::Mode::kSimple);  // no config mode
   EXPECT_EQ(plan.database, "/models/gesim.db");
   EXPECT_EQ(plan.out_dir, "/models/out/tiny");
   m.config.mode = "training";
   m.config.database = "results/t.db";
   plan = PlanRun(m, "/models/tiny.yaml", "");
-  EXPECT_EQ(plan.mode, "training");
+  EXPECT_EQ(plan.mode, run::Mode::kTraining);
   EXPECT_EQ(plan.database, "/models/results/t.db");
-  EXPECT_EQ(PlanRun(m, "/models/tiny.yaml", "autotuning").mode, "autotuning");
+  EXPECT_EQ(PlanRun(m, "/models/tiny.yaml", "autotuning").mode, run::Mode::kAutotuning);
   m.config.database = "/abs/x.db";
   EXPECT_EQ(PlanRun(m, "/models/tiny.yaml", "").database, "/abs/x.db");
-  EXPECT_THROW(PlanRun(m, "/models/tiny.yaml", "fast"), UsageError);
+  EXPECT_THROW(PlanRun(m, "/models/tiny.yaml", "fast"), ArgumentError);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// The coherence check as the studio runs it: the same two parts as `gesim check` (structure,
-// then numerics when the structure is clean and the model is a mechanism), on the text the
+// The coherence check as the studio runs it: the library's full check, as `gesim check` runs it
+// (gesim/run/model_check_sequence.h), on the text the
 // diagnostics' lines refer to: the file itself while the document is unmodified, else the text
 // Save would write (so a line always points into a file the user can open).
 #ifndef GESIM_APPS_STUDIO_MODEL_CHECKER_H_

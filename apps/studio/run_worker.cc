@@ -3,39 +3,16 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
-#include <filesystem>
 #include <utility>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
-#include "gesim/exec/backend_choice.h"
-#include "gesim/store/database.h"
-#include "gesim/tuning/autotuner.h"
-#include "gesim/tuning/configuration_space.h"
-#include "gesim/tuning/machine_fingerprint.h"
-#include "gesim/tuning/normal_mode.h"
 #include "gesim/tuning/report.h"
 #include "gesim/tuning/runnable_model.h"
-#include "gesim/tuning/simple_run.h"
-#include "gesim/tuning/training_mode.h"
 
 namespace gesim::studio {
 
 namespace {
-
-std::string CheckMode(const std::string& mode, const std::string& where) {
-  if (mode == "simple" || mode == "normal" || mode == "training" || mode == "autotuning") {
-    return mode;
-  }
-  throw UsageError("unknown mode '" + mode + "'" + where +
-                   "; modes: simple, normal, training, autotuning");
-}
-
-// As command_run.cc: a path of the config section is relative to the model file's folder.
-std::string BesideModel(const std::string& file, const std::string& path) {
-  const std::filesystem::path p(path);
-  if (p.is_absolute()) return path;
-  return (std::filesystem::path(file).parent_path() / p).string();
-}
 
 std::string Format(const char* format, double value) {
   char text[64];
@@ -45,17 +22,11 @@ std::string Format(const char* format, double value) {
 
 }  // namespace
 
-RunPlan PlanRun(const model::Model& model, const std::string& file, const std::string& mode) {
-  RunPlan plan;
-  plan.mode = !mode.empty() ? CheckMode(mode, "")
-                            : CheckMode(model.config.mode.empty() ? "simple" : model.config.mode,
-                                        " in the config section of " + file);
-  plan.database = BesideModel(
-      file, model.config.database.empty() ? std::string("gesim.db") : model.config.database);
-  const std::string name =
-      !model.name.empty() ? model.name : std::filesystem::path(file).stem().string();
-  plan.out_dir = BesideModel(file, (std::filesystem::path("out") / name).string());
-  return plan;
+run::RunPlan PlanRun(const model::Model& model, const std::string& file, const std::string& mode) {
+  run::RunChoices choices;
+  if (!mode.empty()) choices.mode = run::ParseMode(mode);
+  choices.store_simple = true;
+  return run::PlanRun(model, file, choices);
 }
 
 RunWorker::~RunWorker() {
@@ -63,7 +34,7 @@ RunWorker::~RunWorker() {
   if (thread_.joinable()) thread_.join();
 }
 
-bool RunWorker::Start(model::Model model, std::string file, RunPlan plan,
+bool RunWorker::Start(model::Model model, std::string file, run::RunPlan plan,
                       std::function<void()> wake) {
   if (running_) return false;
   if (thread_.joinable()) thread_.join();  // the previous run, finished but not polled yet
@@ -101,7 +72,7 @@ RunWorker::Snapshot RunWorker::Poll() {
   s.planned = planned_;
   // A simple run's progress line at each tenth of its steps it has passed since the last Poll
   // (composed here, so the step loop only stores two numbers).
-  if (plan_.mode == "simple" && s.planned > 0 &&
+  if (plan_.mode == run::Mode::kSimple && s.planned > 0 &&
       s.done * 10 >= (progress_tenths_ + 1) * s.planned) {
     progress_tenths_ = s.done * 10 / s.planned;
     // Before the worker's lines of this Poll: the last of them may be the run's end.
@@ -130,62 +101,73 @@ void RunWorker::Finish(bool ok) {
   if (wake_) wake_();
 }
 
+namespace {
+
+// The library's refusals in the studio's words: it has no command line to point at.
+std::string InStudioTerms(const std::exception& e) {
+  const auto* argument = dynamic_cast<const ArgumentError*>(&e);
+  std::string text = e.what();
+  if (dynamic_cast<const run::MemoryRefusalError*>(&e) != nullptr) {
+    return text + " (gesim run --allow-large runs it)";
+  }
+  if (argument == nullptr) return text;
+  if (argument->reason() == "foreign-samples") {
+    return text + ". Run the training mode on this machine first";
+  }
+  if (argument->reason() == "no-training-samples" || argument->reason() == "unpredictable") {
+    return text + " (mode training)";
+  }
+  return text;
+}
+
+}  // namespace
+
 void RunWorker::Run() {
   bool ok = false;
-  const std::string& mode = plan_.mode;
+  const std::string mode = run::ModeName(plan_.mode);
   try {
     Log(mode + ": " + (model_.name.empty() ? file_ : model_.name) + " (" + file_ + ")");
     const tuning::RunnableModel runnable = tuning::RunnableModel::Compile(model_, file_);
-    if (mode == "simple") {
-      tuning::SimpleRunOptions options;
-      options.configuration = tuning::SimpleConfiguration(runnable);
-      options.out_dir = plan_.out_dir;
-      options.database = plan_.database;
-      options.cancel = &cancel_;
-      Log("simple: " + options.configuration.Label() + ", results in " + plan_.out_dir);
-      options.on_start = [&](int steps, double, double) { planned_ = steps; };
-      // Inside the step loop: atomic stores only (no lock, no allocation); Poll writes the
-      // progress lines on the GUI thread.
-      options.on_step = [&](int step, double t) {
-        step_time_.store(t, std::memory_order_relaxed);
-        done_.store(step, std::memory_order_release);
-      };
-      options.on_failure = [&](const tuning::SimpleRunFailure& f) {
-        Log("failure at step " + std::to_string(f.step) +
-            (f.group.empty() ? std::string() : " (group " + f.group + ")") + ": " + f.message);
-      };
-      const tuning::SimpleRunOutcome outcome = tuning::RunSimple(runnable, options);
-      const exec::ExecutionResult& r = outcome.result;
-      if (outcome.cancelled) {
-        Log("simple: cancelled after " + std::to_string(r.steps) + " steps; nothing stored");
-      } else if (!outcome.ok()) {
-        Log("simple: error: " + outcome.failure + "; " + outcome.summary_path + " records it");
-      } else {
-        Log("simple: " + outcome.status + ", " + std::to_string(outcome.steps_completed) +
-            " steps in " + Format("%.4g s", r.wall_seconds) + " (" +
-            Format("%.4g us/step", r.wall_seconds / std::max(1, r.steps) * 1e6) + "); wrote " +
-            (outcome.trajectory_path.empty() ? "" : outcome.trajectory_path + ", ") +
-            outcome.summary_path + "; stored in " + plan_.database);
-        if (outcome.failures > 0) {
-          Log("simple: " + std::to_string(outcome.failures) +
-              " failed steps, the first: " + outcome.first_failure);
+    const run::PreparedRun prepared = run::PrepareRun(runnable, plan_);
+    run::RunObserver observer;
+    observer.cancel = &cancel_;
+    switch (plan_.mode) {
+      case run::Mode::kSimple: {
+        Log("simple: " + prepared.configuration.Label() + ", results in " + plan_.out_dir);
+        observer.on_start = [&](int steps, double, double) { planned_ = steps; };
+        // Inside the step loop: atomic stores only (no lock, no allocation); Poll writes the
+        // progress lines on the GUI thread.
+        observer.on_step = [&](int step, double t) {
+          step_time_.store(t, std::memory_order_relaxed);
+          done_.store(step, std::memory_order_release);
+        };
+        observer.on_failure = [&](const run::SimpleRunFailure& f) {
+          Log("failure at step " + std::to_string(f.step) +
+              (f.group.empty() ? std::string() : " (group " + f.group + ")") + ": " + f.message);
+        };
+        const run::SimpleRunOutcome outcome = run::ExecuteRun(runnable, prepared, observer).simple;
+        const exec::ExecutionResult& r = outcome.result;
+        if (outcome.cancelled) {
+          Log("simple: cancelled after " + std::to_string(r.steps) + " steps; nothing stored");
+        } else if (!outcome.ok()) {
+          Log("simple: error: " + outcome.failure + "; " + outcome.summary_path + " records it");
+        } else {
+          Log("simple: " + outcome.status + ", " + std::to_string(outcome.steps_completed) +
+              " steps in " + Format("%.4g s", r.wall_seconds) + " (" +
+              Format("%.4g us/step", r.wall_seconds / std::max(1, r.steps) * 1e6) + "); wrote " +
+              (outcome.trajectory_path.empty() ? "" : outcome.trajectory_path + ", ") +
+              outcome.summary_path + "; stored in " + plan_.database);
+          if (outcome.failures > 0) {
+            Log("simple: " + std::to_string(outcome.failures) +
+                " failed steps, the first: " + outcome.first_failure);
+          }
         }
+        ok = outcome.ok();
+        break;
       }
-      ok = outcome.ok();
-    } else {
-      const tuning::ConfigurationSpace space =
-          tuning::EnumerateConfigurations(runnable.model().scripts, tuning::MachineSpaceContext());
-      for (const auto& c : space.configurations) {
-        exec::BackendChoice::Parse({c.backend}).Validate(runnable.groups());
-      }
-      for (const auto& note : space.notes) Log("note: " + note);
-      store::Database db = store::Database::Open(plan_.database, tuning::ThisMachineFingerprint());
-      const int repetitions = std::max(1, model_.config.repetitions);
-      if (mode == "normal") {
-        tuning::SweepOptions options;
-        options.repetitions = repetitions;
-        options.cancel = &cancel_;
-        options.progress = [&](const tuning::SweepProgress& p) {
+      case run::Mode::kNormal: {
+        for (const auto& note : prepared.space.notes) Log("note: " + note);
+        observer.on_run = [&](const tuning::SweepProgress& p) {
           done_ = p.done;
           planned_ = p.planned;
           const std::string status = p.skipped   ? std::string("stored already, skipped")
@@ -195,7 +177,7 @@ void RunWorker::Run() {
               p.configuration->Label() + ", repetition " + std::to_string(p.repetition + 1) + ": " +
               status);
         };
-        const tuning::SweepOutcome outcome = tuning::RunNormalSweep(runnable, space, db, options);
+        const tuning::SweepOutcome outcome = run::ExecuteRun(runnable, prepared, observer).normal;
         Log("normal: " + std::to_string(outcome.ran) + " runs now, " +
             std::to_string(outcome.skipped) + " stored already, " + std::to_string(outcome.failed) +
             " failed, of " + std::to_string(outcome.planned) + " (sweep " + outcome.sweep + ", " +
@@ -209,33 +191,34 @@ void RunWorker::Run() {
           Log("normal: every run failed");
         }
         ok = !outcome.cancelled && outcome.best.has_value();
-      } else if (mode == "training") {
-        tuning::TrainingOptions options;
-        options.repetitions = repetitions;
-        options.cancel = &cancel_;
-        options.progress = [&](int done, int planned, const tuning::TrainingJob& job,
-                               bool skipped) {
+        break;
+      }
+      case run::Mode::kTraining: {
+        for (const auto& note : prepared.space.notes) Log("note: " + note);
+        observer.on_job = [&](int done, int planned, const tuning::TrainingJob& job, bool skipped) {
           done_ = done;
           planned_ = planned;
           Log("training [" + std::to_string(done) + "/" + std::to_string(planned) + "] " + job.key +
               (skipped ? ": stored already, skipped" : ""));
         };
-        const tuning::TrainingOutcome outcome = tuning::RunTraining(runnable, space, db, options);
+        const tuning::TrainingOutcome outcome =
+            run::ExecuteRun(runnable, prepared, observer).training;
         for (const auto& note : outcome.notes) Log("note: " + note);
         Log("training: " + std::to_string(outcome.planned) + " jobs planned, " +
             std::to_string(outcome.ran) + " timed now (" + std::to_string(outcome.samples) +
             " samples), " + std::to_string(outcome.skipped) + " stored already" +
             (outcome.cancelled ? "; cancelled" : ""));
         ok = !outcome.cancelled;
-      } else {
-        tuning::AutotuneOptions options;
-        options.cancel = &cancel_;
-        options.step_progress = [&](int step, int steps) {
+        break;
+      }
+      case run::Mode::kAutotuning: {
+        for (const auto& note : prepared.space.notes) Log("note: " + note);
+        observer.on_autotune_step = [&](int step, int steps) {
           done_ = step;
           planned_ = steps;
         };
         const tuning::AutotuneOutcome outcome =
-            tuning::Autotune(runnable, space, db, tuning::ThisMachineFingerprint(), options);
+            run::ExecuteRun(runnable, prepared, observer).autotuning;
         const exec::ExecutionResult& r = outcome.result;
         if (r.cancelled) {
           Log("autotuning: cancelled; nothing stored");
@@ -249,10 +232,11 @@ void RunWorker::Run() {
               " steps; stored in " + plan_.database);
         }
         ok = r.ok && !r.cancelled;
+        break;
       }
     }
   } catch (const std::exception& e) {
-    Log(mode + ": error: " + e.what());
+    Log(mode + ": error: " + InStudioTerms(e));
     ok = false;
   }
   Finish(ok);

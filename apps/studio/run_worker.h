@@ -1,5 +1,5 @@
-// Runs a copy of a model in one of the four modes on its own thread, through the same library
-// calls as `gesim run` (tuning::RunSimple, RunNormalSweep, RunTraining, Autotune), so the window
+// Runs a copy of a model in one of the four modes on its own thread, through the same run facade
+// as `gesim run` (gesim/run/run.h: PrepareRun, ExecuteRun), so the window
 // never waits for it. The GUI thread reads the progress and the new log lines with Poll() (the
 // ExecutionPanel's timer); nothing Qt is touched on the worker thread. Cancel() sets the flag
 // the library checks (the executor between steps, the sweeps between runs). The destructor
@@ -15,20 +15,16 @@
 #include <vector>
 
 #include "gesim/model/model.h"
+#include "gesim/run/run.h"
 
 namespace gesim::studio {
 
-// Where a run of `model` from `file` goes, by the CLI's rules with the model file's folder in
-// place of the working folder: the mode chosen ("" : the config's mode, else simple); the
+// Where a run of `model` from `file` goes (run::PlanRun, with the model file's folder in place
+// of the CLI's working folder): the mode chosen ("" : the config's mode, else simple); the
 // database: config.database relative to the model file, else gesim.db beside it (every mode,
 // so that the results browser always has the run); the out folder: out/NAME beside the model.
-struct RunPlan {
-  std::string mode;
-  std::string database;
-  std::string out_dir;
-};
-// Throws UsageError for an unknown mode (given or in the config section).
-RunPlan PlanRun(const model::Model& model, const std::string& file, const std::string& mode);
+// Throws ArgumentError for an unknown mode (given or in the config section).
+run::RunPlan PlanRun(const model::Model& model, const std::string& file, const std::string& mode);
 
 class RunWorker {
  public:
@@ -50,7 +46,7 @@ class RunWorker {
 
   // Starts a run of `model` (copied) as `plan` says; false when one is running already.
   // `wake` is called on the worker thread when the run ends (e.g. to nudge the GUI's poll).
-  bool Start(model::Model model, std::string file, RunPlan plan, std::function<void()> wake);
+  bool Start(model::Model model, std::string file, run::RunPlan plan, std::function<void()> wake);
   void Cancel() { cancel_ = true; }
   // The state now; joins the thread once it has finished.
   Snapshot Poll();
@@ -63,7 +59,7 @@ class RunWorker {
 
   model::Model model_;
   std::string file_;
-  RunPlan plan_;
+  run::RunPlan plan_;
   std::function<void()> wake_;
   std::thread thread_;
   std::atomic<bool> cancel_{false};

@@ -2,7 +2,9 @@
 
 #include <memory>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
+#include "gesim/exec/backend_choice_text.h"
 #include "gesim/exec/mechanism_workload.h"
 #include "gesim/linalg/backend_registry.h"
 
@@ -10,9 +12,7 @@ namespace gesim::exec {
 
 namespace {
 
-constexpr const char* kSyntax =
-    "; write --backend NAME, --backend terminal=NAME,structural=NAME or --backend GROUP=NAME "
-    "(see 'gesim backends' for the names)";
+std::string Syntax() { return std::string("; ") + kBackendChoiceSyntax; }
 
 std::string Trim(const std::string& s) {
   const auto first = s.find_first_not_of(" \t");
@@ -21,12 +21,18 @@ std::string Trim(const std::string& s) {
   return s.substr(first, last - first + 1);
 }
 
-// The registry's name for `name`, or a UsageError listing the registered backends.
+// A backend choice the caller passed cannot be used: the message names the choice, never the
+// option it came from (the CLI shows it as "--backend: ...", by the reason).
+[[noreturn]] void Refuse(const std::string& detail) {
+  throw ArgumentError(kBackendChoicePrefix + detail, "backend-choice");
+}
+
+// The registry's name for `name`, or an ArgumentError listing the registered backends.
 std::string CheckBackend(const std::string& name) {
   try {
     return linalg::BackendRegistry::Instance().Get(name).name;
   } catch (const linalg::UnknownBackendError& e) {
-    throw UsageError(std::string("--backend: ") + e.what());
+    Refuse(e.what());
   }
 }
 
@@ -43,13 +49,12 @@ BackendChoice BackendChoice::Parse(const std::vector<std::string>& texts) {
       const std::string entry =
           Trim(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
       if (entry.empty()) {
-        throw UsageError("--backend: empty entry in '" + text + "'" + kSyntax);
+        Refuse("empty entry in '" + text + "'" + Syntax());
       }
       const std::size_t eq = entry.find('=');
       if (eq == std::string::npos) {
         if (all_given) {
-          throw UsageError("--backend: a backend for every group is given twice ('" + text + "')" +
-                           kSyntax);
+          Refuse("a backend for every group is given twice ('" + text + "')" + Syntax());
         }
         choice.all_ = CheckBackend(entry);
         all_given = true;
@@ -57,10 +62,10 @@ BackendChoice BackendChoice::Parse(const std::vector<std::string>& texts) {
         const std::string key = Trim(entry.substr(0, eq));
         const std::string name = Trim(entry.substr(eq + 1));
         if (key.empty() || name.empty()) {
-          throw UsageError("--backend: '" + entry + "' needs a key and a backend" + kSyntax);
+          Refuse("'" + entry + "' needs a key and a backend" + Syntax());
         }
         for (const auto& k : keys) {
-          if (k == key) throw UsageError("--backend: '" + key + "' is given twice" + kSyntax);
+          if (k == key) Refuse("'" + key + "' is given twice" + Syntax());
         }
         keys.push_back(key);
         const std::string backend = CheckBackend(name);
@@ -86,8 +91,8 @@ void BackendChoice::Validate(const std::vector<GroupNode>& groups) const {
     if (found) continue;
     std::string names;
     for (const auto& g : groups) names += (names.empty() ? "" : ", ") + g.name;
-    throw UsageError("--backend: the model has no group '" + group + "' (its groups: " + names +
-                     "; or use the classes terminal and structural)");
+    Refuse("the model has no group '" + group + "' (its groups: " + names +
+           "; or use the classes terminal and structural)");
   }
 }
 

@@ -27,12 +27,12 @@ class BackendChoice {
   // Every group on dense-small.
   BackendChoice() = default;
 
-  // Parses the option texts (one per --backend given; none means the default). Throws
-  // UsageError (exit code 2) for bad syntax, a key given twice, or a backend that is not
-  // registered (the message lists the registered backends and why a known one is absent).
+  // Parses the choice texts (one per entry list; none means the default). Throws ArgumentError
+  // (reason "backend-choice", backend_choice_text.h) for bad syntax, a key given twice, or an
+  // unregistered backend (the message lists the registered backends and why one is absent).
   static BackendChoice Parse(const std::vector<std::string>& texts);
 
-  // Throws UsageError when an entry names a group that is not in `groups` (listing them).
+  // Throws ArgumentError when an entry names a group that is not in `groups` (listing them).
   void Validate(const std::vector<GroupNode>& groups) const;
 
   // The backend of a group, by its name and class.

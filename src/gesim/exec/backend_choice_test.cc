@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/exec/mechanism_workload.h"
 #include "gesim/linalg/backend_registry.h"
@@ -17,7 +18,7 @@ namespace {
 std::string UsageMessage(const std::vector<std::string>& texts) {
   try {
     BackendChoice::Parse(texts);
-  } catch (const UsageError& e) {
+  } catch (const ArgumentError& e) {
     return e.what();
   }
   return "";
@@ -73,7 +74,7 @@ TEST_F(BackendChoiceTest, WorksOnAnyGroupList) {
   const BackendChoice c = BackendChoice::Parse({"terminal=dense-small"});
   c.Validate(dag);
   EXPECT_EQ(c.Assign(dag), std::vector<std::string>(3, "dense-small"));
-  EXPECT_THROW(BackendChoice::Parse({"SG3=dense-small"}).Validate(dag), UsageError);
+  EXPECT_THROW(BackendChoice::Parse({"SG3=dense-small"}).Validate(dag), ArgumentError);
   BackendChoice::Parse({"SG2=dense-small"}).Validate(dag);
 }
 
@@ -114,7 +115,7 @@ TEST_F(BackendChoiceTest, FactoryMakesTheChosenSolvers) {
 }
 #endif
 
-TEST_F(BackendChoiceTest, UnknownBackendIsAUsageErrorListingTheRegisteredOnes) {
+TEST_F(BackendChoiceTest, UnknownBackendIsAArgumentErrorListingTheRegisteredOnes) {
   const std::string message = UsageMessage({"terminal=no-such-lib"});
   EXPECT_NE(message.find("no-such-lib"), std::string::npos) << message;
   for (const auto& b : linalg::BackendRegistry::Instance().backends()) {
@@ -127,7 +128,7 @@ TEST_F(BackendChoiceTest, UnknownBackendIsAUsageErrorListingTheRegisteredOnes) {
   }
 }
 
-TEST_F(BackendChoiceTest, BadSyntaxIsAUsageError) {
+TEST_F(BackendChoiceTest, BadSyntaxIsAArgumentError) {
   EXPECT_NE(UsageMessage({""}), "");
   EXPECT_NE(UsageMessage({"dense-small,"}), "");
   EXPECT_NE(UsageMessage({"=dense-small"}), "");
@@ -136,7 +137,7 @@ TEST_F(BackendChoiceTest, BadSyntaxIsAUsageError) {
   EXPECT_NE(UsageMessage({"dense-small", "dense-small"}), "");
 }
 
-TEST_F(BackendChoiceTest, UnknownGroupIsAUsageErrorListingTheGroups) {
+TEST_F(BackendChoiceTest, UnknownGroupIsAArgumentErrorListingTheGroups) {
   const BackendChoice c = BackendChoice::Parse({"nowhere=dense-small"});
   for (int form = 0; form < 2; ++form) {
     try {
@@ -146,7 +147,7 @@ TEST_F(BackendChoiceTest, UnknownGroupIsAUsageErrorListingTheGroups) {
         c.Validate(system_);
       }
       FAIL() << "no error";
-    } catch (const UsageError& e) {
+    } catch (const ArgumentError& e) {
       const std::string message = e.what();
       EXPECT_NE(message.find("nowhere"), std::string::npos) << message;
       EXPECT_NE(message.find(structural_.front()), std::string::npos) << message;

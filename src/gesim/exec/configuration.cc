@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 
 namespace gesim::exec {
@@ -16,14 +17,14 @@ constexpr const char* kKeySyntax =
     "; a configuration key reads \"E=2 I=1 backend=dense-small gpus=0\", optionally followed by "
     "\"interface=host-solve\"";
 
-// A whole decimal integer >= `min`, or a UsageError naming `what` in `key`.
+// A whole decimal integer >= `min`, or an ArgumentError naming `what` in `key`.
 int ParseCount(const std::string& what, const std::string& value, int min, const std::string& key) {
   errno = 0;
   char* end = nullptr;
   const long v = std::strtol(value.c_str(), &end, 10);
   if (value.empty() || *end != '\0' || errno == ERANGE || v < min || v > INT_MAX) {
-    throw UsageError("configuration '" + key + "': " + what + " must be a whole number >= " +
-                     std::to_string(min) + ", not '" + value + "'" + kKeySyntax);
+    throw ArgumentError("configuration '" + key + "': " + what + " must be a whole number >= " +
+                        std::to_string(min) + ", not '" + value + "'" + kKeySyntax);
   }
   return static_cast<int>(v);
 }
@@ -96,12 +97,12 @@ Configuration Configuration::FromKey(const std::string& key) {
     if (token.back() == ',') token.pop_back();
     const std::size_t eq = token.find('=');
     if (eq == std::string::npos || eq == 0) {
-      throw UsageError("configuration '" + key + "': '" + token + "' is not KEY=VALUE" +
-                       kKeySyntax);
+      throw ArgumentError("configuration '" + key + "': '" + token + "' is not KEY=VALUE" +
+                          kKeySyntax);
     }
     const std::string name = token.substr(0, eq), value = token.substr(eq + 1);
     auto once = [&](bool& seen) {
-      if (seen) throw UsageError("configuration '" + key + "': " + name + " is given twice");
+      if (seen) throw ArgumentError("configuration '" + key + "': " + name + " is given twice");
       seen = true;
     };
     if (name == "E") {
@@ -113,7 +114,7 @@ Configuration Configuration::FromKey(const std::string& key) {
     } else if (name == "backend") {
       once(seen_backend);
       if (value.empty()) {
-        throw UsageError("configuration '" + key + "': the backend is empty" + kKeySyntax);
+        throw ArgumentError("configuration '" + key + "': the backend is empty" + kKeySyntax);
       }
       c.backend = value;
     } else if (name == "gpus") {
@@ -122,16 +123,16 @@ Configuration Configuration::FromKey(const std::string& key) {
     } else if (name == "interface") {
       once(seen_interface);
       if (!ParseGpuInterface(value, &c.gpu_interface)) {
-        throw UsageError("configuration '" + key + "': interface must be device or host-solve, " +
-                         "not '" + value + "'");
+        throw ArgumentError("configuration '" + key +
+                            "': interface must be device or host-solve, " + "not '" + value + "'");
       }
     } else {
-      throw UsageError("configuration '" + key + "': unknown key '" + name + "'" + kKeySyntax);
+      throw ArgumentError("configuration '" + key + "': unknown key '" + name + "'" + kKeySyntax);
     }
   }
   if (!seen_e || !seen_i || !seen_backend || !seen_gpus) {
-    throw UsageError("configuration '" + key + "': E, I, backend and gpus are all needed" +
-                     kKeySyntax);
+    throw ArgumentError("configuration '" + key + "': E, I, backend and gpus are all needed" +
+                        kKeySyntax);
   }
   return c;
 }

@@ -33,7 +33,7 @@ struct Configuration {
   // For people (logs, progress lines): "E=2 I=1 dense-small", then " gpus=G" and the interface
   // when not the default, as Key() but shorter.
   std::string Label() const;
-  // Inverse of Key(); throws UsageError on bad text.
+  // Inverse of Key(); throws ArgumentError on bad text.
   static Configuration FromKey(const std::string& key);
 
   bool operator==(const Configuration&) const = default;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 
 namespace gesim::exec {
@@ -63,7 +64,7 @@ TEST(Configuration, FromKeyAcceptsAnyOrderAndTheCommaSpelling) {
   EXPECT_EQ(c, Make(3, 2, "x", 1, GpuInterface::kHostSolve));
 }
 
-TEST(Configuration, BadKeysAreUsageErrors) {
+TEST(Configuration, BadKeysAreArgumentErrors) {
   for (const std::string bad :
        {"", "E=1", "E=1 I=1 backend=dense-small", "E=0 I=1 backend=dense-small gpus=0",
         "E=1 I=-2 backend=dense-small gpus=0", "E=1 I=1 backend= gpus=0",
@@ -71,11 +72,11 @@ TEST(Configuration, BadKeysAreUsageErrors) {
         "E=1 I=1 backend=dense-small gpus=0 E=2", "E=1 I=1 backend=dense-small gpus=0 T=1",
         "E=1 I=1 backend=dense-small gpus=1 interface=cpu", "E=1 I=1 dense-small gpus=0",
         "E=99999999999 I=1 backend=dense-small gpus=0"}) {
-    EXPECT_THROW(Configuration::FromKey(bad), UsageError) << "'" << bad << "'";
+    EXPECT_THROW(Configuration::FromKey(bad), ArgumentError) << "'" << bad << "'";
   }
   try {
     Configuration::FromKey("E=1 I=1 backend=dense-small gpus=0 T=1");
-  } catch (const UsageError& e) {
+  } catch (const ArgumentError& e) {
     EXPECT_NE(std::string(e.what()).find("'T'"), std::string::npos) << e.what();
   }
 }

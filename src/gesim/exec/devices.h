@@ -19,7 +19,7 @@ int GpuCount();
 // text CUDA does not accept), as the CUDA runtime reads it.
 int VisibleGpus(int driver_gpus, const char* cuda_visible_devices);
 
-// Throws UsageError, saying what to change, when `configuration` cannot run on a machine with
+// Throws ArgumentError, saying what to change, when `configuration` cannot run on a machine with
 // `logical_cores` cores and `machine_gpus` GPUs: E or I below 1, E * I above
 // model::kMaxThreads (always), E * I above the cores (unless `allow_oversubscription`), a
 // negative GPU count, more GPUs than the machine has, or more GPUs

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/model/model.h"
 
@@ -21,7 +22,7 @@ Configuration Threads(int e, int i, int gpus = 0) {
 std::string Refusal(const Configuration& c, int cores, int gpus, bool allow = false) {
   try {
     CheckMachineFits(c, cores, gpus, allow);
-  } catch (const UsageError& e) {
+  } catch (const ArgumentError& e) {
     return e.what();
   }
   return "";

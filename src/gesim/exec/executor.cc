@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/core/machine.h"
 #include "gesim/exec/backend_choice.h"
@@ -100,13 +101,13 @@ ExecutionResult Execute(Workload& workload, const ExecutionOptions& options) {
     on_gpu[g] = RunsOnGpu(info);
     thread_control = thread_control || info.thread_control;
     if (on_gpu[g] && config.gpus == 0) {
-      throw UsageError("configuration '" + config.Key() + "': group '" + groups[g].name +
-                       "' uses " + info.name +
-                       ", which runs on a GPU; set gpus >= 1 or give the group a CPU backend");
+      throw ArgumentError("configuration '" + config.Key() + "': group '" + groups[g].name +
+                          "' uses " + info.name +
+                          ", which runs on a GPU; set gpus >= 1 or give the group a CPU backend");
     }
     if (const std::string why = info.WhyUnavailable(); !why.empty()) {
-      throw UsageError("configuration '" + config.Key() + "': group '" + groups[g].name +
-                       "': " + info.name + " cannot run here: " + why);
+      throw ArgumentError("configuration '" + config.Key() + "': group '" + groups[g].name +
+                          "': " + info.name + " cannot run here: " + why);
     }
   }
   const Schedule schedule = MakeSchedule(groups, on_gpu, config.explicit_threads, config.gpus);

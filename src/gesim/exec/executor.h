@@ -52,7 +52,7 @@ struct ExecutionResult {
 };
 
 // Resolves the configuration's backends for the workload's groups, Prepares the workload,
-// Initialises it and runs the steps. Throws UsageError for a configuration the machine or the
+// Initialises it and runs the steps. Throws ArgumentError for a configuration the machine or the
 // workload cannot run (E * I too high, a GPU count above the GPUs present, a backend that
 // names an unknown group); numerical failures come back in the result.
 ExecutionResult Execute(Workload& workload, const ExecutionOptions& options);

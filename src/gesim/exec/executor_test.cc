@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/core/machine.h"
 #include "gesim/exec/backend_choice.h"
@@ -185,12 +186,12 @@ TEST(Executor, MoreThreadsThanCoresAreRefusedUnlessAllowed) {
   try {
     Execute(workload, o);
     FAIL() << "E = cores + 1 ran";
-  } catch (const UsageError& e) {
+  } catch (const ArgumentError& e) {
     EXPECT_NE(std::string(e.what()).find("logical cores"), std::string::npos) << e.what();
   }
   o.configuration.explicit_threads = 1;
   o.configuration.implicit_threads = cores + 1;
-  EXPECT_THROW(Execute(workload, o), UsageError);
+  EXPECT_THROW(Execute(workload, o), ArgumentError);
   o.allow_oversubscription = true;
   EXPECT_TRUE(Execute(workload, o).ok);
 }
@@ -204,17 +205,17 @@ TEST(Executor, GpusAreRefusedOnAMachineWithoutThem) {
   try {
     Execute(workload, o);
     FAIL() << "gpus = 1 ran without a GPU";
-  } catch (const UsageError& e) {
+  } catch (const ArgumentError& e) {
     EXPECT_NE(std::string(e.what()).find("GPU"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("gpus=0"), std::string::npos) << e.what();
   }
 }
 
-TEST(Executor, AnUnknownGroupOrBackendIsAUsageError) {
+TEST(Executor, AnUnknownGroupOrBackendIsAArgumentError) {
   const kinematics::System system = Stewart(0.01);
   MechanismWorkload workload(system);
-  EXPECT_THROW(Execute(workload, Options(1, 1, "leg9=dense-small", 1)), UsageError);
-  EXPECT_THROW(Execute(workload, Options(1, 1, "no-such-lib", 1)), UsageError);
+  EXPECT_THROW(Execute(workload, Options(1, 1, "leg9=dense-small", 1)), ArgumentError);
+  EXPECT_THROW(Execute(workload, Options(1, 1, "no-such-lib", 1)), ArgumentError);
 }
 
 TEST(Executor, CancelStopsBetweenSteps) {
@@ -472,7 +473,7 @@ TEST(Executor, MoreThanTheThreadLimitIsRefusedBeforeAnythingIsPrepared) {
     try {
       Execute(workload, o);
       ADD_FAILURE() << e << " x " << i << " ran";
-    } catch (const UsageError& error) {
+    } catch (const ArgumentError& error) {
       EXPECT_NE(std::string(error.what()).find("even with oversubscription allowed"),
                 std::string::npos)
           << error.what();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 
 namespace gesim::exec {
@@ -55,14 +56,14 @@ void CheckDag(const std::vector<GroupNode>& groups) {
 Schedule MakeSchedule(const std::vector<GroupNode>& groups, const std::vector<bool>& on_gpu,
                       int explicit_threads, int gpus) {
   CheckDag(groups);
-  if (explicit_threads < 1) throw UsageError("the schedule needs at least one explicit thread");
+  if (explicit_threads < 1) throw ArgumentError("the schedule needs at least one explicit thread");
   if (gpus < 0 || gpus > explicit_threads) {
-    throw UsageError("gpus = " + std::to_string(gpus) + " needs E >= gpus (E = " +
-                     std::to_string(explicit_threads) + "): each GPU is driven by one thread");
+    throw ArgumentError("gpus = " + std::to_string(gpus) + " needs E >= gpus (E = " +
+                        std::to_string(explicit_threads) + "): each GPU is driven by one thread");
   }
   const int n = static_cast<int>(groups.size());
   if (static_cast<int>(on_gpu.size()) != n) {
-    throw UsageError("the schedule needs one device flag per group");
+    throw ArgumentError("the schedule needs one device flag per group");
   }
   Schedule s;
   s.threads_ = explicit_threads;
@@ -75,9 +76,9 @@ Schedule MakeSchedule(const std::vector<GroupNode>& groups, const std::vector<bo
   for (int g = 0; g < n; ++g) {
     if (!on_gpu[g]) continue;
     if (gpus == 0) {
-      throw UsageError("group '" + groups[g].name +
-                       "' has a GPU backend but the configuration has gpus = 0; set gpus >= 1 "
-                       "or choose a CPU backend for it");
+      throw ArgumentError("group '" + groups[g].name +
+                          "' has a GPU backend but the configuration has gpus = 0; set gpus >= 1 "
+                          "or choose a CPU backend for it");
     }
     s.device_[g] = next_device;
     s.thread_[g] = next_device;  // device id = thread index

@@ -53,7 +53,7 @@ class Schedule {
 
 // The schedule of `groups` (checked with CheckDag) over `explicit_threads` threads of which the
 // first `gpus` drive one GPU each; on_gpu[g] says whether group g's backend runs on a GPU.
-// Throws UsageError for explicit_threads < 1, gpus outside 0..explicit_threads, or a GPU group
+// Throws ArgumentError for explicit_threads < 1, gpus outside 0..explicit_threads, or a GPU group
 // when gpus = 0 (naming the group and its backend's device).
 Schedule MakeSchedule(const std::vector<GroupNode>& groups, const std::vector<bool>& on_gpu,
                       int explicit_threads, int gpus);

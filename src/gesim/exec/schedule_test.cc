@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 
 namespace gesim::exec {
@@ -130,10 +131,10 @@ TEST(Schedule, WhenTheGpusTakeEveryThreadCpuGroupsShareThem) {
 
 TEST(Schedule, GpuGroupsWithoutGpusAndGpusWithoutThreadsAreRefused) {
   const auto groups = Star(2);
-  EXPECT_THROW(MakeSchedule(groups, {false, true, false}, 2, 0), UsageError);
-  EXPECT_THROW(MakeSchedule(groups, {false, false, false}, 1, 2), UsageError);
-  EXPECT_THROW(MakeSchedule(groups, {false, false, false}, 0, 0), UsageError);
-  EXPECT_THROW(MakeSchedule(groups, {false, false}, 2, 0), UsageError);
+  EXPECT_THROW(MakeSchedule(groups, {false, true, false}, 2, 0), ArgumentError);
+  EXPECT_THROW(MakeSchedule(groups, {false, false, false}, 1, 2), ArgumentError);
+  EXPECT_THROW(MakeSchedule(groups, {false, false, false}, 0, 0), ArgumentError);
+  EXPECT_THROW(MakeSchedule(groups, {false, false}, 2, 0), ArgumentError);
 }
 
 std::string DagRefusal(const std::vector<GroupNode>& groups) {

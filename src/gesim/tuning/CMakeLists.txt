@@ -1,13 +1,12 @@
-# Execution modes, training, the cost model, the autotuner and the database reports
-# (docs/tuning.md).
+# The sweeps (normal, training, autotuning), the configuration space, the cost model, the
+# autotuner and the database reports (docs/tuning.md).
 find_package(OpenMP COMPONENTS CXX REQUIRED)
 
 gesim_add_library(tuning
                   SOURCES configuration_space.cc cost_model.cc schedule_prediction.cc table.cc
                           report.cc runnable_model.cc run_record.cc machine_fingerprint.cc
                           normal_mode.cc routine_training.cc training_mode.cc step_overhead.cc
-                          autotuner.cc tuning_benchmark.cc recorded_mechanism.cc simple_run.cc
-                          run_memory.cc
+                          autotuner.cc tuning_benchmark.cc
                   DEPS gesim::exec gesim::store gesim::output gesim::synthetic gesim::kinematics
                        gesim::linalg gesim::model gesim::core
                   PRIVATE_DEPS nlohmann_json::nlohmann_json ${OpenMP_CXX_LIBRARIES})
@@ -20,7 +19,6 @@ gesim_add_test(tuning_test
                        table_test.cc report_test.cc runnable_model_test.cc run_record_test.cc
                        machine_fingerprint_test.cc routine_training_test.cc step_overhead_test.cc
                        normal_mode_test.cc training_mode_test.cc autotuner_test.cc
-                       simple_run_test.cc run_memory_test.cc
                DEPS gesim::tuning gesim::mechanisms nlohmann_json::nlohmann_json)
 if(TARGET tuning_test)
   target_compile_definitions(tuning_test PRIVATE

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <map>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/exec/backend_choice.h"
 #include "gesim/exec/schedule.h"
@@ -32,20 +33,19 @@ std::vector<store::TrainingSample> UsableSamples(const store::Database& database
   if (!samples.empty()) return samples;
   std::vector<store::TrainingSample> all = database.TrainingSamples(true);
   if (all.empty()) {
-    throw UsageError(database.path() +
-                     ": no training samples; run the training mode first "
-                     "('gesim run MODEL --mode training --db " +
-                     database.path() + "')");
+    throw ArgumentError(database.path() + ": no training samples; run the training mode first",
+                        "no-training-samples");
   }
   if (!allow_foreign) {
     std::string machines;
     for (const auto& m : database.ForeignMachines()) {
       machines += (machines.empty() ? "" : "; ") + Describe(m);
     }
-    throw UsageError(database.path() + ": the training samples come only from other machines (" +
-                     machines + "), not from this one (" + Describe(this_machine) +
-                     "); their timings would mislead the autotuner. Train here with --mode "
-                     "training, or pass --allow-foreign to use them anyway");
+    // The caller says how to train here or allow them (the CLI: --allow-foreign).
+    throw ArgumentError(database.path() + ": the training samples come only from other machines (" +
+                            machines + "), not from this one (" + Describe(this_machine) +
+                            "); their timings would mislead the autotuner",
+                        "foreign-samples");
   }
   if (used_foreign != nullptr) *used_foreign = true;
   return all;
@@ -77,7 +77,7 @@ std::vector<ConfigurationPrediction> PredictSpace(const RunnableModel& model,
         it = overheads.emplace(key, MeasureStepOverhead(model, c)).first;
       }
       p = PredictConfiguration(shape, c, backends, cost, it->second, gpu, schedule.threads());
-    } catch (const UsageError& e) {
+    } catch (const ArgumentError& e) {
       p.ok = false;
       p.missing = e.what();
     }
@@ -107,10 +107,10 @@ AutotuneOutcome Autotune(const RunnableModel& model, const ConfigurationSpace& s
   if (outcome.predictions.empty() || !outcome.predictions.front().ok) {
     const std::string why =
         outcome.predictions.empty() ? "the space is empty" : outcome.predictions.front().missing;
-    throw UsageError("no configuration of " + model.name() +
-                     " can be predicted from the training samples (" + why +
-                     "); run the training mode on this model first ('gesim run " + model.file() +
-                     " --mode training')");
+    throw ArgumentError("no configuration of " + model.name() +
+                            " can be predicted from the training samples (" + why +
+                            "); run the training mode on this model first",
+                        "unpredictable");
   }
   outcome.chosen = outcome.predictions.front();
   if (!options.run) return outcome;

@@ -45,8 +45,8 @@ struct AutotuneOutcome {
 };
 
 // The samples the autotuner may use: this machine's; else, when only other machines have some,
-// theirs if `allow_foreign`, otherwise UsageError naming them and this machine. UsageError too
-// when there are none at all (run the training mode first).
+// theirs if `allow_foreign`, otherwise ArgumentError "foreign-samples" naming them and this
+// machine; ArgumentError "no-training-samples" when there are none at all.
 std::vector<store::TrainingSample> UsableSamples(const store::Database& database,
                                                  const store::MachineFingerprint& this_machine,
                                                  bool allow_foreign, bool* used_foreign);

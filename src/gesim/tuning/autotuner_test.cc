@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/tuning/machine_fingerprint.h"
 #include "gesim/tuning/training_mode.h"
@@ -99,12 +100,14 @@ TEST(Autotuner, RefusesAnotherMachinesSamplesUnlessAllowed) {
   try {
     Autotune(model, TwoByTwo(m), db, ThisMachineFingerprint(), options);
     FAIL() << "foreign samples were used";
-  } catch (const UsageError& e) {
+  } catch (const ArgumentError& e) {
     const std::string message = e.what();
+    EXPECT_EQ(e.reason(), "foreign-samples");
     EXPECT_NE(message.find("Imaginary CPU 9000"), std::string::npos) << message;
     EXPECT_NE(message.find("elsewhere"), std::string::npos) << message;
     EXPECT_NE(message.find(ThisMachineFingerprint().cpu_model), std::string::npos) << message;
-    EXPECT_NE(message.find("--allow-foreign"), std::string::npos) << message;
+    // The library names the quantity; each application adds its own syntax.
+    EXPECT_EQ(message.find("--allow-foreign"), std::string::npos) << message;
   }
   options.allow_foreign = true;
   const AutotuneOutcome outcome =
@@ -122,7 +125,7 @@ TEST(Autotuner, WithoutSamplesSaysToTrainFirst) {
   try {
     Autotune(model, TwoByTwo(m), db, ThisMachineFingerprint(), AutotuneOptions{});
     FAIL();
-  } catch (const UsageError& e) {
+  } catch (const ArgumentError& e) {
     EXPECT_NE(std::string(e.what()).find("--mode training"), std::string::npos) << e.what();
   }
   // Samples of another backend only: no configuration of this space can be predicted.
@@ -135,7 +138,7 @@ TEST(Autotuner, WithoutSamplesSaysToTrainFirst) {
   try {
     Autotune(model, TwoByTwo(m), db, ThisMachineFingerprint(), AutotuneOptions{});
     FAIL();
-  } catch (const UsageError& e) {
+  } catch (const ArgumentError& e) {
     EXPECT_NE(std::string(e.what()).find("no training samples for"), std::string::npos) << e.what();
   }
 }

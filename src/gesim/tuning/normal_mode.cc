@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/exec/executor.h"
 #include "gesim/tuning/run_record.h"
@@ -78,7 +79,7 @@ SweepOutcome RunNormalSweep(const RunnableModel& model, const ConfigurationSpace
           break;
         }
         record = MakeRunRecord(model, result, "normal", outcome.sweep, rep);
-      } catch (const UsageError& e) {
+      } catch (const ArgumentError& e) {
         record = MakeRefusedRunRecord(model, configuration, "normal", outcome.sweep, rep, e.what());
       } catch (const InputError& e) {  // a backend that cannot serve a group
         record = MakeRefusedRunRecord(model, configuration, "normal", outcome.sweep, rep, e.what());

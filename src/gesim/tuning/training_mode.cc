@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/exec/backend_choice.h"
 #include "gesim/exec/executor.h"
@@ -163,7 +164,7 @@ TrainingOutcome RunTraining(const RunnableModel& model, const ConfigurationSpace
         run.steps = job.steps;
         run.cancel = options.cancel;
         result = exec::Execute(*workload, run);
-      } catch (const UsageError& e) {
+      } catch (const ArgumentError& e) {
         result.ok = false;
         result.failure = e.what();
       }

@@ -4,8 +4,8 @@
 // database a finished run is stored (one transaction); a cancelled one is not, so the database
 // holds only complete runs. `gesim run --mode simple` and gesim-studio's Execute both call
 // RunSimple; what they print or show comes from the callbacks and the outcome.
-#ifndef GESIM_TUNING_SIMPLE_RUN_H_
-#define GESIM_TUNING_SIMPLE_RUN_H_
+#ifndef GESIM_RUN_SIMPLE_RUN_H_
+#define GESIM_RUN_SIMPLE_RUN_H_
 
 #include <atomic>
 #include <functional>
@@ -18,7 +18,7 @@
 #include "gesim/exec/executor.h"
 #include "gesim/tuning/runnable_model.h"
 
-namespace gesim::tuning {
+namespace gesim::run {
 
 // A failed step, as the progress reporter writes it.
 struct SimpleRunFailure {
@@ -74,16 +74,16 @@ struct SimpleChoices {
 };
 
 // The configuration of a simple run: `choices`, else the config section's threads, backend,
-// GPUs and GPU interface (1x1, dense-small, 0 and device when unset). Throws UsageError for a
+// GPUs and GPU interface (1x1, dense-small, 0 and device when unset). Throws ArgumentError for a
 // backend that names a group the model lacks.
-exec::Configuration SimpleConfiguration(const RunnableModel& model,
+exec::Configuration SimpleConfiguration(const tuning::RunnableModel& model,
                                         const SimpleChoices& choices = {});
 
 // Runs `model` once. Throws InputError when the folder cannot be made, Error when the
-// trajectory would not fit in memory, UsageError for a configuration this machine cannot run;
+// trajectory would not fit in memory, ArgumentError for a configuration this machine cannot run;
 // numerical failures and cancels come back in the outcome.
-SimpleRunOutcome RunSimple(const RunnableModel& model, const SimpleRunOptions& options);
+SimpleRunOutcome RunSimple(const tuning::RunnableModel& model, const SimpleRunOptions& options);
 
-}  // namespace gesim::tuning
+}  // namespace gesim::run
 
-#endif  // GESIM_TUNING_SIMPLE_RUN_H_
+#endif  // GESIM_RUN_SIMPLE_RUN_H_

@@ -4,8 +4,8 @@
 // step's status and the run goes on from the last iterate. `after_initialise` runs once the
 // assembly at t = 0 is done (the trajectory's first row); step_status() is the status of the
 // step just finished (the first failed group of it, in DAG order), for the statistics.
-#ifndef GESIM_TUNING_RECORDED_MECHANISM_H_
-#define GESIM_TUNING_RECORDED_MECHANISM_H_
+#ifndef GESIM_RUN_RECORDED_MECHANISM_H_
+#define GESIM_RUN_RECORDED_MECHANISM_H_
 
 #include <functional>
 #include <string>
@@ -15,7 +15,7 @@
 #include "gesim/kinematics/simulation.h"
 #include "gesim/kinematics/system.h"
 
-namespace gesim::tuning {
+namespace gesim::run {
 
 class RecordedMechanism final : public exec::Workload {
  public:
@@ -52,6 +52,6 @@ class RecordedMechanism final : public exec::Workload {
   kinematics::StepStatus stopped_;
 };
 
-}  // namespace gesim::tuning
+}  // namespace gesim::run
 
-#endif  // GESIM_TUNING_RECORDED_MECHANISM_H_
+#endif  // GESIM_RUN_RECORDED_MECHANISM_H_

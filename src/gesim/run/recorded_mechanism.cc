@@ -1,6 +1,6 @@
-#include "gesim/tuning/recorded_mechanism.h"
+#include "gesim/run/recorded_mechanism.h"
 
-namespace gesim::tuning {
+namespace gesim::run {
 
 RecordedMechanism::RecordedMechanism(const kinematics::System& system, bool stop_on_failure)
     : inner_(system), stop_(stop_on_failure) {}
@@ -39,4 +39,4 @@ kinematics::StepStatus RecordedMechanism::stop_status() const {
 
 std::string RecordedMechanism::FailureMessage() const { return inner_.FailureMessage(); }
 
-}  // namespace gesim::tuning
+}  // namespace gesim::run

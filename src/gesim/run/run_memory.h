@@ -3,15 +3,16 @@
 // cannot fit the machine (docs/reliability.md, "Memory"). A synthetic scenario of
 // dimT = dimSG = 20000 and numSG = 50 wants some 800 GB; without this it grew until it ran out
 // of memory or the kernel killed it.
-#ifndef GESIM_TUNING_RUN_MEMORY_H_
-#define GESIM_TUNING_RUN_MEMORY_H_
+#ifndef GESIM_RUN_RUN_MEMORY_H_
+#define GESIM_RUN_RUN_MEMORY_H_
 
 #include <string>
 
+#include "gesim/core/error.h"
 #include "gesim/exec/configuration.h"
 #include "gesim/tuning/runnable_model.h"
 
-namespace gesim::tuning {
+namespace gesim::run {
 
 // Bytes, summed over the groups (doubles, so that no product of dimensions overflows).
 struct MemoryEstimate {
@@ -41,7 +42,8 @@ inline constexpr double kPackingBytesPerThread = 16.0 * 1024 * 1024;
 
 // The estimate of `model` run with `configuration`'s E x I threads (its backend does not change
 // it: every factorisation counts as dense).
-MemoryEstimate EstimateMemory(const RunnableModel& model, const exec::Configuration& configuration);
+MemoryEstimate EstimateMemory(const tuning::RunnableModel& model,
+                              const exec::Configuration& configuration);
 
 // The memory a run may use on this machine: MemTotal of /proc/meminfo (else the physical pages
 // sysconf reports), or the control group's memory.max when that is lower. 0 when unknown.
@@ -56,13 +58,21 @@ std::string Describe(const MemoryEstimate& estimate);
 
 // Empty when the run fits in `available` bytes (or `available` is 0: unknown); else why not,
 // naming the quantities and what to lower.
-std::string MemoryRefusal(const RunnableModel& model, const MemoryEstimate& estimate,
+std::string MemoryRefusal(const tuning::RunnableModel& model, const MemoryEstimate& estimate,
                           double available);
 
-// Throws Error (naming the model's file and MemoryRefusal's reason) when the run does not fit
-// MachineMemoryBytes(), unless `allow_large`. Before anything of the run is allocated.
-void CheckMemoryFits(const RunnableModel& model, const MemoryEstimate& estimate, bool allow_large);
+// A run that does not fit this machine's memory (MemoryRefusal's reason, after the model's
+// file); the caller lifts it by allowing large runs (the CLI's --allow-large).
+class MemoryRefusalError : public Error {
+ public:
+  using Error::Error;
+};
 
-}  // namespace gesim::tuning
+// Throws MemoryRefusalError (naming the model's file and MemoryRefusal's reason) when the run does
+// not fit MachineMemoryBytes(), unless `allow_large`. Before anything of the run is allocated.
+void CheckMemoryFits(const tuning::RunnableModel& model, const MemoryEstimate& estimate,
+                     bool allow_large);
 
-#endif  // GESIM_TUNING_RUN_MEMORY_H_
+}  // namespace gesim::run
+
+#endif  // GESIM_RUN_RUN_MEMORY_H_

@@ -1,4 +1,4 @@
-#include "gesim/tuning/simple_run.h"
+#include "gesim/run/simple_run.h"
 
 #include <algorithm>
 #include <chrono>
@@ -16,16 +16,16 @@
 #include "gesim/output/run_statistics.h"
 #include "gesim/output/run_summary.h"
 #include "gesim/output/trajectory_recorder.h"
+#include "gesim/run/recorded_mechanism.h"
 #include "gesim/store/database.h"
 #include "gesim/tuning/machine_fingerprint.h"
-#include "gesim/tuning/recorded_mechanism.h"
 #include "gesim/tuning/run_record.h"
 
 #ifndef GESIM_BUILD_TYPE
 #define GESIM_BUILD_TYPE "unknown"
 #endif
 
-namespace gesim::tuning {
+namespace gesim::run {
 
 namespace {
 
@@ -49,16 +49,16 @@ void CreateFolder(const std::string& dir) {
 }
 
 // Only a run that was not cancelled is stored: the database keeps complete runs.
-bool Store(const RunnableModel& model, const exec::ExecutionResult& result,
+bool Store(const tuning::RunnableModel& model, const exec::ExecutionResult& result,
            const SimpleRunOptions& options) {
   if (options.database.empty() || result.cancelled) return false;
-  store::Database db = store::Database::Open(options.database, ThisMachineFingerprint());
+  store::Database db = store::Database::Open(options.database, tuning::ThisMachineFingerprint());
   db.StoreModel(model.record());
-  db.InsertRun(MakeRunRecord(model, result, "simple", "", 0));
+  db.InsertRun(tuning::MakeRunRecord(model, result, "simple", "", 0));
   return true;
 }
 
-SimpleRunOutcome RunMechanism(const RunnableModel& model, const SimpleRunOptions& options) {
+SimpleRunOutcome RunMechanism(const tuning::RunnableModel& model, const SimpleRunOptions& options) {
   const kinematics::System& system = *model.system();
   const std::string& file = model.file();
   const std::string& dir = options.out_dir;
@@ -172,7 +172,7 @@ SimpleRunOutcome RunMechanism(const RunnableModel& model, const SimpleRunOptions
 
 // summary.json of a synthetic run: the scenario, per group its matrices, backend and routine
 // timings, the configuration and the machine (docs/cli.md).
-std::string SyntheticSummary(const RunnableModel& model, const SimpleRunOptions& options,
+std::string SyntheticSummary(const tuning::RunnableModel& model, const SimpleRunOptions& options,
                              const exec::ExecutionResult& r, const std::string& status) {
   using nlohmann::ordered_json;
   const synthetic::SyntheticSystem& system = *model.synthetic_system();
@@ -252,7 +252,7 @@ std::string SyntheticSummary(const RunnableModel& model, const SimpleRunOptions&
   return out.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
 }
 
-SimpleRunOutcome RunSynthetic(const RunnableModel& model, const SimpleRunOptions& options) {
+SimpleRunOutcome RunSynthetic(const tuning::RunnableModel& model, const SimpleRunOptions& options) {
   const std::string summary_path =
       (std::filesystem::path(options.out_dir) / "summary.json").string();
   CreateFolder(options.out_dir);
@@ -296,7 +296,8 @@ SimpleRunOutcome RunSynthetic(const RunnableModel& model, const SimpleRunOptions
 
 }  // namespace
 
-exec::Configuration SimpleConfiguration(const RunnableModel& model, const SimpleChoices& choices) {
+exec::Configuration SimpleConfiguration(const tuning::RunnableModel& model,
+                                        const SimpleChoices& choices) {
   const model::RunConfig& config = model.model().config;
   exec::Configuration c;
   c.explicit_threads =
@@ -320,8 +321,8 @@ exec::Configuration SimpleConfiguration(const RunnableModel& model, const Simple
   return c;
 }
 
-SimpleRunOutcome RunSimple(const RunnableModel& model, const SimpleRunOptions& options) {
+SimpleRunOutcome RunSimple(const tuning::RunnableModel& model, const SimpleRunOptions& options) {
   return model.synthetic() ? RunSynthetic(model, options) : RunMechanism(model, options);
 }
 
-}  // namespace gesim::tuning
+}  // namespace gesim::run

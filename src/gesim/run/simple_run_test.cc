@@ -1,4 +1,4 @@
-#include "gesim/tuning/simple_run.h"
+#include "gesim/run/simple_run.h"
 
 #include <gtest/gtest.h>
 
@@ -7,15 +7,20 @@
 #include <fstream>
 #include <string>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/tuning/machine_fingerprint.h"
 #include "gesim/tuning/tuning_test_support.h"
 
-namespace gesim::tuning {
+namespace gesim::run {
 namespace {
 
+using tuning::FreshTestFolder;
+using tuning::RunnableModel;
+using tuning::TinyScenario;
+
 std::size_t StoredRuns(const std::string& path) {
-  store::Database db = store::Database::Open(path, ThisMachineFingerprint());
+  store::Database db = store::Database::Open(path, tuning::ThisMachineFingerprint());
   return db.Runs({}).size();
 }
 
@@ -126,8 +131,8 @@ TEST(SimpleRun, TheConfigurationIsTheConfigSectionsUnlessTheCallerChooses) {
   EXPECT_EQ(chosen.gpu_interface, exec::GpuInterface::kDevice);
 
   choices.backends = {"nosuchgroup=dense-small"};
-  EXPECT_THROW(SimpleConfiguration(model, choices), UsageError);
+  EXPECT_THROW(SimpleConfiguration(model, choices), ArgumentError);
 }
 
 }  // namespace
-}  // namespace gesim::tuning
+}  // namespace gesim::run

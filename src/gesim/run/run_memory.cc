@@ -1,4 +1,4 @@
-#include "gesim/tuning/run_memory.h"
+#include "gesim/run/run_memory.h"
 
 #include <unistd.h>
 
@@ -14,7 +14,7 @@
 #include "gesim/output/trajectory_recorder.h"
 #include "gesim/synthetic/pattern.h"
 
-namespace gesim::tuning {
+namespace gesim::run {
 
 namespace {
 
@@ -72,7 +72,7 @@ std::string Plural(int count, const char* word) {
 
 }  // namespace
 
-MemoryEstimate EstimateMemory(const RunnableModel& model,
+MemoryEstimate EstimateMemory(const tuning::RunnableModel& model,
                               const exec::Configuration& configuration) {
   MemoryEstimate e;
   e.steps = model.step_count();
@@ -134,7 +134,8 @@ std::string Describe(const MemoryEstimate& e) {
          FormatBytes(e.thread_stacks) + ")";
 }
 
-std::string MemoryRefusal(const RunnableModel& model, const MemoryEstimate& e, double available) {
+std::string MemoryRefusal(const tuning::RunnableModel& model, const MemoryEstimate& e,
+                          double available) {
   if (available <= 0.0 || e.total() <= available) return "";
   std::string what;
   if (e.thread_stacks >= e.matrices + e.factorisations + e.trajectory) {
@@ -155,10 +156,11 @@ std::string MemoryRefusal(const RunnableModel& model, const MemoryEstimate& e, d
          ", or allow large runs explicitly to try anyway";
 }
 
-void CheckMemoryFits(const RunnableModel& model, const MemoryEstimate& estimate, bool allow_large) {
+void CheckMemoryFits(const tuning::RunnableModel& model, const MemoryEstimate& estimate,
+                     bool allow_large) {
   if (allow_large) return;
   const std::string why = MemoryRefusal(model, estimate, MachineMemoryBytes());
-  if (!why.empty()) throw Error(model.file() + ": " + why);
+  if (!why.empty()) throw MemoryRefusalError(model.file() + ": " + why);
 }
 
-}  // namespace gesim::tuning
+}  // namespace gesim::run

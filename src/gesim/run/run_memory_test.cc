@@ -1,4 +1,4 @@
-#include "gesim/tuning/run_memory.h"
+#include "gesim/run/run_memory.h"
 
 #include <gtest/gtest.h>
 #include <malloc.h>
@@ -10,8 +10,12 @@
 #include "gesim/output/trajectory_recorder.h"
 #include "gesim/tuning/tuning_test_support.h"
 
-namespace gesim::tuning {
+namespace gesim::run {
 namespace {
+
+using tuning::FreshTestFolder;
+using tuning::RunnableModel;
+using tuning::TinyScenario;
 
 exec::Configuration Threads(int e, int i) {
   exec::Configuration c;
@@ -35,7 +39,7 @@ double HeapBytes() {
 
 // What preparing and initialising the workload really allocates (its matrices, the solvers'
 // analyses and factorisations), measured, not computed.
-double AllocatedByARun(const RunnableModel& model) {
+double AllocatedByARun(const tuning::RunnableModel& model) {
   const double before = HeapBytes();
   const auto workload = model.MakeWorkload();
   workload->Prepare(std::vector<std::string>(model.groups().size(), "dense-small"), 1, {});
@@ -165,4 +169,4 @@ TEST(RunMemory, BytesAreWrittenForPeople) {
 }
 
 }  // namespace
-}  // namespace gesim::tuning
+}  // namespace gesim::run

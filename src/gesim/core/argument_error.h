@@ -1,0 +1,30 @@
+// The library's error for a value the caller passed that is invalid: an unknown name, a count out
+// of range, a configuration this machine cannot run, a choice the caller has to make explicitly.
+// The message names the quantity, never an application's syntax; `reason` is a short
+// machine-readable token ("foreign-samples", "backend-choice", "unknown-mode"; "" when the
+// message says all) by which each application adds its own advice (the CLI its flags, the studio
+// its wording). The CLI maps it to exit code 2, as its own UsageError (core/error.h), which only
+// the command line and the modules it drives directly (mechanisms, output) throw.
+#ifndef GESIM_CORE_ARGUMENT_ERROR_H_
+#define GESIM_CORE_ARGUMENT_ERROR_H_
+
+#include <string>
+#include <utility>
+
+#include "gesim/core/error.h"
+
+namespace gesim {
+
+class ArgumentError : public Error {
+ public:
+  explicit ArgumentError(const std::string& message, std::string reason = "")
+      : Error(message), reason_(std::move(reason)) {}
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string reason_;
+};
+
+}  // namespace gesim
+
+#endif  // GESIM_CORE_ARGUMENT_ERROR_H_
