@@ -126,7 +126,9 @@ TEST(Autotuner, WithoutSamplesSaysToTrainFirst) {
     Autotune(model, TwoByTwo(m), db, ThisMachineFingerprint(), AutotuneOptions{});
     FAIL();
   } catch (const ArgumentError& e) {
-    EXPECT_NE(std::string(e.what()).find("--mode training"), std::string::npos) << e.what();
+    EXPECT_EQ(e.reason(), "no-training-samples");
+    EXPECT_NE(std::string(e.what()).find("run the training mode first"), std::string::npos)
+        << e.what();
   }
   // Samples of another backend only: no configuration of this space can be predicted.
   store::TrainingSample s;
@@ -139,6 +141,7 @@ TEST(Autotuner, WithoutSamplesSaysToTrainFirst) {
     Autotune(model, TwoByTwo(m), db, ThisMachineFingerprint(), AutotuneOptions{});
     FAIL();
   } catch (const ArgumentError& e) {
+    EXPECT_EQ(e.reason(), "unpredictable");
     EXPECT_NE(std::string(e.what()).find("no training samples for"), std::string::npos) << e.what();
   }
 }
