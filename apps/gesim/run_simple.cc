@@ -9,8 +9,8 @@
 #include <system_error>
 
 #include "exit_codes.h"
-#include "gesim/core/atomic_file.h"
 #include "gesim/core/argument_error.h"
+#include "gesim/core/atomic_file.h"
 #include "gesim/core/error.h"
 #include "gesim/output/progress.h"
 #include "gesim/run/run.h"
