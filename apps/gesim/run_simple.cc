@@ -36,6 +36,15 @@ void RemoveResults(const std::string& dir) {
   }
 }
 
+// Replaces `end` at the end of `text` by `with`; false when `text` does not end so.
+bool ReplaceEnd(std::string* text, const std::string& end, const std::string& with) {
+  if (text->size() < end.size() || text->compare(text->size() - end.size(), end.size(), end) != 0) {
+    return false;
+  }
+  *text = text->substr(0, text->size() - end.size()) + with;
+  return true;
+}
+
 std::string Where(const run::RunPlan& plan) {
   return plan.database.empty() ? std::string() : "; stored in " + plan.database;
 }
@@ -70,9 +79,23 @@ int RunSimple(const tuning::RunnableModel& model, const run::PreparedRun& prepar
   } catch (const UsageError&) {
     progress.Done("error", steps_done, 0, Seconds(start));
     throw;
-  } catch (...) {
+  } catch (const Error& e) {
     RemoveResults(plan.out_dir);
     // The event stream still ends with its `done`; the error goes to stderr from main.
+    progress.Done("error", steps_done, 0, Seconds(start));
+    // The library's advice in this command's options.
+    std::string text = e.what();
+    if (ReplaceEnd(&text, run::kOutFolderAdvice, "choose another with --out DIR")) {
+      throw InputError(text);
+    }
+    if (ReplaceEnd(&text, run::kTrajectoryAdvice,
+                   "write only the outputs (--set trajectory=outputs), or fewer steps (--set "
+                   "tIncr=...)")) {
+      throw Error(text);
+    }
+    throw;
+  } catch (...) {
+    RemoveResults(plan.out_dir);
     progress.Done("error", steps_done, 0, Seconds(start));
     throw;
   }

@@ -43,8 +43,8 @@ void CreateFolder(const std::string& dir) {
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir)) {
     throw InputError(dir + ": cannot create the output folder: " +
-                     (ec ? ec.message() : std::string("a file of that name exists")) +
-                     "; choose another with --out DIR");
+                     (ec ? ec.message() : std::string("a file of that name exists")) + "; " +
+                     kOutFolderAdvice);
   }
 }
 
@@ -74,8 +74,7 @@ SimpleRunOutcome RunMechanism(const tuning::RunnableModel& model, const SimpleRu
     const double bytes = 8.0 * (steps + 1.0) * probe.columns();
     if (bytes > kMaxTrajectoryBytes) {
       throw Error(file + ": the trajectory would take " + std::to_string(bytes / 1e9) +
-                  " GB of memory; write only the outputs (--set trajectory=outputs), or fewer "
-                  "steps (--set tIncr=...)");
+                  " GB of memory; " + kTrajectoryAdvice);
     }
   }
   output::TrajectoryRecorder recorder(system, steps);

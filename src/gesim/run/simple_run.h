@@ -20,6 +20,12 @@
 
 namespace gesim::run {
 
+// How the simple mode's refusals end, naming the quantities: an application that has options
+// for them says so in its own words instead (the CLI: "--out DIR", "--set trajectory=outputs").
+inline constexpr const char* kOutFolderAdvice = "choose another results folder";
+inline constexpr const char* kTrajectoryAdvice =
+    "write only the outputs (trajectory: outputs), or fewer steps (a larger tIncr)";
+
 // A failed step, as the progress reporter writes it.
 struct SimpleRunFailure {
   int step = 0;

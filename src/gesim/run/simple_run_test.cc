@@ -107,6 +107,23 @@ TEST(SimpleRun, ACancelledRunIsNotStoredAndLeavesNoTrajectory) {
   EXPECT_EQ(StoredRuns(options.database), 1u);  // the first run only
 }
 
+TEST(SimpleRun, AFolderThatCannotBeMadeIsNamedWithoutAnApplicationsOption) {
+  const std::string folder = FreshTestFolder();
+  std::ofstream(folder + "/taken") << "a file, not a folder";
+  const RunnableModel model = RunnableModel::Compile(TinyScenario(), folder + "/t.yaml");
+  SimpleRunOptions options;
+  options.out_dir = folder + "/taken";
+  try {
+    RunSimple(model, options);
+    FAIL() << "the run went ahead";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("cannot create the output folder"), std::string::npos) << message;
+    EXPECT_NE(message.find(kOutFolderAdvice), std::string::npos) << message;
+    EXPECT_EQ(message.find("--out"), std::string::npos) << message;
+  }
+}
+
 TEST(SimpleRun, TheConfigurationIsTheConfigSectionsUnlessTheCallerChooses) {
   model::Model m = TinyScenario();
   m.config.explicit_threads = 2;
