@@ -24,9 +24,9 @@ target_link_libraries(gesim_studio_widgets PUBLIC Qt6::Charts gesim::store gesim
 # Editing actions, element selection and the view-state file (docs/studio.md, "Editing actions").
 target_sources(gesim_studio_widgets PRIVATE model_actions.cc element_text.cc element_dialog.cc
                                             view_state.cc)
-# Execution: runs on a worker thread through the tuning module (docs/studio.md, "Execution").
+# Execution: runs on a worker thread through the run facade (docs/studio.md, "Execution").
 target_sources(gesim_studio_widgets PRIVATE run_worker.cc execution_panel.cc)
-target_link_libraries(gesim_studio_widgets PUBLIC gesim::tuning)
+target_link_libraries(gesim_studio_widgets PUBLIC gesim::run gesim::tuning)
 set_target_properties(gesim_studio_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(gesim_studio_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gesim_studio_widgets

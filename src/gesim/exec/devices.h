@@ -15,7 +15,7 @@ namespace gesim::exec {
 // callers ask only when a configuration wants GPUs.
 int GpuCount();
 
-// Throws UsageError, saying what to change, when `configuration` cannot run on a machine with
+// Throws ArgumentError, saying what to change, when `configuration` cannot run on a machine with
 // `logical_cores` cores and `machine_gpus` GPUs: E or I below 1, E * I above
 // model::kMaxThreads (always), E * I above the cores (unless `allow_oversubscription`), a
 // negative GPU count, more GPUs than the machine has, or more GPUs

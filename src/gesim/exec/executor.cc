@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/clock.h"
 #include "gesim/core/error.h"
 #include "gesim/core/machine.h"
@@ -77,7 +78,7 @@ struct GroupBackends {
   bool thread_control = false;
 };
 
-// Resolves the configuration's backend text for `groups`; throws UsageError for a GPU backend
+// Resolves the configuration's backend text for `groups`; throws ArgumentError for a GPU backend
 // under gpus = 0 or a backend that cannot run on this machine.
 GroupBackends ResolveBackends(const std::vector<GroupNode>& groups, const Configuration& config) {
   const BackendChoice choice = BackendChoice::Parse({config.backend});
@@ -97,13 +98,13 @@ GroupBackends ResolveBackends(const std::vector<GroupNode>& groups, const Config
     out.on_gpu[g] = RunsOnGpu(info);
     out.thread_control = out.thread_control || info.thread_control;
     if (out.on_gpu[g] && config.gpus == 0) {
-      throw UsageError("configuration '" + config.Key() + "': group '" + groups[g].name +
-                       "' uses " + info.name +
-                       ", which runs on a GPU; set gpus >= 1 or give the group a CPU backend");
+      throw ArgumentError("configuration '" + config.Key() + "': group '" + groups[g].name +
+                          "' uses " + info.name +
+                          ", which runs on a GPU; set gpus >= 1 or give the group a CPU backend");
     }
     if (const std::string why = info.WhyUnavailable(); !why.empty()) {
-      throw UsageError("configuration '" + config.Key() + "': group '" + groups[g].name +
-                       "': " + info.name + " cannot run here: " + why);
+      throw ArgumentError("configuration '" + config.Key() + "': group '" + groups[g].name +
+                          "': " + info.name + " cannot run here: " + why);
     }
   }
   return out;
