@@ -34,93 +34,44 @@ int GroupGraph::Find(const std::string& name) const {
   return -1;
 }
 
+namespace {
+
+// The groups a run would solve: the written ones, a scenario's default DAG, or a mechanism's
+// automatic decomposition, drawn but not written (its groups are no elements until Decompose
+// writes them). A mechanism that does not decompose yet (being built, or structurally singular,
+// which the check reports) is drawn as its one global group.
+model::GroupResolution ResolveDrawnGroups(const model::Model& m) {
+  if (m.is_synthetic() || !m.groups.empty()) return model::ResolveGroups(m);
+  try {
+    const kinematics::Decomposition d = kinematics::Decompose(m);
+    return model::ResolveGroupList(m, {d.groups, d.connections, /*implicit=*/true});
+  } catch (const std::exception&) {
+    return model::ResolveGroups(m);
+  }
+}
+
+}  // namespace
+
 GroupGraph GroupGraphOf(const model::Model& m) {
+  const model::GroupResolution r = ResolveDrawnGroups(m);
   GroupGraph g;
-  if (m.is_synthetic()) {
-    const auto& s = *m.scenario;
-    if (m.groups.empty()) {
-      GroupNode t;
-      t.name = "T";
-      t.size = s.dim_t;
-      t.sparsity = s.sparsity;
-      t.routines = s.routines;
-      t.implicit = true;
-      g.nodes.push_back(t);
-      for (int k = 1; k <= s.num_sg; ++k) {
-        GroupNode sg = t;
-        sg.name = "SG" + std::to_string(k);
-        sg.size = s.dim_sg;
-        g.nodes.push_back(sg);
-        g.edges.emplace_back(0, k);
-      }
-      return g;
-    }
-  }
-  if (m.groups.empty() && !m.is_synthetic()) {
-    // What a run solves: the automatic decomposition, drawn but not written (its groups are no
-    // elements until Decompose writes them). A model that does not decompose yet (being built,
-    // or structurally singular, which the check reports) is drawn as one group of everything.
-    try {
-      const kinematics::Decomposition d = kinematics::Decompose(m);
-      for (const auto& group : d.groups) {
-        GroupNode node;
-        node.name = group.name;
-        node.unknowns = group.unknowns;
-        node.equations = group.equations;
-        node.implicit = true;
-        FillMechanismCounts(m, node);
-        g.nodes.push_back(node);
-      }
-      for (const auto& c : d.connections) g.edges.emplace_back(g.Find(c.from), g.Find(c.to));
-      return g;
-    } catch (const std::exception&) {
-      g.nodes.clear();
-      g.edges.clear();
-    }
-    GroupNode global;
-    global.name = "global";
-    global.implicit = true;
-    for (const auto& p : m.points) {
-      if (!p.fixed) global.unknowns.push_back(p.name);
-    }
-    for (const auto& v : m.vectors) {
-      if (!v.fixed) global.unknowns.push_back(v.name);
-    }
-    for (const auto& c : m.constraints) global.equations.push_back(c.name);
-    for (const auto& d : m.drivers) global.equations.push_back(d.name);
-    FillMechanismCounts(m, global);
-    g.nodes.push_back(global);
-    return g;
-  }
-  for (const auto& group : m.groups) {
+  g.nodes.reserve(r.definitions.size());
+  for (size_t i = 0; i < r.definitions.size(); ++i) {
+    const model::Group& def = r.definitions[i];
     GroupNode node;
-    node.name = group.name;
-    node.unknowns = group.unknowns;
-    node.equations = group.equations;
+    static_cast<model::ResolvedGroup&>(node) = r.groups[r.position[i]];
+    for (int& p : node.predecessors) p = r.source[p];  // resolved order -> file order
+    std::sort(node.predecessors.begin(), node.predecessors.end());
+    node.unknowns = def.unknowns;
+    node.equations = def.equations;
     if (m.is_synthetic()) {
-      node.size = group.size;
-      node.sparsity = group.sparsity < 0 ? m.scenario->sparsity : group.sparsity;
       node.routines = m.scenario->routines;
     } else {
       FillMechanismCounts(m, node);
     }
-    g.nodes.push_back(node);
+    g.nodes.push_back(std::move(node));
   }
-  for (const auto& c : m.connections) {
-    const int from = g.Find(c.from);
-    const int to = g.Find(c.to);
-    if (from >= 0 && to >= 0) g.edges.emplace_back(from, to);
-  }
-  if (m.is_synthetic()) {
-    // Size 0 means dimT for a group without predecessors and dimSG for the others.
-    for (size_t i = 0; i < g.nodes.size(); ++i) {
-      if (g.nodes[i].size != 0) continue;
-      const bool terminal = std::none_of(g.edges.begin(), g.edges.end(), [i](const auto& e) {
-        return e.second == static_cast<int>(i);
-      });
-      g.nodes[i].size = terminal ? m.scenario->dim_t : m.scenario->dim_sg;
-    }
-  }
+  for (const model::GroupEdge& e : r.edges) g.edges.emplace_back(e.from, e.to);
   return g;
 }
 

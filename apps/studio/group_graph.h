@@ -10,25 +10,25 @@
 #include <utility>
 #include <vector>
 
+#include "gesim/model/group_resolution.h"
 #include "gesim/model/model.h"
 
 namespace gesim::studio {
 
-struct GroupNode {
-  std::string name;
+// A drawn group: the resolved record (model::ResolveGroups; its `predecessors` index nodes here,
+// as edges do) and what the work area shows of it.
+struct GroupNode : model::ResolvedGroup {
   std::vector<std::string> unknowns;   // mechanism: points and vectors it owns
   std::vector<std::string> equations;  // mechanism: constraints and drivers it owns
   int coordinates = 0;                 // mechanism: scalar unknowns (dimension per point/vector)
   int equation_count = 0;              // mechanism: scalar equations
-  int size = 0;                        // scenario: matrix dimension (dimT or dimSG when 0)
-  int sparsity = 0;                    // scenario: percentage of zeros
   std::vector<std::string> routines;   // scenario: the basic routines it runs
-  bool implicit = false;  // not written in the file (automatic or global groups, default DAG)
 };
 
 struct GroupGraph {
-  std::vector<GroupNode> nodes;
-  std::vector<std::pair<int, int>> edges;   // indices into nodes; unknown names are left out
+  std::vector<GroupNode> nodes;             // in file order (size and sparsity resolved)
+  std::vector<std::pair<int, int>> edges;   // indices into nodes, each pair once; connections
+                                            // naming no group are left out
   int Find(const std::string& name) const;  // -1 when absent
 };
 

@@ -10,6 +10,7 @@
 #include "gesim/core/error.h"
 #include "gesim/kinematics/decomposition.h"
 #include "gesim/model/expression.h"
+#include "gesim/model/group_resolution.h"
 #include "gesim/model/model_reader.h"
 #include "gesim/model/model_writer.h"
 
@@ -225,19 +226,11 @@ std::vector<std::string> ParameterUsers(const Model& m, const std::string& name)
 // scenario's sparsity), so that adding or removing one group keeps the others.
 Model WithWrittenScenarioDag(const Model& m) {
   if (!m.is_synthetic() || !m.groups.empty()) return m;
+  model::GroupList dag = model::EffectiveGroups(m);
   Model out = m;
-  model::Group t;
-  t.name = "T";
-  out.groups.push_back(t);
-  for (int k = 1; k <= m.scenario->num_sg; ++k) {
-    model::Group sg;
-    sg.name = "SG" + std::to_string(k);
-    out.groups.push_back(sg);
-    model::Connection c;
-    c.from = "T";
-    c.to = sg.name;
-    out.connections.push_back(c);
-  }
+  out.groups = std::move(dag.groups);
+  out.connections = std::move(dag.connections);
+  for (model::Group& g : out.groups) g.where = {};  // new elements: no place in the file yet
   return out;
 }
 

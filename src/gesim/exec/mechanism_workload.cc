@@ -13,17 +13,12 @@ std::vector<GroupNode> GroupNodes(const kinematics::System& system) {
   nodes.reserve(system.groups().size());
   for (std::size_t g = 0; g < system.groups().size(); ++g) {
     const kinematics::GroupInfo& info = system.groups()[g];
-    GroupNode node;
-    node.name = info.name;
-    node.terminal = info.terminal;
-    node.level = info.level;
+    GroupNode node = info;  // the resolved record, without the compiled members
     node.size = static_cast<int>(info.unknowns.size());
     const double entries = static_cast<double>(node.size) * node.size;
     const int nonzeros = kinematics::JacobianPattern(system, static_cast<int>(g)).nonzeros();
     node.sparsity =
         entries > 0 ? static_cast<int>(std::lround(100.0 * (entries - nonzeros) / entries)) : 0;
-    node.predecessors = info.predecessors;
-    node.line = info.line;
     nodes.push_back(std::move(node));
   }
   return nodes;

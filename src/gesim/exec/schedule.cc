@@ -7,51 +7,6 @@
 
 namespace gesim::exec {
 
-namespace {
-
-[[noreturn]] void Refuse(const GroupNode& g, const std::string& message) {
-  throw ModelError("", g.line, g.name, "group '" + g.name + "': " + message);
-}
-
-}  // namespace
-
-void CheckDag(const std::vector<GroupNode>& groups) {
-  const int n = static_cast<int>(groups.size());
-  for (int i = 0; i < n; ++i) {
-    const GroupNode& g = groups[i];
-    if (g.name.empty()) Refuse(g, "a group needs a name");
-    for (int j = 0; j < i; ++j) {
-      if (groups[j].name == g.name) Refuse(g, "the name is used by two groups");
-    }
-    int deepest = -1;
-    for (std::size_t k = 0; k < g.predecessors.size(); ++k) {
-      const int p = g.predecessors[k];
-      if (p < 0 || p >= n) {
-        Refuse(g, "depends on group index " + std::to_string(p) +
-                      ", which does not exist (a "
-                      "connection to a missing group)");
-      }
-      if (p >= i) {
-        Refuse(g, "depends on '" + groups[p].name +
-                      "', which is not solved before it (the connections form a cycle, or the "
-                      "groups are not in topological order)");
-      }
-      for (std::size_t m = 0; m < k; ++m) {
-        if (g.predecessors[m] == p) Refuse(g, "lists '" + groups[p].name + "' twice");
-      }
-      deepest = std::max(deepest, groups[p].level);
-    }
-    if (g.terminal != g.predecessors.empty()) {
-      Refuse(g, g.terminal ? "is marked terminal but has predecessors"
-                           : "has no predecessors but is not marked terminal");
-    }
-    if (g.level != deepest + 1) {
-      Refuse(g, "is on level " + std::to_string(g.level) + ", but its predecessors put it on " +
-                    std::to_string(deepest + 1));
-    }
-  }
-}
-
 Schedule MakeSchedule(const std::vector<GroupNode>& groups, const std::vector<bool>& on_gpu,
                       int explicit_threads, int gpus) {
   CheckDag(groups);

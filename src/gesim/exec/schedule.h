@@ -18,12 +18,8 @@
 
 namespace gesim::exec {
 
-// Throws ModelError (naming the group and its model line) unless `groups` is a DAG in
-// topological order: every predecessor index lies before the group's own (a later or missing
-// index means a cycle or a missing group), no predecessor is listed twice, `terminal` is true
-// exactly for the groups without predecessors, and `level` is 0 for those and one more than the
-// deepest predecessor's for the others. Group names must be unique and not empty.
-void CheckDag(const std::vector<GroupNode>& groups);
+// The executor checks a workload's groups with model::CheckDag (model/group_resolution.h).
+using model::CheckDag;
 
 class Schedule {
  public:

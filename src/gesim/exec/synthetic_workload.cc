@@ -9,20 +9,7 @@
 namespace gesim::exec {
 
 std::vector<GroupNode> GroupNodes(const synthetic::SyntheticSystem& system) {
-  std::vector<GroupNode> nodes;
-  nodes.reserve(system.groups().size());
-  for (const synthetic::SyntheticGroup& g : system.groups()) {
-    GroupNode node;
-    node.name = g.name;
-    node.terminal = g.terminal;
-    node.level = g.level;
-    node.size = g.size;
-    node.sparsity = g.sparsity;
-    node.predecessors = g.predecessors;
-    node.line = g.line;
-    nodes.push_back(std::move(node));
-  }
-  return nodes;
+  return system.groups();  // a synthetic group is the executor's record as it is
 }
 
 SyntheticWorkload::SyntheticWorkload(synthetic::SyntheticSystem system)

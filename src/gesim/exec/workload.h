@@ -11,19 +11,14 @@
 #include <vector>
 
 #include "gesim/core/routine_times.h"
+#include "gesim/model/group_resolution.h"
 
 namespace gesim::exec {
 
-// One group of the DAG as the executor and the configuration space see it.
-struct GroupNode {
-  std::string name;
-  bool terminal = false;          // no predecessors (the paper's terminal group class)
-  int level = 0;                  // groups on one level are independent
-  int size = 0;                   // unknowns = equations (the matrix dimension)
-  int sparsity = 0;               // percentage of zeros of its matrix (Jacobian pattern)
-  std::vector<int> predecessors;  // direct DAG parents, indices into groups()
-  int line = 0;                   // where the model file defines it (0: generated)
-};
+// One group of the DAG as the executor and the configuration space see it: the resolved record
+// (model::ResolveGroups), with `size` the unknowns (= equations, the matrix dimension) and
+// `sparsity` the percentage of zeros of its matrix.
+using GroupNode = model::ResolvedGroup;
 
 class Workload {
  public:

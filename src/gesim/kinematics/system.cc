@@ -13,6 +13,7 @@
 #include "gesim/core/error.h"
 #include "gesim/kinematics/decomposition.h"
 #include "gesim/kinematics/system_data.h"
+#include "gesim/model/group_resolution.h"
 
 namespace gesim::kinematics {
 
@@ -614,35 +615,24 @@ std::unique_ptr<SystemData> CompileEquations(const model::Model& model, const st
   return d;
 }
 
-void CompileGroups(SystemData& d) {
-  const model::Model& m = d.model;
-  if (m.groups.empty()) {
-    // Without groups (or with `groups: auto`), the finest DAG of square groups.
-    const Decomposition auto_groups = DecomposeEquations(d);
-    CompileGroupList(d, auto_groups.groups, auto_groups.connections);
-  } else {
-    CompileGroupList(d, m.groups, m.connections);
-  }
+namespace {
+
+[[noreturn]] void Fail(const SystemData& d, int line, const std::string& element,
+                       const std::string& message) {
+  throw ModelError(d.file, line, element, message);
 }
 
-void CompileGroupList(SystemData& d, const std::vector<model::Group>& groups,
-                      const std::vector<model::Connection>& connections) {
-  const model::Model& m = d.model;
-  const int one = d.dimension;
+// A group's members as coordinate and equation indices, in the list's order.
+struct GroupMembers {
+  std::vector<int> unknowns, equations;
+};
+
+// The coordinates and equations each group lists; throws for a name that is no unknown point or
+// vector, or no constraint or driver.
+std::vector<GroupMembers> CollectMembers(const SystemData& d,
+                                         const std::vector<model::Group>& groups) {
   const int ncoord = d.dimension;
   const int neq = static_cast<int>(d.equations.size());
-  auto fail = [&](int line, const std::string& element, const std::string& message) {
-    throw ModelError(d.file, line, element, message);
-  };
-
-  // Groups in model order: unknowns and equations.
-  struct Raw {
-    std::string name;
-    int line = 0;
-    std::vector<int> unknowns, equations;
-  };
-  std::vector<Raw> raw;
-  std::vector<int> coord_group(ncoord, -1), eq_group(neq, -1);
   std::map<std::string, std::vector<int>> element_eqs;
   for (int e = 0; e < neq; ++e) element_eqs[d.equations[e].element].push_back(e);
   // An element's coordinates by name: a look-up per listed unknown, not a scan of them all (an
@@ -650,246 +640,292 @@ void CompileGroupList(SystemData& d, const std::vector<model::Group>& groups,
   std::unordered_map<std::string, std::vector<int>> element_coords;
   for (int c = 0; c < ncoord; ++c) element_coords[d.coordinates[c].element].push_back(c);
   const std::vector<int> no_coords;
+  std::vector<GroupMembers> members;
+  members.reserve(groups.size());
   for (const auto& mg : groups) {
-    Raw g;
-    g.name = mg.name;
-    g.line = mg.where.line;
+    GroupMembers g;
     for (const auto& u : mg.unknowns) {
-      const int line = mg.unknowns_where.line ? mg.unknowns_where.line : g.line;
+      const int line = mg.unknowns_where.line ? mg.unknowns_where.line : mg.where.line;
       auto coords = element_coords.find(u);
       const bool found = coords != element_coords.end();
       for (int c : found ? coords->second : no_coords) {
         if (d.coordinates[c].fixed) {
-          fail(line, mg.name,
+          Fail(d, line, mg.name,
                "group '" + mg.name + "' lists '" + u +
                    "' as an unknown, but it is fixed; remove it or make it unknown");
         }
         g.unknowns.push_back(c);
       }
       if (!found) {
-        fail(line, mg.name,
+        Fail(d, line, mg.name,
              "group '" + mg.name + "' lists unknown '" + u + "', which is not a point or vector");
       }
     }
     for (const auto& e : mg.equations) {
-      const int line = mg.equations_where.line ? mg.equations_where.line : g.line;
+      const int line = mg.equations_where.line ? mg.equations_where.line : mg.where.line;
       auto it = element_eqs.find(e);
       if (it == element_eqs.end()) {
-        fail(line, mg.name,
+        Fail(d, line, mg.name,
              "group '" + mg.name + "' lists equation '" + e +
                  "', which is not a constraint or driver");
       }
       for (int q : it->second) g.equations.push_back(q);
     }
-    raw.push_back(std::move(g));
+    members.push_back(std::move(g));
   }
-  const int ng = static_cast<int>(raw.size());
-  for (int g = 0; g < ng; ++g) {
-    for (int c : raw[g].unknowns) {
+  return members;
+}
+
+// Every unknown coordinate and every equation in exactly one group, and no group with fewer
+// equations than unknowns. Returns the group (list index) of each coordinate, -1 when fixed.
+std::vector<int> CheckOwnership(const SystemData& d, const std::vector<model::Group>& groups,
+                                const std::vector<GroupMembers>& members) {
+  const int ncoord = d.dimension;
+  const int neq = static_cast<int>(d.equations.size());
+  std::vector<int> coord_group(ncoord, -1), eq_group(neq, -1);
+  for (size_t g = 0; g < members.size(); ++g) {
+    const model::Group& mg = groups[g];
+    for (int c : members[g].unknowns) {
       if (coord_group[c] >= 0) {
-        fail(raw[g].line, raw[g].name,
+        Fail(d, mg.where.line, mg.name,
              "coordinate " + d.coordinates[c].name + " is an unknown of groups '" +
-                 raw[coord_group[c]].name + "' and '" + raw[g].name + "'; keep it in one");
+                 groups[coord_group[c]].name + "' and '" + mg.name + "'; keep it in one");
       }
-      coord_group[c] = g;
+      coord_group[c] = static_cast<int>(g);
     }
-    for (int e : raw[g].equations) {
+    for (int e : members[g].equations) {
       if (eq_group[e] >= 0) {
-        fail(raw[g].line, raw[g].name,
-             "equation '" + d.equations[e].element + "' is in groups '" + raw[eq_group[e]].name +
-                 "' and '" + raw[g].name + "'; keep it in one");
+        Fail(d, mg.where.line, mg.name,
+             "equation '" + d.equations[e].element + "' is in groups '" + groups[eq_group[e]].name +
+                 "' and '" + mg.name + "'; keep it in one");
       }
-      eq_group[e] = g;
+      eq_group[e] = static_cast<int>(g);
     }
   }
   for (int c = 0; c < ncoord; ++c) {
     if (!d.coordinates[c].fixed && coord_group[c] < 0) {
       const std::string& el = d.coordinates[c].element;
       const model::Point* p = nullptr;
-      for (const auto& x : m.points) p = x.name == el ? &x : p;
-      for (const auto& x : m.vectors) p = x.name == el ? &x : p;
-      fail(p ? p->where.line : 0, el,
+      for (const auto& x : d.model.points) p = x.name == el ? &x : p;
+      for (const auto& x : d.model.vectors) p = x.name == el ? &x : p;
+      Fail(d, p ? p->where.line : 0, el,
            "unknown '" + el + "' is in no group; add it to the group that solves it");
     }
   }
   for (int e = 0; e < neq; ++e) {
     if (eq_group[e] < 0) {
-      fail(d.equations[e].line, d.equations[e].element,
+      Fail(d, d.equations[e].line, d.equations[e].element,
            "'" + d.equations[e].element + "' is in no group; add it to the group it belongs to");
     }
   }
-  for (const auto& g : raw) {
+  for (size_t g = 0; g < members.size(); ++g) {
     // More equations than unknowns is a group with redundant constraints (solved in the
     // least-squares sense, docs/kinematics.md); fewer leaves unknowns undetermined.
-    if (g.unknowns.size() > g.equations.size()) {
-      fail(g.line, g.name,
-           "group '" + g.name + "' has " + std::to_string(g.unknowns.size()) +
-               " unknown coordinates and only " + std::to_string(g.equations.size()) +
+    const GroupMembers& m = members[g];
+    if (m.unknowns.size() > m.equations.size()) {
+      Fail(d, groups[g].where.line, groups[g].name,
+           "group '" + groups[g].name + "' has " + std::to_string(m.unknowns.size()) +
+               " unknown coordinates and only " + std::to_string(m.equations.size()) +
                " equations; a group needs an equation per unknown");
     }
   }
+  return coord_group;
+}
 
-  // DAG: connections, Kahn's algorithm, levels.
-  std::map<std::string, int> group_index;
-  for (int g = 0; g < ng; ++g) group_index[raw[g].name] = g;
-  std::vector<std::set<int>> preds(ng), succs(ng);
-  for (const auto& c : connections) {
-    auto from = group_index.find(c.from);
-    auto to = group_index.find(c.to);
-    if (from == group_index.end() || to == group_index.end()) {
-      fail(c.where.line, "",
-           "connection " + c.from + " -> " + c.to + " names a group that does not exist");
-    }
-    if (from->second == to->second) {
-      fail(c.where.line, c.from, "connection " + c.from + " -> " + c.to + " is a self-loop");
-    }
-    preds[to->second].insert(from->second);
-    succs[from->second].insert(to->second);
-  }
-  std::vector<int> indegree(ng), level(ng, 0), order;
-  for (int g = 0; g < ng; ++g) indegree[g] = static_cast<int>(preds[g].size());
-  std::vector<int> ready;
-  for (int g = 0; g < ng; ++g) {
-    if (indegree[g] == 0) ready.push_back(g);
-  }
-  for (size_t head = 0; head < ready.size(); ++head) {
-    const int g = ready[head];
-    order.push_back(g);
-    for (int s : succs[g]) {
-      level[s] = std::max(level[s], level[g] + 1);
-      if (--indegree[s] == 0) ready.push_back(s);
+// The DAG from the one resolution, by level (the groups of one level contiguous); throws with
+// this module's messages for a connection to a missing group, a self-loop or a cycle.
+model::GroupResolution ResolveDag(const SystemData& d, const model::GroupList& list) {
+  model::GroupResolution r = model::ResolveGroupList(d.model, list, model::GroupOrder::kLevels);
+  if (r.ok()) return r;
+  // The first connection at fault, in the order they are written.
+  int bad = -1;
+  bool self_loop = false;
+  for (const model::GroupProblem& p : r.problems) {
+    if (p.kind == model::GroupProblem::Kind::kUnknownGroup && (bad < 0 || p.connection < bad)) {
+      bad = p.connection;
     }
   }
-  if (static_cast<int>(order.size()) != ng) {
-    for (int g = 0; g < ng; ++g) {
-      if (indegree[g] > 0) {
-        fail(raw[g].line, raw[g].name,
-             "the connections form a cycle through group '" + raw[g].name +
-                 "'; the groups must form a DAG");
-      }
+  for (const model::GroupEdge& e : r.edges) {
+    if (e.from == e.to && (bad < 0 || e.connection < bad)) {
+      bad = e.connection;
+      self_loop = true;
     }
   }
-  // Whether group a is an ancestor of group g, to check which coordinates g's equations may
-  // use. A direct predecessor answers at once (every use of the automatic groups, and most of
-  // written ones); otherwise a search up the DAG. No ng x ng table: a chain of 10 000 groups
-  // would fill 10^8 entries.
-  std::vector<int> visited(ng, -1), search;
-  int stamp = 0;
-  auto is_ancestor = [&](int g, int a) {
-    if (preds[g].count(a)) return true;
-    ++stamp;
-    search.assign(preds[g].begin(), preds[g].end());
-    for (int p : search) visited[p] = stamp;
-    for (size_t i = 0; i < search.size(); ++i) {
-      for (int q : preds[search[i]]) {
+  if (bad >= 0) {
+    const model::Connection& c = r.connections[bad];
+    if (self_loop) {
+      Fail(d, c.where.line, c.from, "connection " + c.from + " -> " + c.to + " is a self-loop");
+    }
+    Fail(d, c.where.line, "",
+         "connection " + c.from + " -> " + c.to + " names a group that does not exist");
+  }
+  const model::GroupProblem& p = *r.first_error();
+  if (p.kind == model::GroupProblem::Kind::kCycle) {
+    const model::Group& g = r.definitions[p.group];
+    Fail(d, g.where.line, g.name,
+         "the connections form a cycle through group '" + g.name + "'; the groups must form a DAG");
+  }
+  Fail(d, p.diagnostic.line, p.diagnostic.element, p.diagnostic.message);
+}
+
+// Whether one group is an ancestor of another, to check which coordinates a group's equations
+// may use. A direct predecessor answers at once (every use of the automatic groups, and most of
+// written ones); otherwise a search up the DAG. No n x n table: a chain of 10 000 groups would
+// fill 10^8 entries.
+class Ancestry {
+ public:
+  explicit Ancestry(const std::vector<model::ResolvedGroup>& groups)
+      : groups_(groups), visited_(groups.size(), -1) {}
+
+  bool IsAncestor(int g, int a) {
+    const std::vector<int>& preds = groups_[g].predecessors;
+    if (std::binary_search(preds.begin(), preds.end(), a)) return true;
+    ++stamp_;
+    search_.assign(preds.begin(), preds.end());
+    for (int p : search_) visited_[p] = stamp_;
+    for (size_t i = 0; i < search_.size(); ++i) {
+      for (int q : groups_[search_[i]].predecessors) {
         if (q == a) return true;
-        if (visited[q] == stamp) continue;
-        visited[q] = stamp;
-        search.push_back(q);
+        if (visited_[q] == stamp_) continue;
+        visited_[q] = stamp_;
+        search_.push_back(q);
       }
     }
     return false;
-  };
-  // Topological order by (level, model order): groups of one level are contiguous.
-  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return level[x] < level[y]; });
-  std::vector<int> position(ng);
-  for (int i = 0; i < ng; ++i) position[order[i]] = i;
-
-  d.groups.clear();
-  d.group_data.clear();
-  d.coordinate_group.assign(ncoord, -1);
-  for (int c = 0; c < ncoord; ++c) {
-    if (coord_group[c] >= 0) d.coordinate_group[c] = position[coord_group[c]];
   }
-  // Local numbering of one group's unknowns (-1: not its own), reset after each group: one
-  // array for all groups, not one per group.
-  std::vector<int> local(ncoord + 1, -1);
-  for (int gi : order) {
-    const Raw& g = raw[gi];
-    GroupInfo info;
-    info.name = g.name;
-    info.unknowns = g.unknowns;
-    info.equations = g.equations;
-    for (int p : preds[gi]) info.predecessors.push_back(position[p]);
-    std::sort(info.predecessors.begin(), info.predecessors.end());
-    info.level = level[gi];
-    info.terminal = preds[gi].empty();
-    info.line = g.line;
 
-    // Local numbering; check that every coordinate used is the group's, an ancestor's or fixed.
-    for (size_t k = 0; k < g.unknowns.size(); ++k) local[g.unknowns[k]] = static_cast<int>(k);
-    std::set<std::pair<int, int>> entries;  // (col, row)
-    for (size_t r = 0; r < g.equations.size(); ++r) {
-      const int e = g.equations[r];
-      for (const RawTerm& t : d.equation_terms[e]) {
-        for (int x : {t.a, t.b}) {
-          if (x == one) continue;
-          if (local[x] >= 0) {
-            entries.insert({local[x], static_cast<int>(r)});
-            continue;
-          }
-          const int owner = coord_group[x];
-          if (owner >= 0 && !is_ancestor(gi, owner)) {
-            fail(d.equations[e].line, d.equations[e].element,
-                 "'" + d.equations[e].element + "' (group '" + g.name + "') uses " +
-                     d.coordinates[x].name + " of group '" + raw[owner].name +
-                     "', which is not a predecessor; add the connection " + raw[owner].name +
-                     " -> " + g.name + " or move the equation");
-          }
+ private:
+  const std::vector<model::ResolvedGroup>& groups_;
+  std::vector<int> visited_, search_;
+  int stamp_ = 0;
+};
+
+// The Jacobian entries (column, row) of group `g` (resolved index) in its local numbering
+// `local`; throws when an equation uses an unknown of a group that is not solved before it.
+std::set<std::pair<int, int>> JacobianEntries(const SystemData& d,
+                                              const std::vector<model::ResolvedGroup>& groups,
+                                              const GroupInfo& info, int g,
+                                              const std::vector<int>& local, Ancestry& ancestry) {
+  std::set<std::pair<int, int>> entries;
+  for (size_t r = 0; r < info.equations.size(); ++r) {
+    const int e = info.equations[r];
+    for (const RawTerm& t : d.equation_terms[e]) {
+      for (int x : {t.a, t.b}) {
+        if (x == d.dimension) continue;  // the sentinel "1"
+        if (local[x] >= 0) {
+          entries.insert({local[x], static_cast<int>(r)});
+          continue;
+        }
+        const int owner = d.coordinate_group[x];
+        if (owner >= 0 && !ancestry.IsAncestor(g, owner)) {
+          const std::string& other = groups[owner].name;
+          Fail(d, d.equations[e].line, d.equations[e].element,
+               "'" + d.equations[e].element + "' (group '" + info.name + "') uses " +
+                   d.coordinates[x].name + " of group '" + other +
+                   "', which is not a predecessor; add the connection " + other + " -> " +
+                   info.name + " or move the equation");
         }
       }
     }
-    GroupData gd;
-    const int n = static_cast<int>(g.unknowns.size());
-    const int rows = static_cast<int>(g.equations.size());  // > n with redundant constraints
-    gd.pattern.rows = rows;
-    gd.pattern.cols = n;
-    gd.pattern.column_starts.assign(n + 1, 0);
-    for (const auto& [col, row] : entries) {
-      gd.pattern.column_starts[col + 1]++;
-      gd.pattern.row_indices.push_back(row);
+  }
+  return entries;
+}
+
+// Orders a group's terms by class (both own, one own, none), then round-robin over the rows.
+void OrderTerms(std::vector<Term>& terms, int rows, int dummy, int& own2, int& own1) {
+  std::vector<std::tuple<int, int, int, int>> key;  // class, rank in row, row, index
+  std::vector<int> seen(3 * rows, 0);
+  for (size_t i = 0; i < terms.size(); ++i) {
+    const Term& t = terms[i];
+    const int cls = t.jb != dummy ? 0 : (t.ja != dummy ? 1 : 2);
+    key.emplace_back(cls, seen[cls * rows + t.row]++, t.row, static_cast<int>(i));
+  }
+  std::sort(key.begin(), key.end());
+  std::vector<Term> sorted;
+  for (const auto& k : key) sorted.push_back(terms[std::get<3>(k)]);
+  own2 = 0;
+  own1 = 0;
+  for (const auto& k : key) {
+    if (std::get<0>(k) == 0) ++own2;
+    if (std::get<0>(k) <= 1) ++own1;
+  }
+  terms = std::move(sorted);
+}
+
+// A group's Jacobian pattern (CSC) from its entries, and its terms in local numbering.
+GroupData BuildGroupData(const SystemData& d, const GroupInfo& info,
+                         const std::set<std::pair<int, int>>& entries,
+                         const std::vector<int>& local) {
+  GroupData gd;
+  const int n = static_cast<int>(info.unknowns.size());
+  const int rows = static_cast<int>(info.equations.size());  // > n with redundant constraints
+  gd.pattern.rows = rows;
+  gd.pattern.cols = n;
+  gd.pattern.column_starts.assign(n + 1, 0);
+  for (const auto& [col, row] : entries) {
+    gd.pattern.column_starts[col + 1]++;
+    gd.pattern.row_indices.push_back(row);
+  }
+  for (int j = 0; j < n; ++j) gd.pattern.column_starts[j + 1] += gd.pattern.column_starts[j];
+  const int dummy = gd.pattern.nonzeros();
+  for (int r = 0; r < rows; ++r) {
+    for (const RawTerm& t : d.equation_terms[info.equations[r]]) {
+      Term term;
+      term.coef = t.coef;
+      term.slot = t.slot;
+      term.row = r;
+      term.a = t.a;
+      term.b = t.b;
+      if (local[term.a] < 0 && local[term.b] >= 0) std::swap(term.a, term.b);
+      term.ja = local[term.a] >= 0 ? gd.pattern.Find(term.row, local[term.a]) : dummy;
+      term.jb = local[term.b] >= 0 ? gd.pattern.Find(term.row, local[term.b]) : dummy;
+      (t.square ? gd.squares : gd.terms).push_back(term);
     }
-    for (int j = 0; j < n; ++j) gd.pattern.column_starts[j + 1] += gd.pattern.column_starts[j];
-    const int dummy = gd.pattern.nonzeros();
-    for (size_t r = 0; r < g.equations.size(); ++r) {
-      for (const RawTerm& t : d.equation_terms[g.equations[r]]) {
-        Term term;
-        term.coef = t.coef;
-        term.slot = t.slot;
-        term.row = static_cast<int>(r);
-        term.a = t.a;
-        term.b = t.b;
-        if (local[term.a] < 0 && local[term.b] >= 0) std::swap(term.a, term.b);
-        term.ja = local[term.a] >= 0 ? gd.pattern.Find(term.row, local[term.a]) : dummy;
-        term.jb = local[term.b] >= 0 ? gd.pattern.Find(term.row, local[term.b]) : dummy;
-        (t.square ? gd.squares : gd.terms).push_back(term);
-      }
-    }
-    // Order: by class (both own, one own, none), then round-robin over the rows.
-    auto order_terms = [&](std::vector<Term>& terms, int& own2, int& own1) {
-      std::vector<std::tuple<int, int, int, int>> key;  // class, rank in row, row, index
-      std::vector<int> seen(3 * rows, 0);
-      for (size_t i = 0; i < terms.size(); ++i) {
-        const Term& t = terms[i];
-        const int cls = t.jb != dummy ? 0 : (t.ja != dummy ? 1 : 2);
-        key.emplace_back(cls, seen[cls * rows + t.row]++, t.row, static_cast<int>(i));
-      }
-      std::sort(key.begin(), key.end());
-      std::vector<Term> sorted;
-      for (const auto& k : key) sorted.push_back(terms[std::get<3>(k)]);
-      own2 = 0;
-      own1 = 0;
-      for (const auto& k : key) {
-        if (std::get<0>(k) == 0) ++own2;
-        if (std::get<0>(k) <= 1) ++own1;
-      }
-      terms = std::move(sorted);
-    };
-    order_terms(gd.terms, gd.own2, gd.own1);
-    order_terms(gd.squares, gd.square_own2, gd.square_own1);
-    for (int c : g.unknowns) local[c] = -1;
+  }
+  OrderTerms(gd.terms, rows, dummy, gd.own2, gd.own1);
+  OrderTerms(gd.squares, rows, dummy, gd.square_own2, gd.square_own1);
+  return gd;
+}
+
+}  // namespace
+
+void CompileGroups(SystemData& d) {
+  const model::Model& m = d.model;
+  if (m.groups.empty()) {
+    // Without groups (or with `groups: auto`), the finest DAG of square groups.
+    const Decomposition auto_groups = DecomposeEquations(d);
+    CompileGroupList(d, {auto_groups.groups, auto_groups.connections, /*implicit=*/true});
+  } else {
+    CompileGroupList(d, {m.groups, m.connections, /*implicit=*/false});
+  }
+}
+
+void CompileGroupList(SystemData& d, const model::GroupList& list) {
+  const std::vector<GroupMembers> members = CollectMembers(d, list.groups);
+  const std::vector<int> coord_group = CheckOwnership(d, list.groups, members);
+  const model::GroupResolution dag = ResolveDag(d, list);
+
+  d.groups.clear();
+  d.group_data.clear();
+  d.coordinate_group.assign(d.dimension, -1);
+  for (int c = 0; c < d.dimension; ++c) {
+    if (coord_group[c] >= 0) d.coordinate_group[c] = dag.position[coord_group[c]];
+  }
+  Ancestry ancestry(dag.groups);
+  // Local numbering of one group's unknowns (-1: not its own), reset after each group: one
+  // array for all groups, not one per group.
+  std::vector<int> local(d.dimension + 1, -1);
+  for (size_t g = 0; g < dag.groups.size(); ++g) {
+    GroupInfo info;
+    static_cast<model::ResolvedGroup&>(info) = dag.groups[g];
+    info.unknowns = members[dag.source[g]].unknowns;
+    info.equations = members[dag.source[g]].equations;
+    for (size_t k = 0; k < info.unknowns.size(); ++k) local[info.unknowns[k]] = static_cast<int>(k);
+    const std::set<std::pair<int, int>> entries =
+        JacobianEntries(d, dag.groups, info, static_cast<int>(g), local, ancestry);
+    d.group_data.push_back(BuildGroupData(d, info, entries, local));
+    for (int c : info.unknowns) local[c] = -1;
     d.groups.push_back(std::move(info));
-    d.group_data.push_back(std::move(gd));
   }
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "gesim/model/group_resolution.h"
 #include "gesim/model/model.h"
 
 namespace gesim::kinematics {
@@ -29,16 +30,11 @@ struct Equation {
   int line = 0;  // where the element was written
 };
 
-struct GroupInfo {
-  std::string name;
-  std::vector<int> unknowns;      // coordinate indices this group solves for
-  std::vector<int> equations;     // equation indices, as many as unknowns, or more when some
-                                  // are redundant (a least-squares group)
-  std::vector<int> predecessors;  // group indices (topological order), direct DAG parents
-  int level = 0;                  // 0 for groups without predecessors; groups on one level are
-                                  // independent
-  bool terminal = false;          // no predecessors (the paper's terminal group class)
-  int line = 0;
+// A compiled group: the resolved record (name, predecessors, level, ...) and what it solves.
+struct GroupInfo : model::ResolvedGroup {
+  std::vector<int> unknowns;   // coordinate indices this group solves for
+  std::vector<int> equations;  // equation indices, as many as unknowns, or more when some are
+                               // redundant (a least-squares group)
 };
 
 class SystemData;  // the compiled terms and patterns; private to kinematics

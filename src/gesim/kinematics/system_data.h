@@ -11,6 +11,7 @@
 #include "gesim/kinematics/motion_law.h"
 #include "gesim/kinematics/system.h"
 #include "gesim/linalg/sparsity_pattern.h"
+#include "gesim/model/group_resolution.h"
 
 namespace gesim::kinematics {
 
@@ -127,9 +128,9 @@ std::unique_ptr<SystemData> CompileEquations(const model::Model& model, const st
 // Groups (the model's, or the automatic decomposition when it has none), topological order,
 // levels, patterns and terms.
 void CompileGroups(SystemData& data);
-// The same with the given groups and connections instead of the model's.
-void CompileGroupList(SystemData& data, const std::vector<model::Group>& groups,
-                      const std::vector<model::Connection>& connections);
+// The same with the given groups and connections instead of the model's (resolved with
+// model::ResolveGroupList).
+void CompileGroupList(SystemData& data, const model::GroupList& list);
 
 }  // namespace gesim::kinematics
 

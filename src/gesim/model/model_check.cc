@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "gesim/model/group_resolution.h"
 #include "gesim/model/utf8.h"
 
 namespace gesim::model {
@@ -182,18 +183,15 @@ class Checker {
             "leave groups out for the scenario's DAG (T followed by SG1..SGn), or list the "
             "groups");
       }
-      CheckConnectionsNeedGroups();
+      CheckDag();
       if (!m_.is_synthetic()) CheckGlobal();
     } else {
-      IndexGroups();
+      CheckDag();
       if (m_.is_synthetic()) {
         CheckSyntheticGroups();
       } else {
         CheckGroups();
       }
-      // The DAG rules are the same for both kinds of model.
-      CheckConnections();
-      CheckCycles();
       if (!m_.is_synthetic()) CheckAncestors();
     }
     CheckScripts();
@@ -738,14 +736,6 @@ class Checker {
     return n;
   }
 
-  void CheckConnectionsNeedGroups() {
-    if (m_.connections.empty()) return;
-    Add(m_.connections.front().where, "", "connections are given but there are no groups",
-        m_.is_synthetic() ? "define the groups they connect, or remove the connections (without "
-                            "groups the scenario's DAG is T followed by SG1..SGn, numSG of them)"
-                          : "define the groups they connect, or remove the connections");
-  }
-
   void CheckGlobal() {
     if (!DimensionOk()) return;
     Census census;
@@ -792,19 +782,12 @@ class Checker {
             (list ? ", or move unknowns to another group" : ", or fix more points"));
   }
 
-  // Names of the groups (the first definition of each) for the connections and the DAG.
-  void IndexGroups() {
-    for (size_t gi = 0; gi < m_.groups.size(); ++gi) {
-      const Group& g = m_.groups[gi];
-      if (g.name.empty()) {
-        Add(g.where, "", "a group has no name", "give it a name: {name: g1, ...}");
-      } else if (auto [it, inserted] = group_index_.emplace(g.name, gi); !inserted) {
-        Add(g.where, g.name,
-            "duplicate group name (first defined at line " +
-                std::to_string(m_.groups[it->second].where.line) + ")",
-            "rename one of the groups");
-      }
-    }
+  // The DAG rules, the same for both kinds of model (and the connections a model without
+  // groups may not have), from the one resolution of the groups.
+  void CheckDag() {
+    const GroupResolution r = ResolveGroups(m_);
+    for (const GroupProblem& p : r.problems) out_.push_back(p.diagnostic);
+    edges_ = r.edges;
   }
 
   void CheckGroups() {
@@ -1087,99 +1070,13 @@ class Checker {
     }
   }
 
-  void CheckConnections() {
-    std::set<std::pair<std::string, std::string>> seen;
-    edges_.assign(m_.groups.size(), {});
-    for (size_t ci = 0; ci < m_.connections.size(); ++ci) {
-      const Connection& c = m_.connections[ci];
-      bool ok = true;
-      for (const auto& [role, name] : {std::pair{"from", &c.from}, std::pair{"to", &c.to}}) {
-        if (group_index_.count(*name) == 0) {
-          Add(c.where, *name,
-              std::string("the connection's '") + role + "' names an unknown group '" + *name + "'",
-              "name one of the groups, or fix the spelling");
-          ok = false;
-        }
-      }
-      if (!ok) continue;
-      if (!seen.emplace(c.from, c.to).second) {
-        Add(c.where, c.to, "the connection from '" + c.from + "' to '" + c.to + "' is repeated",
-            "remove the repeated connection", Diagnostic::Severity::kWarning);
-        continue;
-      }
-      edges_[group_index_.at(c.from)].push_back({group_index_.at(c.to), ci});
-    }
-  }
-
-  // Kahn's algorithm leaves exactly the groups on or after a cycle; walking back through
-  // predecessors that are left finds each cycle once.
-  void CheckCycles() {
-    const size_t n = m_.groups.size();
-    std::vector<int> indegree(n, 0);
-    std::vector<std::vector<std::pair<size_t, size_t>>> preds(n);
-    for (size_t u = 0; u < n; ++u) {
-      for (const auto& [v, ci] : edges_[u]) {
-        ++indegree[v];
-        preds[v].push_back({u, ci});
-      }
-    }
-    std::vector<size_t> queue;
-    for (size_t u = 0; u < n; ++u) {
-      if (indegree[u] == 0) queue.push_back(u);
-    }
-    std::vector<bool> removed(n, false);
-    for (size_t i = 0; i < queue.size(); ++i) {
-      removed[queue[i]] = true;
-      for (const auto& [v, ci] : edges_[queue[i]]) {
-        if (--indegree[v] == 0) queue.push_back(v);
-      }
-    }
-    std::vector<int> state(n, 0);  // 0 unseen, 1 on the current walk, 2 explained
-    for (size_t start = 0; start < n; ++start) {
-      if (removed[start] || state[start] != 0) continue;
-      std::vector<size_t> walk;
-      std::vector<size_t> via;  // walk[k] is reached from walk[k+1] by connection via[k]
-      size_t u = start;
-      while (state[u] == 0) {
-        state[u] = 1;
-        walk.push_back(u);
-        for (const auto& [p, ci] : preds[u]) {
-          if (!removed[p]) {
-            via.push_back(ci);
-            u = p;
-            break;
-          }
-        }
-      }
-      if (state[u] == 1) {
-        // A new cycle: the walk from u's position on, in reverse, is the forward cycle.
-        const size_t k = static_cast<size_t>(std::find(walk.begin(), walk.end(), u) - walk.begin());
-        std::vector<size_t> cycle(walk.rbegin(), walk.rend() - static_cast<long>(k));
-        // Start at the group written first, so that the message does not depend on the walk.
-        std::rotate(cycle.begin(), std::min_element(cycle.begin(), cycle.end()), cycle.end());
-        std::vector<std::string> names;
-        for (size_t g : cycle) names.push_back(m_.groups[g].name);
-        names.push_back(names.front());
-        size_t closing = 0;
-        for (size_t i = k; i < via.size(); ++i) closing = std::max(closing, via[i]);
-        Add(m_.connections[closing].where, names.front(),
-            "the connections form a cycle: " + Join(names, " -> "),
-            "the groups must form a DAG: remove one of these connections, or merge the groups "
-            "into one");
-      }
-      for (size_t w : walk) state[w] = 2;
-    }
-  }
-
   // Whether `a` is solved before `g`: `a` reaches `g` through connections.
   bool IsAncestor(size_t a, size_t g) {
     auto it = ancestors_.find(g);
     if (it == ancestors_.end()) {
       if (preds_.empty()) {
         preds_.resize(m_.groups.size());
-        for (size_t u = 0; u < edges_.size(); ++u) {
-          for (const auto& [v, ci] : edges_[u]) preds_[v].push_back(u);
-        }
+        for (const GroupEdge& e : edges_) preds_[e.to].push_back(static_cast<size_t>(e.from));
       }
       std::vector<bool> reach(m_.groups.size(), false);
       std::vector<size_t> stack = {g};
@@ -1228,10 +1125,9 @@ class Checker {
   Diagnostics out_;
   std::map<std::string, const Point*> coordinates_;  // points and vectors, first definition
   std::map<std::string, Equation> equations_;        // constraints and drivers, first definition
-  std::map<std::string, size_t> group_index_;
-  std::map<std::string, size_t> owner_;                        // unknown -> group
-  std::map<std::string, size_t> equation_owner_;               // equation -> group
-  std::vector<std::vector<std::pair<size_t, size_t>>> edges_;  // group -> (group, connection)
+  std::map<std::string, size_t> owner_;              // unknown -> group
+  std::map<std::string, size_t> equation_owner_;     // equation -> group
+  std::vector<GroupEdge> edges_;                     // by group index, each pair once
   std::vector<std::vector<size_t>> preds_;
   std::map<size_t, std::vector<bool>> ancestors_;
 };

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <string>
 
 #include "gesim/core/error.h"
+#include "gesim/model/group_resolution.h"
 
 namespace gesim::synthetic {
 
@@ -70,9 +70,25 @@ class Compiler {
     }
   }
 
+  // The DAG from the one resolution (the default one, or the written one in the file's order
+  // wherever it allows), with this module's messages for what is wrong with it.
   std::vector<SyntheticGroup> Groups() const {
-    if (model_.groups.empty()) return DefaultGroups();
-    return WrittenGroups();
+    const model::GroupResolution r = model::ResolveGroups(model_, model::GroupOrder::kWritten);
+    if (model_.groups.empty()) {
+      if (!model_.connections.empty()) {
+        Fail(model_.connections.front().where.line, "connections",
+             "connections are given but there are no groups",
+             "write the groups they connect, or remove the connections for the default DAG "
+             "(T, then SG1..SGn after it)");
+      }
+      return r.groups;
+    }
+    CheckWrittenGroups(r);
+    CheckConnections(r);
+    for (const model::GroupProblem& p : r.problems) {
+      if (p.kind == model::GroupProblem::Kind::kCycle) ReportCycle(p.cycle);
+    }
+    return r.groups;
   }
 
  private:
@@ -114,50 +130,28 @@ class Compiler {
     }
   }
 
-  std::vector<SyntheticGroup> DefaultGroups() const {
-    if (!model_.connections.empty()) {
-      Fail(model_.connections.front().where.line, "connections",
-           "connections are given but there are no groups",
-           "write the groups they connect, or remove the connections for the default DAG "
-           "(T, then SG1..SGn after it)");
-    }
-    std::vector<SyntheticGroup> groups;
-    groups.reserve(static_cast<size_t>(scenario_.num_sg) + 1);
-    groups.push_back({.name = "T",
-                      .size = scenario_.dim_t,
-                      .sparsity = scenario_.sparsity,
-                      .predecessors = {},
-                      .level = 0,
-                      .terminal = true,
-                      .line = scenario_.where.line});
-    for (int i = 1; i <= scenario_.num_sg; ++i) {
-      groups.push_back({.name = "SG" + std::to_string(i),
-                        .size = scenario_.dim_sg,
-                        .sparsity = scenario_.sparsity,
-                        .predecessors = {0},
-                        .level = 1,
-                        .terminal = false,
-                        .line = scenario_.where.line});
-    }
-    return groups;
-  }
-
-  std::vector<SyntheticGroup> WrittenGroups() const {
+  // Names, members, sizes and sparsities, group by group in file order.
+  void CheckWrittenGroups(const model::GroupResolution& r) const {
     const std::vector<model::Group>& written = model_.groups;
     if (written.size() > static_cast<size_t>(kMaxGroups)) {
       Fail(written[kMaxGroups].where.line, written[kMaxGroups].name,
            "more than " + std::to_string(kMaxGroups) + " groups", "merge groups");
     }
-    std::map<std::string, int> index;
+    std::vector<const model::GroupProblem*> name_problem(written.size(), nullptr);
+    for (const model::GroupProblem& p : r.problems) {
+      if (p.kind == model::GroupProblem::Kind::kNoName ||
+          p.kind == model::GroupProblem::Kind::kDuplicateName) {
+        name_problem[p.group] = &p;
+      }
+    }
     for (size_t g = 0; g < written.size(); ++g) {
       const model::Group& group = written[g];
       const int line = group.where.line;
-      if (group.name.empty()) Fail(line, "", "a group has no name", "give it a name");
-      if (auto [it, inserted] = index.emplace(group.name, static_cast<int>(g)); !inserted) {
-        Fail(line, group.name,
-             "duplicate group name (first defined at line " +
-                 std::to_string(written[it->second].where.line) + ")",
-             "rename one of the groups");
+      if (const model::GroupProblem* p = name_problem[g]) {
+        if (p->kind == model::GroupProblem::Kind::kNoName) {
+          Fail(line, "", "a group has no name", "give it a name");
+        }
+        Fail(line, group.name, p->diagnostic.message, p->diagnostic.hint);
       }
       const std::string& element = group.name;
       if (!group.unknowns.empty() || !group.equations.empty()) {
@@ -167,88 +161,42 @@ class Compiler {
       CheckSize(line, element, "size", group.size, "dimT for a terminal group, else dimSG");
       if (group.sparsity != -1) CheckSparsity(line, element, group.sparsity);
     }
-    // Predecessors and successors by file index, each edge once.
-    const size_t n = written.size();
-    std::vector<std::vector<int>> preds(n), succs(n);
-    for (const model::Connection& c : model_.connections) {
-      const int line = c.where.line;
-      for (const std::string* end : {&c.from, &c.to}) {
-        if (index.count(*end) == 0) {
-          std::string names;
-          for (const model::Group& g : written) names += (names.empty() ? "" : ", ") + g.name;
-          Fail(line, *end == c.from ? c.to : c.from,
-               "the connection " + c.from + " -> " + c.to + " names '" + *end +
-                   "', which is not a group of the model",
-               "name one of the groups (" + names + "), or fix the spelling");
-        }
-      }
-      const int from = index.at(c.from), to = index.at(c.to);
-      if (from == to) {
-        Fail(line, c.from, "a connection from the group to itself is a cycle",
-             "remove the connection " + c.from + " -> " + c.to);
-      }
-      if (std::find(preds[to].begin(), preds[to].end(), from) == preds[to].end()) {
-        preds[to].push_back(from);
-        succs[from].push_back(to);
-      }
-    }
-    // Kahn's algorithm, always taking the ready group written first, so the order is the file's
-    // wherever the DAG allows it.
-    std::vector<int> missing(n), order, position(n, -1);
-    for (size_t g = 0; g < n; ++g) missing[g] = static_cast<int>(preds[g].size());
-    std::vector<bool> done(n, false);
-    while (order.size() < n) {
-      int next = -1;
-      for (size_t g = 0; g < n && next < 0; ++g) {
-        if (!done[g] && missing[g] == 0) next = static_cast<int>(g);
-      }
-      if (next < 0) ReportCycle(preds, done);
-      done[next] = true;
-      position[next] = static_cast<int>(order.size());
-      order.push_back(next);
-      for (int s : succs[next]) --missing[s];
-    }
-    std::vector<SyntheticGroup> groups;
-    groups.reserve(n);
-    for (int g : order) {
-      const model::Group& group = written[g];
-      SyntheticGroup out;
-      out.name = group.name;
-      out.terminal = preds[g].empty();
-      out.size = group.size != 0 ? group.size : (out.terminal ? scenario_.dim_t : scenario_.dim_sg);
-      out.sparsity = group.sparsity != -1 ? group.sparsity : scenario_.sparsity;
-      for (int p : preds[g]) out.predecessors.push_back(position[p]);
-      std::sort(out.predecessors.begin(), out.predecessors.end());
-      for (int p : out.predecessors) out.level = std::max(out.level, groups[p].level + 1);
-      out.line = group.where.line;
-      groups.push_back(std::move(out));
-    }
-    return groups;
   }
 
-  // Every group not done has a predecessor not done: walking back from the first one written
-  // must meet a group twice, and the walk between the two visits is a cycle.
-  [[noreturn]] void ReportCycle(const std::vector<std::vector<int>>& preds,
-                                const std::vector<bool>& done) const {
-    const size_t n = preds.size();
-    int start = 0;
-    while (done[start]) ++start;
-    std::vector<int> walk, seen_at(n, -1);
-    int g = start;
-    while (seen_at[g] < 0) {
-      seen_at[g] = static_cast<int>(walk.size());
-      walk.push_back(g);
-      int back = -1;
-      for (int p : preds[g]) {
-        if (!done[p] && (back < 0 || p < back)) back = p;
+  // The first connection that names no group or connects a group to itself.
+  void CheckConnections(const model::GroupResolution& r) const {
+    const model::GroupProblem* unknown = nullptr;
+    for (const model::GroupProblem& p : r.problems) {
+      if (p.kind == model::GroupProblem::Kind::kUnknownGroup) {
+        unknown = &p;
+        break;
       }
-      g = back;
     }
-    // walk[seen_at[g]..] runs against the edges; the cycle forward is its reverse.
-    std::vector<int> cycle(walk.begin() + seen_at[g], walk.end());
-    std::reverse(cycle.begin(), cycle.end());
-    const auto first = std::min_element(cycle.begin(), cycle.end());
-    std::rotate(cycle.begin(), first, cycle.end());
+    const model::GroupEdge* loop = nullptr;
+    for (const model::GroupEdge& e : r.edges) {
+      if (e.from == e.to) {
+        loop = &e;
+        break;
+      }
+    }
+    if (unknown != nullptr && (loop == nullptr || unknown->connection < loop->connection)) {
+      const model::Connection& c = model_.connections[unknown->connection];
+      std::string names;
+      for (const model::Group& g : model_.groups) names += (names.empty() ? "" : ", ") + g.name;
+      Fail(c.where.line, unknown->name == c.from ? c.to : c.from,
+           "the connection " + c.from + " -> " + c.to + " names '" + unknown->name +
+               "', which is not a group of the model",
+           "name one of the groups (" + names + "), or fix the spelling");
+    }
+    if (loop != nullptr) {
+      const model::Connection& c = model_.connections[loop->connection];
+      Fail(c.where.line, c.from, "a connection from the group to itself is a cycle",
+           "remove the connection " + c.from + " -> " + c.to);
+    }
+  }
+
+  // `cycle`: file indices along the connections, from the group written first.
+  [[noreturn]] void ReportCycle(const std::vector<int>& cycle) const {
     std::string path;
     for (int c : cycle) path += model_.groups[c].name + " -> ";
     path += model_.groups[cycle.front()].name;

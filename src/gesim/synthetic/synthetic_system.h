@@ -18,6 +18,7 @@
 #include "gesim/core/routine_times.h"
 #include "gesim/linalg/linear_solver.h"
 #include "gesim/linalg/sparsity_pattern.h"
+#include "gesim/model/group_resolution.h"
 #include "gesim/model/model.h"
 
 namespace gesim::synthetic {
@@ -93,15 +94,8 @@ class GroupKernel {
   std::unique_ptr<Impl> impl_;
 };
 
-struct SyntheticGroup {
-  std::string name;
-  int size = 0;
-  int sparsity = 0;
-  std::vector<int> predecessors;  // indices, topological order
-  int level = 0;
-  bool terminal = false;
-  int line = 0;
-};
+// A group of the synthetic DAG: the resolved record, whose size and sparsity are the matrices'.
+using SyntheticGroup = model::ResolvedGroup;
 
 // A synthetic model compiled: the DAG (default or written), sizes, sparsities, routines.
 class SyntheticSystem {
