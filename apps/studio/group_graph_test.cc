@@ -67,3 +67,36 @@ TEST(GroupGraph, AMechanismWithoutGroupsIsItsAutomaticDecomposition) {
 
 }  // namespace
 }  // namespace gesim::studio
+
+namespace gesim::studio {
+namespace {
+
+TEST(GroupGraph, NodesKeepTheFileOrderWithResolvedLevelsAndSizes) {
+  // Written after its predecessor's successor: the drawn nodes keep the file's order, their
+  // predecessors index those nodes, and a size 0 becomes dimT or dimSG by the resolved DAG.
+  synthetic::ScenarioParameters p;
+  p.scenario.dim_t = 20;
+  p.scenario.dim_sg = 30;
+  model::Model m = synthetic::MakeScenarioModel(p);
+  m.groups.clear();
+  m.connections.clear();
+  for (const char* name : {"late", "first", "middle"}) {
+    model::Group g;
+    g.name = name;
+    m.groups.push_back(g);
+  }
+  m.connections = {{"first", "middle", {}}, {"middle", "late", {}}, {"first", "middle", {}}};
+  const GroupGraph g = GroupGraphOf(m);
+  ASSERT_EQ(g.nodes.size(), 3u);
+  EXPECT_EQ(g.nodes[0].name, "late");
+  EXPECT_EQ(g.nodes[0].level, 2);
+  EXPECT_EQ(g.nodes[0].predecessors, std::vector<int>{2});
+  EXPECT_EQ(g.nodes[0].size, 30);
+  EXPECT_TRUE(g.nodes[1].terminal);
+  EXPECT_EQ(g.nodes[1].size, 20);
+  EXPECT_FALSE(g.nodes[1].implicit);
+  EXPECT_EQ(g.edges, (std::vector<std::pair<int, int>>{{1, 2}, {2, 0}}));  // the repeat once
+}
+
+}  // namespace
+}  // namespace gesim::studio

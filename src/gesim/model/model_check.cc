@@ -183,10 +183,10 @@ class Checker {
             "leave groups out for the scenario's DAG (T followed by SG1..SGn), or list the "
             "groups");
       }
-      CheckDag();
+      ReportDagProblems();
       if (!m_.is_synthetic()) CheckGlobal();
     } else {
-      CheckDag();
+      ReportDagProblems();
       if (m_.is_synthetic()) {
         CheckSyntheticGroups();
       } else {
@@ -784,7 +784,7 @@ class Checker {
 
   // The DAG rules, the same for both kinds of model (and the connections a model without
   // groups may not have), from the one resolution of the groups.
-  void CheckDag() {
+  void ReportDagProblems() {
     const GroupResolution r = ResolveGroups(m_);
     for (const GroupProblem& p : r.problems) out_.push_back(p.diagnostic);
     edges_ = r.edges;
