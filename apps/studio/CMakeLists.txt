@@ -18,7 +18,7 @@ add_library(gesim_studio_widgets STATIC
             main_window.cc)
 # The results browser (docs/studio.md, "Results").
 target_sources(gesim_studio_widgets PRIVATE
-               results_database.cc results_table_model.cc csv_export.cc timing_chart.cc
+               results_table_model.cc csv_export.cc timing_chart.cc
                trajectory_chart.cc results_browser.cc)
 target_link_libraries(gesim_studio_widgets PUBLIC Qt6::Charts gesim::store gesim::output)
 # Editing actions, element selection and the view-state file (docs/studio.md, "Editing actions").

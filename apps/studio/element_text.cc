@@ -1,7 +1,5 @@
 #include "element_text.h"
 
-#include <QString>
-
 #include "gesim/model/model_reader.h"
 
 namespace gesim::studio {
@@ -54,18 +52,9 @@ std::string ElementTemplate(ElementKind kind, int dimension) {
 
 ActionResult AddElementText(const model::Model& m, ElementKind kind, const std::string& text,
                             const std::string& group) {
-  // A file of the model's dimension and parameters (so expressions evaluate) and the one item.
-  std::string file = "gesim: 1\ndimension: " + std::to_string(m.dimension) + "\n";
-  if (m.is_synthetic()) file += "scenario: {}\n";
-  if (!m.parameters.empty() || kind == ElementKind::kParameter) file += "parameters:\n";
-  for (const auto& p : m.parameters) {
-    file += "  - {name: " + p.name +
-            ", value: " + QString::number(p.value.value, 'g', 17).toStdString() + "}\n";
-  }
-  if (kind != ElementKind::kParameter) file += std::string(SectionOf(kind)) + ":\n";
-  file += "  - " + text + "\n";
-
-  model::ReadResult read = model::ReadModelText(file, "the new element");
+  // The reader's rules and messages for one item of the section, with the model's dimension and
+  // parameters known to its expressions.
+  const model::ReadResult read = model::ReadElementText(m, SectionOf(kind), text);
   ActionResult refused;
   refused.model = m;
   for (const Diagnostic& d : read.diagnostics) {
@@ -83,8 +72,7 @@ ActionResult AddElementText(const model::Model& m, ElementKind kind, const std::
   };
   switch (kind) {
     case ElementKind::kParameter:
-      if (!one(r.parameters.size() - m.parameters.size())) return refused;
-      return AddParameter(m, r.parameters.back());
+      return one(r.parameters.size()) ? AddParameter(m, r.parameters[0]) : refused;
     case ElementKind::kPoint:
       return one(r.points.size()) ? AddPoint(m, r.points[0], group) : refused;
     case ElementKind::kVector:

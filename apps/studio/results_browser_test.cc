@@ -394,7 +394,7 @@ TEST(ResultsBrowserTest, AFileThatIsNotAGesimDatabaseGivesAClearError) {
 
   const QString missing = TempPath("missing.db");
   EXPECT_FALSE(browser.OpenDatabase(missing, &error));
-  EXPECT_TRUE(error.contains("no such file")) << error.toStdString();
+  EXPECT_TRUE(error.contains("no such database")) << error.toStdString();
   EXPECT_FALSE(QFileInfo::exists(missing));  // browsing creates nothing
   EXPECT_TRUE(browser.database_path().isEmpty());
 

@@ -1,9 +1,9 @@
 configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/gesim/core/version.h @ONLY)
 gesim_add_library(core SOURCES error.cc diagnostic.cc machine.cc atomic_file.cc routine_times.cc
-                          sha256.cc)
+                          sha256.cc number_text.cc)
 target_include_directories(gesim_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 gesim_add_test(core_test SOURCES diagnostic_test.cc machine_test.cc atomic_file_test.cc
-               sha256_test.cc
+               sha256_test.cc number_text_test.cc
                DEPS gesim::core)
 
 # Test binaries that prove a loop allocates nothing link this; it replaces operator new.

@@ -1,13 +1,13 @@
 # The model document: file I/O (YAML, format v1), expressions, the structural coherence check.
 # yaml-cpp stays private: no header of this module names a yaml-cpp type.
 gesim_add_library(model
-  SOURCES model.cc expression.cc model_reader.cc model_writer.cc model_check.cc utf8.cc
+  SOURCES model.cc expression.cc model_reader.cc model_writer.cc model_check.cc utf8.cc edit.cc
   DEPS gesim::core
   PRIVATE_DEPS yaml-cpp)
 
 gesim_add_test(model_test
   SOURCES model_test.cc expression_test.cc model_reader_test.cc model_writer_test.cc
-          model_check_test.cc model_format_doc_test.cc utf8_test.cc
+          model_check_test.cc model_format_doc_test.cc utf8_test.cc edit_test.cc
   DEPS gesim::model)
 
 # The JSON Schema against the documented examples, with Debian's python3-jsonschema and

@@ -1,5 +1,6 @@
 #include "gesim/model/expression.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -264,6 +265,13 @@ class Parser {
 ExpressionResult Evaluate(const std::string& text,
                           const std::function<std::optional<double>(const std::string&)>& lookup) {
   return Parser(text, lookup).Run();
+}
+
+bool IsIdentifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  });
 }
 
 bool IsReservedName(const std::string& name) {

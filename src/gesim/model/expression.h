@@ -31,6 +31,9 @@ struct ExpressionResult {
 ExpressionResult Evaluate(const std::string& text,
                           const std::function<std::optional<double>(const std::string&)>& lookup);
 
+// True for a name expressions can use: [A-Za-z_][A-Za-z0-9_]* (a parameter's name must be one).
+bool IsIdentifier(const std::string& s);
+
 // True for the names expressions reserve (pi, deg and the functions): no parameter may use them.
 bool IsReservedName(const std::string& name);
 

@@ -11,9 +11,15 @@
 #include <utility>
 #include <vector>
 
+#include "gesim/core/number_text.h"
+#include "gesim/model/edit.h"
 #include "gesim/model/utf8.h"
 
 namespace gesim::model {
+
+using edit::Reference;
+using edit::References;
+using edit::Want;
 
 namespace {
 
@@ -23,11 +29,7 @@ constexpr int kMaxDimension = 20000;  // of a synthetic group's matrices
 
 // The shortest text that reads back as exactly x (std::to_string's %f would print -1e-7 as
 // "-0.000000").
-std::string Number(double x) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, r.ptr);
-}
+std::string Number(double x) { return NumberText(x); }
 
 // "1 equation", "2 equations"; `plural` for irregular nouns.
 std::string Count(int n, const std::string& noun, const std::string& plural = "") {
@@ -45,115 +47,35 @@ const char* AxisName(int axis) {
   return axis >= 0 && axis < 3 ? kNames[axis] : "?";
 }
 
-// What a reference must name.
-enum class Want { kPoint, kVector, kPointOrVector };
-
-struct Ref {
-  std::string name;
-  Want want;
-  std::string role;  // "points", "a", "target", ...
-};
-
-void AddOperand(std::vector<Ref>& refs, const Operand& op, const std::string& role) {
-  if (op.is_vector()) {
-    refs.push_back({op.vector, Want::kVector, role});
-  } else {
-    refs.push_back({op.from, Want::kPoint, role});
-    refs.push_back({op.to, Want::kPoint, role});
-  }
-}
-
-void AddNames(std::vector<Ref>& refs, const std::vector<std::string>& names, Want want,
-              const std::string& role) {
-  for (const std::string& n : names) refs.push_back({n, want, role});
-}
-
-// Every point and vector an equation mentions.
-std::vector<Ref> References(const Constraint& c) {
-  std::vector<Ref> refs;
-  AddNames(refs, c.points, Want::kPoint, "points");
-  AddNames(refs, c.vectors, Want::kVector,
-           c.kind == Constraint::Kind::kUnit ? "vector" : "vectors");
-  AddNames(refs, c.normals, Want::kVector, "normals");
-  AddNames(refs, c.lock, Want::kVector, "lock");
-  if (c.kind == Constraint::Kind::kDot) {
-    AddOperand(refs, c.a, "a");
-    AddOperand(refs, c.b, "b");
-  }
-  if (c.kind == Constraint::Kind::kLinear) {
-    refs.push_back({c.target, Want::kPointOrVector, "target"});
-    if (!c.base.empty()) refs.push_back({c.base, Want::kPointOrVector, "base"});
-    for (const Operand& t : c.terms) AddOperand(refs, t, "terms");
-  }
-  return refs;
-}
-
-std::vector<Ref> References(const Driver& d) {
-  std::vector<Ref> refs;
-  switch (d.kind) {
-    case Driver::Kind::kCoordinate:
-      refs.push_back({d.point, Want::kPointOrVector, "point"});
-      break;
-    case Driver::Kind::kDistance:
-      AddNames(refs, d.points, Want::kPoint, "points");
-      break;
-    case Driver::Kind::kAngle:
-      AddOperand(refs, d.a, "a");
-      AddOperand(refs, d.b, "b");
-      if (!d.rotation_axis.empty()) refs.push_back({d.rotation_axis, Want::kVector, "axis"});
-      break;
-    case Driver::Kind::kOrientation:
-      AddNames(refs, d.vectors, Want::kVector, "vectors");
-      break;
-  }
-  return refs;
-}
-
 // The points and vectors an equation's terms read: its references less those it names without
 // using. An orientation driver's third vector completes the frame, but its three equations
 // (u . R e2, u . R e3, v . R e3) read u and v only; a cylindrical or prismatic joint with one
 // shared axis vector writes no axis equation; a linear term with coefficient 0 adds nothing.
 // These are the sets the compiled equations use, so the groups of the automatic decomposition
 // (made from the compiled terms) pass the ancestor check.
-std::vector<Ref> Uses(const Constraint& c) {
+std::vector<Reference> Uses(const Constraint& c) {
   using K = Constraint::Kind;
   if (c.kind == K::kLinear) {
-    std::vector<Ref> refs;
-    refs.push_back({c.target, Want::kPointOrVector, "target"});
-    if (!c.base.empty()) refs.push_back({c.base, Want::kPointOrVector, "base"});
+    Constraint used;
+    used.kind = c.kind;
+    used.target = c.target;
+    used.base = c.base;
     for (size_t k = 0; k < c.terms.size(); ++k) {
       if (k < c.coefficients.size() && c.coefficients[k].value == 0.0) continue;
-      AddOperand(refs, c.terms[k], "terms");
+      used.terms.push_back(c.terms[k]);
     }
-    return refs;
+    return References(used);
   }
-  std::vector<Ref> refs = References(c);
+  std::vector<Reference> refs = References(c);
   const bool shared_axis = (c.kind == K::kCylindrical || c.kind == K::kPrismatic) &&
                            c.vectors.size() == 2 && c.vectors[0] == c.vectors[1];
-  if (shared_axis) std::erase_if(refs, [](const Ref& r) { return r.role == "vectors"; });
+  if (shared_axis) std::erase_if(refs, [](const Reference& r) { return r.role == "vectors"; });
   return refs;
 }
 
-std::vector<Ref> Uses(const Driver& d) {
-  std::vector<Ref> refs = References(d);
+std::vector<Reference> Uses(const Driver& d) {
+  std::vector<Reference> refs = References(d);
   if (d.kind == Driver::Kind::kOrientation && refs.size() == 3) refs.pop_back();
-  return refs;
-}
-
-std::vector<Ref> References(const Output& o) {
-  std::vector<Ref> refs;
-  switch (o.kind) {
-    case Output::Kind::kDistance:
-      AddNames(refs, o.points, Want::kPoint, "points");
-      break;
-    case Output::Kind::kCoordinate:
-      refs.push_back({o.point, Want::kPointOrVector, "point"});
-      break;
-    case Output::Kind::kAngle:
-      AddOperand(refs, o.a, "a");
-      AddOperand(refs, o.b, "b");
-      break;
-  }
   return refs;
 }
 
@@ -379,9 +301,9 @@ class Checker {
   }
 
   // Checks that every reference names an existing point or vector of the right sort.
-  void CheckReferences(const std::vector<Ref>& refs, const Location& where,
+  void CheckReferences(const std::vector<Reference>& refs, const Location& where,
                        const std::string& element) {
-    for (const Ref& r : refs) {
+    for (const Reference& r : refs) {
       const std::string sort = r.want == Want::kPoint    ? "point"
                                : r.want == Want::kVector ? "vector"
                                                          : "point or vector";
@@ -1205,7 +1127,7 @@ class Checker {
     const size_t g = owner->second;
     const Group& group = m_.groups[g];
     std::set<std::string> reported;
-    for (const Ref& r : Uses(eq)) {
+    for (const Reference& r : Uses(eq)) {
       auto it = owner_.find(r.name);
       if (it == owner_.end() || it->second == g || IsAncestor(it->second, g)) continue;
       if (!reported.insert(r.name).second) continue;

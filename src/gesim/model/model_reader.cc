@@ -94,13 +94,6 @@ std::optional<double> PlainNumber(std::string s) {
   return v;
 }
 
-bool IsIdentifier(const std::string& s) {
-  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-  });
-}
-
 // A kind of element: its spelling in the file, its enum value and the keys it takes besides
 // `name` and `kind`.
 template <typename K>
@@ -296,28 +289,41 @@ class Reader {
   explicit Reader(const ParameterOverrides& overrides) : overrides_(overrides) {}
 
   ReadResult Read(const std::string& text) {
-    if (std::optional<Diagnostic> refused = OverTheLimits(text)) {
-      diagnostics_.push_back(std::move(*refused));
-      return Finish();
-    }
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-      Diagnostic d;
-      d.line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
-      d.column = e.mark.column >= 0 ? e.mark.column + 1 : 0;
-      d.message = "malformed YAML: " + e.msg;
-      d.hint = "fix the syntax at this line and column (indentation, brackets, quotes)";
-      diagnostics_.push_back(d);
-      return Finish();
-    }
+    std::optional<YAML::Node> parsed = Parse(text);
+    if (!parsed) return Finish();
+    const YAML::Node& root = *parsed;
     if (!root.IsMap()) {
       Error(root, "", "a model file must be a YAML map of sections, not " + Describe(root),
             "start the file with 'gesim: 1' followed by the sections (points, constraints, ...)");
       return Finish();
     }
     ReadRoot(root);
+    return Finish();
+  }
+
+  // One item of an element section, read by that section's member as if it were the only item
+  // of the section in a file with `context`'s dimension, kind and parameters.
+  ReadResult ReadElement(const Model& context, const std::string& section,
+                         const std::string& text) {
+    const Section* found = nullptr;
+    for (const Section& s : Sections()) {
+      if (s.key == section && ElementSection(s.key)) found = &s;
+    }
+    if (found == nullptr) {
+      throw gesim::Error("ReadElementText: '" + section + "' is not a section of elements (a bug)");
+    }
+    std::optional<YAML::Node> item = Parse(text);
+    if (!item) return Finish();
+    model_.dimension = context.dimension;
+    model_.scenario = context.scenario;
+    synthetic_ = context.is_synthetic();
+    for (const Parameter& p : context.parameters) {
+      declared_.insert(p.name);
+      values_.emplace(p.name, p.value.value);
+    }
+    YAML::Node items(YAML::NodeType::Sequence);
+    items.push_back(*item);
+    (this->*found->read)(items);
     return Finish();
   }
 
@@ -342,6 +348,33 @@ class Reader {
         {"scripts", &Reader::ReadScripts},         {"config", &Reader::ReadConfig},
     };
     return sections;
+  }
+
+  static bool ElementSection(const std::string& key) {
+    for (const char* k : {"parameters", "points", "vectors", "constraints", "drivers", "groups",
+                          "connections", "outputs"}) {
+      if (key == k) return true;
+    }
+    return false;
+  }
+
+  // The YAML document of `text`, or nullopt with the diagnostic (over the limits, malformed).
+  std::optional<YAML::Node> Parse(const std::string& text) {
+    if (std::optional<Diagnostic> refused = OverTheLimits(text)) {
+      diagnostics_.push_back(std::move(*refused));
+      return std::nullopt;
+    }
+    try {
+      return YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      Diagnostic d;
+      d.line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
+      d.column = e.mark.column >= 0 ? e.mark.column + 1 : 0;
+      d.message = "malformed YAML: " + e.msg;
+      d.hint = "fix the syntax at this line and column (indentation, brackets, quotes)";
+      diagnostics_.push_back(d);
+      return std::nullopt;
+    }
   }
 
   ReadResult Finish() {
@@ -1451,6 +1484,11 @@ class Reader {
 ReadResult ReadModelText(const std::string& text, const std::string& /*file*/,
                          const ParameterOverrides& overrides) {
   return Reader(overrides).Read(text);
+}
+
+ReadResult ReadElementText(const Model& context, const std::string& section,
+                           const std::string& text) {
+  return Reader({}).ReadElement(context, section, text);
 }
 
 std::string ReadModelFileText(const std::string& path) {

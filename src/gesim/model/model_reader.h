@@ -35,6 +35,15 @@ using ParameterOverrides = std::map<std::string, double>;
 ReadResult ReadModelText(const std::string& text, const std::string& file = "<text>",
                          const ParameterOverrides& overrides = {});
 
+// Reads `text` as one item of the element section `section` ("parameters", "points",
+// "vectors", "constraints", "drivers", "groups", "connections" or "outputs"), e.g.
+// "{name: B1, at: [0.5, 0, 1]}", with the rules and messages of that item in a file whose
+// dimension, kind (mechanism or scenario) and parameters are `context`'s (its expressions may
+// use them). The model returned holds that item alone, in its section; lines count from the
+// text's first. Another `section` is a bug (Error).
+ReadResult ReadElementText(const Model& context, const std::string& section,
+                           const std::string& text);
+
 // The bytes of a model file, read once and at most kMaxModelFileBytes + 1 of them (so that a file
 // over the limit is refused without reading it all). Throws InputError naming the path when it
 // is missing or unreadable, or is not a regular file (a folder, a FIFO, a device such as

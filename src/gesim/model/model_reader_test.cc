@@ -722,3 +722,70 @@ TEST(ModelReaderTest, GroupsAnotherWordIsAnErrorThatOffersAuto) {
 
 }  // namespace
 }  // namespace gesim::model
+
+namespace gesim::model {
+namespace {
+
+// A context model: a 2D mechanism with one parameter.
+Model ElementContext() {
+  ReadResult r = ReadModelText(
+      "gesim: 1\ndimension: 2\nparameters:\n  - {name: L, value: 0.5}\npoints:\n"
+      "  - {name: A, fixed: [0, 0]}\n");
+  EXPECT_TRUE(r.ok());
+  return r.model;
+}
+
+TEST(ReadElementText, ReadsOneItemWithTheContextsDimensionAndParameters) {
+  const Model context = ElementContext();
+  ReadResult r = ReadElementText(context, "points", "{name: B, at: [2*L, L]}");
+  ASSERT_TRUE(r.ok()) << (r.diagnostics.empty() ? "" : r.diagnostics[0].message);
+  ASSERT_EQ(r.model.points.size(), 1u);
+  EXPECT_EQ(r.model.points[0].name, "B");
+  EXPECT_EQ(r.model.points[0].at[0].value, 1.0);
+  EXPECT_EQ(r.model.points[0].at[0].text, "2*L");
+  EXPECT_TRUE(r.model.parameters.empty());  // the item alone
+
+  r = ReadElementText(context, "parameters", "{name: M, value: L + 1}");
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.model.parameters.size(), 1u);
+  EXPECT_EQ(r.model.parameters[0].value.value, 1.5);
+
+  // A 3D point in the 2D model: the file's coordinate count rule.
+  EXPECT_FALSE(ReadElementText(context, "points", "{name: C, at: [0, 0, 1]}").ok());
+  EXPECT_THROW(ReadElementText(context, "settings", "{tEnd: 1}"), Error);
+}
+
+// The same item gives the same message and hint as in a file.
+TEST(ReadElementText, ABadItemGetsTheMessageOfTheFile) {
+  const Model context = ElementContext();
+  const std::string items[][2] = {
+      {"constraints", "{name: AB, kind: distance, points: [A, B], lenght: 1}"},
+      {"drivers", "{name: d, kind: coordinate, point: A, axis: w, law: {type: linear}}"},
+      {"points", "{name: B, at: [0, 1], fixed: [0, 1]}"},
+      {"parameters", "{name: pi, value: 3}"},
+      {"outputs", "{name: o, kind: nonsense}"},
+      {"points", "{name: B, at: [0, q]}"},
+  };
+  for (const auto& [section, item] : items) {
+    // The file with the item in its section (points and parameters already have one).
+    std::string text = "gesim: 1\ndimension: 2\nparameters:\n  - {name: L, value: 0.5}\n";
+    if (section == "parameters") text += "  - " + item + "\n";
+    text += "points:\n  - {name: A, fixed: [0, 0]}\n";
+    if (section == "points") text += "  - " + item + "\n";
+    if (section != "parameters" && section != "points") text += section + ":\n  - " + item + "\n";
+    const ReadResult in_file = ReadModelText(text);
+    const ReadResult alone = ReadElementText(context, section, item);
+    ASSERT_FALSE(in_file.ok()) << item;
+    ASSERT_FALSE(alone.ok()) << item;
+    EXPECT_EQ(alone.diagnostics[0].message, in_file.diagnostics[0].message) << item;
+    EXPECT_EQ(alone.diagnostics[0].hint, in_file.diagnostics[0].hint) << item;
+    EXPECT_EQ(alone.diagnostics[0].line, 1) << item;
+  }
+  // Text that is not YAML: the file's malformed-YAML message.
+  const ReadResult malformed = ReadElementText(context, "points", "{name: B, at: [0, 1}");
+  ASSERT_FALSE(malformed.ok());
+  EXPECT_NE(malformed.diagnostics[0].message.find("malformed YAML"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gesim::model

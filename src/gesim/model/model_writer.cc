@@ -1,13 +1,12 @@
 #include "gesim/model/model_writer.h"
 
 #include <algorithm>
-#include <array>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 
 #include "gesim/core/atomic_file.h"
+#include "gesim/core/number_text.h"
 
 namespace gesim::model {
 
@@ -17,13 +16,7 @@ namespace {
 std::string FormatNumber(double v) {
   if (std::isnan(v)) return ".nan";
   if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
-  std::array<char, 64> buffer{};
-  auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
-  if (ec != std::errc()) {
-    std::snprintf(buffer.data(), buffer.size(), "%.17g", v);
-    return buffer.data();
-  }
-  return std::string(buffer.data(), end);
+  return NumberText(v);
 }
 
 // A string as a YAML flow scalar: plain when that reads back as the same string, else

@@ -361,7 +361,7 @@ Database Database::OpenForReading(const std::string& path, const MachineFingerpr
   if (kind == FileKind::kOther) {
     throw InputError(path +
                      " is a SQLite database but not a gesim results database: choose the "
-                     "database that gesim run wrote");
+                     "database that gesim run wrote (gesim run FILE --mode normal --db FILE)");
   }
   CheckVersion(db);
   impl->machine_id = impl->FindMachine(machine);
@@ -376,6 +376,8 @@ Database::~Database() = default;
 const std::string& Database::path() const { return impl_->db.path(); }
 
 int64_t Database::machine_id() const { return impl_->machine_id; }
+
+SqliteConnection& Database::connection() const { return impl_->db; }
 
 std::vector<MachineFingerprint> Database::ForeignMachines() const {
   Query query(impl_->db,

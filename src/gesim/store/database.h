@@ -20,6 +20,9 @@
 
 namespace gesim::store {
 
+class SqliteConnection;
+class ResultsReader;
+
 // What makes results comparable: the same CPU, cores, GPUs and library versions. `key` is a hash
 // of the other fields (two machines with the same key are the same machine for the tuner).
 struct MachineFingerprint {
@@ -156,6 +159,9 @@ class Database {
   std::vector<TrainingSample> TrainingSamples(bool all_machines = false) const;
 
  private:
+  friend class ResultsReader;  // its read-only queries (results_reader.h) use the connection
+  SqliteConnection& connection() const;
+
   struct Impl;
   explicit Database(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <string>
 
+#include "gesim/core/number_text.h"
 #include "gesim/linalg/backend_registry.h"
 #include "gesim/synthetic/synthetic_system.h"
 
@@ -10,11 +11,7 @@ namespace gesim::synthetic {
 
 namespace {
 
-std::string Number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.15g", v);
-  return text;
-}
+std::string Number(double v) { return NumberText(v); }
 
 // The command line that makes this model again.
 std::string CommandLine(const ScenarioParameters& p) {

@@ -2,9 +2,11 @@
 
 #include <string>
 
+#include "gesim/core/comma_locale_testing.h"
 #include "gesim/core/error.h"
 #include "gesim/linalg/backend_registry.h"
 #include "gesim/model/model_reader.h"
+#include "gesim/model/model_writer.h"
 #include "gesim/synthetic/synthetic_system.h"
 
 namespace gesim::synthetic {
@@ -27,6 +29,24 @@ TEST(ScenarioModel, ThePapersStewartLikeCase) {
   const SyntheticSystem system = SyntheticSystem::Compile(m);
   EXPECT_EQ(system.groups().size(), 7u);
   EXPECT_EQ(system.step_count(), 100);
+}
+
+// The studio writes scenarios under the user's locale; under de_DE printf would write "0,5".
+TEST(ScenarioModel, NumbersAreWrittenWithAPointUnderACommaLocale) {
+  const gesim::testing::CommaDecimalLocale locale;
+  ASSERT_TRUE(locale.ok()) << locale.why();
+  ScenarioParameters p;
+  p.t_end = 0.5;
+  p.t_incr = 0.0025;
+  const model::Model m = MakeScenarioModel(p);
+  EXPECT_NE(m.description.find("--tEnd 0.5 --tIncr 0.0025"), std::string::npos) << m.description;
+  const std::string text = model::WriteModelText(m);
+  EXPECT_EQ(text.find("0,5"), std::string::npos) << text;
+  const model::ReadResult back = model::ReadModelText(text);
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(back.model.settings.t_end.value, 0.5);
+  EXPECT_EQ(back.model.settings.t_incr.value, 0.0025);
+  EXPECT_EQ(back.model.description, m.description);
 }
 
 TEST(ScenarioModel, ScriptsAndConfigKeepEveryModeShort) {

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "gesim/core/error.h"
+#include "gesim/core/number_text.h"
 #include "gesim/output/trajectory_recorder.h"
 #include "gesim/synthetic/pattern.h"
 
@@ -61,9 +62,8 @@ double CgroupLimit() {
   std::ifstream in("/sys/fs/cgroup/memory.max");
   std::string text;
   if (!(in >> text) || text == "max") return 0.0;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  return end != nullptr && *end == '\0' && v > 0.0 ? v : 0.0;
+  const double v = ParseNumber(text).value_or(0.0);
+  return v > 0.0 ? v : 0.0;
 }
 
 std::string Plural(int count, const char* word) {

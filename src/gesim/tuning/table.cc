@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gesim/core/error.h"
+#include "gesim/core/number_text.h"
 
 namespace gesim::tuning {
 
@@ -26,10 +27,8 @@ std::string MarkdownCell(const std::string& cell) {
 
 nlohmann::ordered_json JsonCell(const std::string& cell) {
   if (cell.empty()) return nullptr;
-  char* end = nullptr;
-  const double value = std::strtod(cell.c_str(), &end);
-  if (end == cell.c_str() + cell.size() && std::isfinite(value) &&
-      cell.find_first_not_of("+-0123456789.eE") == std::string::npos) {
+  const double value = ParseNumber(cell).value_or(std::nan(""));
+  if (std::isfinite(value) && cell.find_first_not_of("+-0123456789.eE") == std::string::npos) {
     if (value == std::floor(value) && std::abs(value) < 1e15 &&
         cell.find_first_of(".eE") == std::string::npos) {
       return static_cast<long long>(value);
