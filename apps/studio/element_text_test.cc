@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "gesim/core/comma_locale_testing.h"
 #include "gesim/mechanisms/mechanisms.h"
+#include "gesim/model/model_reader.h"
 #include "gesim/model/model_writer.h"
 
 namespace gesim::studio {
@@ -43,6 +45,27 @@ TEST(ElementText, ExpressionsSeeTheModelsParametersAndKeepTheirText) {
   const ActionResult p = AddElementText(m, ElementKind::kParameter, "{name: M, value: \"L + 1\"}");
   ASSERT_TRUE(p.ok()) << p.error;
   EXPECT_EQ(p.model.parameters.back().value.value, 1.25);
+}
+
+// The studio runs under the user's locale (Qt calls setlocale(LC_ALL, "")): under de_DE an edit
+// must still write 0.5, never 0,5, and read it back as 0.5.
+TEST(ElementText, AnEditUnderACommaLocaleRoundTripsItsNumbers) {
+  const gesim::testing::CommaDecimalLocale locale;
+  ASSERT_TRUE(locale.ok()) << locale.why();
+  model::Model m;
+  ActionResult r = AddElementText(m, ElementKind::kParameter, "{name: h, value: 0.5}");
+  ASSERT_TRUE(r.ok()) << r.error;
+  r = AddElementText(r.model, ElementKind::kPoint, "{name: P, at: [0.25, h, 1.5]}");
+  ASSERT_TRUE(r.ok()) << r.error;
+  const std::string text = model::WriteModelText(r.model);
+  EXPECT_NE(text.find("{name: h, value: 0.5}"), std::string::npos) << text;
+  EXPECT_NE(text.find("[0.25, h, 1.5]"), std::string::npos) << text;
+  for (const char* comma : {"0,5", "0,25", "1,5"}) EXPECT_EQ(text.find(comma), std::string::npos);
+  const model::ReadResult back = model::ReadModelText(text);
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(back.model.parameters[0].value.value, 0.5);
+  EXPECT_EQ(back.model.FindPoint("P")->at[1].value, 0.5);
+  EXPECT_EQ(model::WriteModelText(back.model), text);
 }
 
 TEST(ElementText, TextThatDoesNotReadIsRefusedWithTheReadersMessage) {

@@ -16,22 +16,22 @@ namespace gesim::studio {
 
 class Document;
 
-using ActionResult = model::edit::EditResult;
+using ActionResult = model::EditResult;
+using model::ConnectionName;
+using model::ElementKind;
+using model::ElementKindFromString;
+using model::ElementRef;
+using model::kAllElementKinds;
+using model::ModelProperties;
+using model::ToString;
 using model::edit::AddConstraint;
 using model::edit::AddDriver;
 using model::edit::AddOutput;
 using model::edit::AddParameter;
 using model::edit::AddPoint;
 using model::edit::AddVector;
-using model::edit::ConnectionName;
-using model::edit::ElementKind;
-using model::edit::ElementKindFromString;
-using model::edit::ElementRef;
-using model::edit::kAllElementKinds;
-using model::edit::ModelProperties;
 using model::edit::PropertiesOf;
 using model::edit::SetProperties;
-using model::edit::ToString;
 using model::edit::UsersOf;
 
 // model/edit.h's actions on the groups, except that in a scenario without groups, the first edit

@@ -9,7 +9,45 @@
 #include "gesim/model/model_reader.h"
 #include "gesim/model/model_writer.h"
 
-namespace gesim::model::edit {
+namespace gesim::model {
+
+const char* ToString(ElementKind kind) {
+  switch (kind) {
+    case ElementKind::kParameter:
+      return "parameter";
+    case ElementKind::kPoint:
+      return "point";
+    case ElementKind::kVector:
+      return "vector";
+    case ElementKind::kConstraint:
+      return "constraint";
+    case ElementKind::kDriver:
+      return "driver";
+    case ElementKind::kGroup:
+      return "group";
+    case ElementKind::kConnection:
+      return "connection";
+    case ElementKind::kOutput:
+      return "output";
+  }
+  return "?";
+}
+
+bool ElementKindFromString(const std::string& text, ElementKind* kind) {
+  for (ElementKind k : kAllElementKinds) {
+    if (text == ToString(k)) {
+      *kind = k;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string ConnectionName(const std::string& from, const std::string& to) {
+  return from + " -> " + to;
+}
+
+namespace edit {
 namespace {
 
 // Calls visit(name, want, role) for every point and vector name the element mentions, in the
@@ -281,42 +319,6 @@ std::string Join(const std::vector<std::string>& names) {
 }
 
 }  // namespace
-
-const char* ToString(ElementKind kind) {
-  switch (kind) {
-    case ElementKind::kParameter:
-      return "parameter";
-    case ElementKind::kPoint:
-      return "point";
-    case ElementKind::kVector:
-      return "vector";
-    case ElementKind::kConstraint:
-      return "constraint";
-    case ElementKind::kDriver:
-      return "driver";
-    case ElementKind::kGroup:
-      return "group";
-    case ElementKind::kConnection:
-      return "connection";
-    case ElementKind::kOutput:
-      return "output";
-  }
-  return "?";
-}
-
-bool ElementKindFromString(const std::string& text, ElementKind* kind) {
-  for (ElementKind k : kAllElementKinds) {
-    if (text == ToString(k)) {
-      *kind = k;
-      return true;
-    }
-  }
-  return false;
-}
-
-std::string ConnectionName(const std::string& from, const std::string& to) {
-  return from + " -> " + to;
-}
 
 EditResult AddParameter(const Model& m, const Parameter& p) {
   if (!IsIdentifier(p.name) || IsReservedName(p.name)) {
@@ -666,4 +668,5 @@ EditResult RenameElement(const Model& m, const ElementRef& element, const std::s
               "rename " + std::string(ToString(element.kind)) + " " + old_name + " to " + new_name);
 }
 
-}  // namespace gesim::model::edit
+}  // namespace edit
+}  // namespace gesim::model

@@ -21,9 +21,7 @@
 
 #include "gesim/model/model.h"
 
-// A namespace of its own: the studio wraps some actions under the same names, and argument-
-// dependent lookup on model::Model must not find both.
-namespace gesim::model::edit {
+namespace gesim::model {
 
 enum class ElementKind {
   kParameter,
@@ -62,6 +60,11 @@ struct Reference {
   std::string role;
 };
 
+// The actions live in a namespace of their own (the types above and below do not): the studio
+// wraps some of them under the same names, and argument-dependent lookup on its arguments
+// (model::Model, model::ElementRef) must not find both.
+namespace edit {
+
 // Every point and vector the element mentions, in the order of its keys: what the structural
 // check (model_check.h) requires to exist and what a removal refuses to break.
 std::vector<Reference> References(const Constraint& c);
@@ -71,6 +74,8 @@ std::vector<Reference> References(const Output& o);
 // and for a name the model does not have.
 std::vector<Reference> References(const Model& m, const ElementRef& element);
 
+}  // namespace edit
+
 // An action's outcome: the model after it, or (error set) the model unchanged.
 struct EditResult {
   Model model;
@@ -78,6 +83,8 @@ struct EditResult {
   std::string summary;  // a one-line description: "add point B1", "remove group leg3"
   bool ok() const { return error.empty(); }
 };
+
+namespace edit {
 
 // `group` ("": none) is the group that owns the new unknown or equation; it must exist. A fixed
 // point or vector is a constant of the model and belongs to no group.
@@ -92,6 +99,8 @@ EditResult AddGroup(const Model& m, const Group& g);
 EditResult AddConnection(const Model& m, const std::string& from, const std::string& to);
 EditResult AddOutput(const Model& m, const Output& o);
 
+}  // namespace edit
+
 // The model's own fields: name, description, dimension (only while it has no points or vectors:
 // their coordinates follow it) and settings.
 struct ModelProperties {
@@ -100,6 +109,8 @@ struct ModelProperties {
   int dimension = 3;
   Settings settings;
 };
+namespace edit {
+
 ModelProperties PropertiesOf(const Model& m);
 EditResult SetProperties(const Model& m, const ModelProperties& p);
 
@@ -117,6 +128,7 @@ EditResult RemoveElement(const Model& m, const ElementRef& element);
 // keep their text: change them first) and for a connection (it has no name of its own).
 EditResult RenameElement(const Model& m, const ElementRef& element, const std::string& new_name);
 
-}  // namespace gesim::model::edit
+}  // namespace edit
+}  // namespace gesim::model
 
 #endif  // GESIM_MODEL_EDIT_H_

@@ -17,9 +17,7 @@
 
 namespace gesim::model {
 
-using edit::Reference;
 using edit::References;
-using edit::Want;
 
 namespace {
 
