@@ -60,9 +60,26 @@ struct Reference {
   std::string role;
 };
 
-// The actions live in a namespace of their own (the types above and below do not): the studio
-// wraps some of them under the same names, and argument-dependent lookup on its arguments
-// (model::Model, model::ElementRef) must not find both.
+// An action's outcome: the model after it, or (error set) the model unchanged.
+struct EditResult {
+  Model model;
+  std::string error;    // why it was refused; "" when done
+  std::string summary;  // a one-line description: "add point B1", "remove group leg3"
+  bool ok() const { return error.empty(); }
+};
+
+// The model's own fields: name, description, dimension (only while it has no points or vectors:
+// their coordinates follow it) and settings.
+struct ModelProperties {
+  std::string name;
+  std::string description;
+  int dimension = 3;
+  Settings settings;
+};
+
+// The actions live in a namespace of their own (the types above do not): the studio wraps some
+// of them under the same names, and argument-dependent lookup on its arguments (model::Model,
+// model::ElementRef) must not find both.
 namespace edit {
 
 // Every point and vector the element mentions, in the order of its keys: what the structural
@@ -73,18 +90,6 @@ std::vector<Reference> References(const Output& o);
 // The references of the constraint, driver or output `element` names; empty for other kinds
 // and for a name the model does not have.
 std::vector<Reference> References(const Model& m, const ElementRef& element);
-
-}  // namespace edit
-
-// An action's outcome: the model after it, or (error set) the model unchanged.
-struct EditResult {
-  Model model;
-  std::string error;    // why it was refused; "" when done
-  std::string summary;  // a one-line description: "add point B1", "remove group leg3"
-  bool ok() const { return error.empty(); }
-};
-
-namespace edit {
 
 // `group` ("": none) is the group that owns the new unknown or equation; it must exist. A fixed
 // point or vector is a constant of the model and belongs to no group.
@@ -99,23 +104,12 @@ EditResult AddGroup(const Model& m, const Group& g);
 EditResult AddConnection(const Model& m, const std::string& from, const std::string& to);
 EditResult AddOutput(const Model& m, const Output& o);
 
-}  // namespace edit
-
-// The model's own fields: name, description, dimension (only while it has no points or vectors:
-// their coordinates follow it) and settings.
-struct ModelProperties {
-  std::string name;
-  std::string description;
-  int dimension = 3;
-  Settings settings;
-};
-namespace edit {
-
 ModelProperties PropertiesOf(const Model& m);
 EditResult SetProperties(const Model& m, const ModelProperties& p);
 
-// The elements whose equations use `element` ("constraint B1_on_platform", "output leg1_length",
-// "parameter L2"); empty when nothing does.
+// The elements whose equations use `element` ("constraint B1_on_platform", "output leg1_length";
+// a parameter's users by the name the reader reports them under: "coupler"); empty when nothing
+// does.
 std::vector<std::string> UsersOf(const Model& m, const ElementRef& element);
 
 // Removes `element` under the rule above.
