@@ -13,5 +13,5 @@ install(TARGETS gesim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 gesim_add_test(cli_args_test SOURCES args_test.cc args.cc settings_override_test.cc
                                      settings_override.cc cli_messages_test.cc cli_messages.cc
-               DEPS gesim::exec gesim::mechanisms gesim::kinematics gesim::linalg gesim::model gesim::core)
+               DEPS gesim::bench gesim::output gesim::exec gesim::mechanisms gesim::kinematics gesim::linalg gesim::model gesim::core)
 target_include_directories(cli_args_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "gesim/core/error.h"
+#include "usage_error.h"
 
 namespace gesim::cli {
 

@@ -23,6 +23,7 @@
 #include "gesim/output/machine_json.h"
 #include "gesim/tuning/table.h"
 #include "model_input.h"
+#include "usage_error.h"
 
 namespace gesim::cli {
 

@@ -15,6 +15,7 @@
 #include "gesim/core/version.h"
 #include "gesim/tuning/table.h"
 #include "interrupt.h"
+#include "usage_error.h"
 
 namespace gesim::cli {
 
@@ -77,7 +78,8 @@ int BenchTuning(const Arguments& arguments) {
     std::fputs(parser.Help().c_str(), stdout);
     return kExitOk;
   }
-  const tuning::TableFormat format = tuning::ParseTableFormat(args.Value("format", "md"));
+  const tuning::TableFormat format =
+      tuning::ParseTableFormat(args.Value("format", "md"), "--format");
   bench::TuningBenchmarkOptions o;
   if (args.Has("steps")) o.steps = ParseInt("--steps", args.Value("steps"), 1);
   if (args.Has("repetitions")) {

@@ -10,6 +10,7 @@
 #include "gesim/kinematics/decomposition.h"
 #include "gesim/model/model_writer.h"
 #include "model_input.h"
+#include "usage_error.h"
 
 namespace gesim::cli {
 

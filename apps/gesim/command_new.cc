@@ -13,6 +13,7 @@
 #include "gesim/mechanisms/mechanisms.h"
 #include "gesim/model/model_writer.h"
 #include "gesim/synthetic/synthetic_system.h"
+#include "usage_error.h"
 
 namespace gesim::cli {
 

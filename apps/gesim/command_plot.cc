@@ -12,6 +12,7 @@
 #include "gesim/output/cairo_plot.h"
 #include "gesim/output/svg_plot.h"
 #include "gesim/output/trajectory_csv.h"
+#include "usage_error.h"
 
 namespace gesim::cli {
 

@@ -12,6 +12,7 @@
 #include "gesim/tuning/machine_fingerprint.h"
 #include "gesim/tuning/report.h"
 #include "gesim/tuning/table.h"
+#include "usage_error.h"
 
 namespace gesim::cli {
 
@@ -42,7 +43,8 @@ int CommandReport(const Arguments& arguments) {
   if (!args.Has("db")) {
     throw UsageError("gesim report: say which database with --db FILE; see 'gesim report --help'");
   }
-  const tuning::TableFormat format = tuning::ParseTableFormat(args.Value("format", "md"));
+  const tuning::TableFormat format =
+      tuning::ParseTableFormat(args.Value("format", "md"), "--format");
   std::vector<int> tables;
   for (const auto& t : args.Values("table")) {
     if (t != "2" && t != "3" && t != "5") {

@@ -23,6 +23,7 @@
 #include "gesim/tuning/runnable_model.h"
 #include "model_input.h"
 #include "run_modes.h"
+#include "usage_error.h"
 
 namespace gesim::cli {
 

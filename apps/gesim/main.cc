@@ -12,6 +12,7 @@
 #include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/core/version.h"
+#include "usage_error.h"
 
 namespace gesim::cli {
 namespace {
@@ -96,8 +97,12 @@ int main(int argc, char** argv) {
   } catch (const NumericalError& e) {
     std::fprintf(stderr, "gesim: numerical failure: %s\n", e.what());
     return kExitFailure;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "gesim: error: %s\n", e.what());
+  } catch (const InputError& e) {  // an unreadable model file: the CLI says how to make one
+    std::string text = e.what();
+    if (text.size() >= 16 && text.compare(text.size() - 16, 16, "; check the path") == 0) {
+      text += " (create a model with 'gesim new')";
+    }
+    std::fprintf(stderr, "gesim: error: %s\n", text.c_str());
     return kExitFailure;
   } catch (const Error& e) {
     std::fprintf(stderr, "gesim: error: %s\n", e.what());

@@ -76,9 +76,6 @@ int RunSimple(const tuning::RunnableModel& model, const run::PreparedRun& prepar
   } catch (const ArgumentError&) {
     progress.Done("error", steps_done, 0, Seconds(start));  // refused before anything ran
     throw;
-  } catch (const UsageError&) {
-    progress.Done("error", steps_done, 0, Seconds(start));
-    throw;
   } catch (const Error& e) {
     RemoveResults(plan.out_dir);
     // The event stream still ends with its `done`; the error goes to stderr from main.

@@ -17,6 +17,7 @@
 #include "gesim/tuning/training_mode.h"
 #include "interrupt.h"
 #include "run_modes.h"
+#include "usage_error.h"
 
 namespace gesim::cli {
 

@@ -4,6 +4,7 @@
 
 #include "args.h"
 #include "gesim/core/error.h"
+#include "usage_error.h"
 
 namespace gesim::cli {
 

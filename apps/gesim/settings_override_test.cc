@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "gesim/core/error.h"
+#include "usage_error.h"
 
 namespace gesim::cli {
 namespace {

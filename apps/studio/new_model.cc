@@ -5,6 +5,7 @@
 #include <QListWidget>
 #include <QVBoxLayout>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/mechanisms/mechanisms.h"
 #include "gesim/synthetic/synthetic_system.h"
@@ -28,8 +29,8 @@ model::Model MakeNewModel(const QString& choice) {
   for (const auto& m : mechanisms::BuiltInMechanisms()) {
     if (choice.toStdString() == m.name) return mechanisms::MakeMechanism(m.name);
   }
-  throw UsageError("new model: unknown choice '" + choice.toStdString() + "'; choose one of " +
-                   NewModelChoices().join(", ").toStdString());
+  throw ArgumentError("new model: unknown choice '" + choice.toStdString() + "'; choose one of " +
+                      NewModelChoices().join(", ").toStdString());
 }
 
 NewModelDialog::NewModelDialog(QWidget* parent) : QDialog(parent), list_(new QListWidget(this)) {

@@ -20,7 +20,7 @@ inline constexpr char kScenarioChoice[] = "scenario";
 // "empty", every built-in mechanism by its registry name, then "scenario".
 QStringList NewModelChoices();
 
-// The model of a choice. Throws gesim::UsageError for an unknown one (and whatever the
+// The model of a choice. Throws gesim::ArgumentError for an unknown one (and whatever the
 // generator throws).
 model::Model MakeNewModel(const QString& choice);
 

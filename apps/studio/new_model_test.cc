@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/mechanisms/mechanisms.h"
 #include "gesim/model/model_writer.h"
@@ -22,7 +23,7 @@ TEST(NewModel, AMechanismIsWhatGesimNewMakes) {
             model::WriteModelText(mechanisms::MakeMechanism("stewart")));
   EXPECT_TRUE(MakeNewModel("scenario").is_synthetic());
   EXPECT_TRUE(MakeNewModel(kEmptyChoice).groups.empty());
-  EXPECT_THROW(MakeNewModel("no-such-mechanism"), UsageError);
+  EXPECT_THROW(MakeNewModel("no-such-mechanism"), ArgumentError);
 }
 
 }  // namespace

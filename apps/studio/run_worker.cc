@@ -108,14 +108,14 @@ std::string InStudioTerms(const std::exception& e) {
   const auto* argument = dynamic_cast<const ArgumentError*>(&e);
   std::string text = e.what();
   if (dynamic_cast<const run::MemoryRefusalError*>(&e) != nullptr) {
-    return text + " (gesim run --allow-large runs it)";
+    return text + " (make the model smaller; the command line can allow large runs)";
   }
   if (argument == nullptr) return text;
   if (argument->reason() == "foreign-samples") {
     return text + ". Run the training mode on this machine first";
   }
   if (argument->reason() == "no-training-samples" || argument->reason() == "unpredictable") {
-    return text + " (mode training)";
+    return text + " (run the training mode first)";
   }
   return text;
 }

@@ -11,6 +11,7 @@
 #include <optional>
 #include <set>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/clock.h"
 #include "gesim/core/error.h"
 #include "gesim/core/machine.h"
@@ -141,12 +142,20 @@ class TemporaryFile {
   std::string path_;
 };
 
-void CheckList(const std::vector<int>& values, const std::string& option, int min, int max) {
-  if (values.empty()) throw UsageError("gesim bench tuning: " + option + " needs a list");
+// The options' errors name the quantity; the CLI words them as its flags by this reason
+// (apps/gesim/cli_messages.cc).
+const char* const kWhat = "tuning benchmark: ";
+const char* const kReason = "tuning-benchmark";
+
+void CheckList(const std::vector<int>& values, const std::string& what, int min, int max) {
+  if (values.empty()) {
+    throw ArgumentError(std::string(kWhat) + what + " must list at least one value", kReason);
+  }
   for (int v : values) {
     if (v < min || v > max) {
-      throw UsageError("gesim bench tuning: " + option + " values are " + std::to_string(min) +
-                       " to " + std::to_string(max) + ", not " + std::to_string(v));
+      throw ArgumentError(std::string(kWhat) + what + " must be " + std::to_string(min) + " to " +
+                              std::to_string(max) + ", not " + std::to_string(v),
+                          kReason);
     }
   }
 }
@@ -155,10 +164,11 @@ void CheckDisjoint(const std::vector<int>& train, const std::vector<int>& valida
                    const std::string& what) {
   for (int v : validate) {
     if (std::find(train.begin(), train.end(), v) != train.end()) {
-      throw UsageError("gesim bench tuning: the validation " + what + " " + std::to_string(v) +
-                       " is also a training " + what +
-                       "; the autotuner must be judged on points it was never trained on "
-                       "(choose disjoint lists)");
+      throw ArgumentError(std::string(kWhat) + "the validation " + what + " " + std::to_string(v) +
+                              " is also a training " + what +
+                              "; the autotuner must be judged on points it was never trained on "
+                              "(choose disjoint lists)",
+                          kReason);
     }
   }
 }
@@ -260,22 +270,25 @@ TuningBenchmarkSummary Summarise(const std::vector<ValidationRow>& rows, double 
 }
 
 void CheckBenchmarkOptions(const TuningBenchmarkOptions& o) {
-  CheckList(o.train_sizes, "--train-sizes", 1, 20000);
-  CheckList(o.validate_sizes, "--validate-sizes", 1, 20000);
-  CheckList(o.train_sparsities, "--train-sparsities", 0, 99);
-  CheckList(o.validate_sparsities, "--validate-sparsities", 0, 99);
-  CheckList(o.train_groups, "--train-groups", 1, 1000);
-  CheckList(o.validate_groups, "--validate-groups", 1, 1000);
+  CheckList(o.train_sizes, "the training sizes", 1, 20000);
+  CheckList(o.validate_sizes, "the validation sizes", 1, 20000);
+  CheckList(o.train_sparsities, "the training sparsities", 0, 99);
+  CheckList(o.validate_sparsities, "the validation sparsities", 0, 99);
+  CheckList(o.train_groups, "the training group counts", 1, 1000);
+  CheckList(o.validate_groups, "the validation group counts", 1, 1000);
   CheckDisjoint(o.train_sizes, o.validate_sizes, "size");
   CheckDisjoint(o.train_sparsities, o.validate_sparsities, "sparsity");
   CheckDisjoint(o.train_groups, o.validate_groups, "group count");
-  if (o.steps < 1) throw UsageError("gesim bench tuning: --steps must be at least 1");
-  if (o.repetitions < 1) throw UsageError("gesim bench tuning: --repetitions must be at least 1");
+  if (o.steps < 1)
+    throw ArgumentError(std::string(kWhat) + "the step count must be at least 1", kReason);
+  if (o.repetitions < 1)
+    throw ArgumentError(std::string(kWhat) + "the repetition count must be at least 1", kReason);
   if (o.training_repetitions < 1) {
-    throw UsageError("gesim bench tuning: --training-repetitions must be at least 1");
+    throw ArgumentError(std::string(kWhat) + "the training repetition count must be at least 1",
+                        kReason);
   }
   if (o.training_passes < 1) {
-    throw UsageError("gesim bench tuning: --training-passes must be at least 1");
+    throw ArgumentError(std::string(kWhat) + "the training pass count must be at least 1", kReason);
   }
   for (const auto& b : o.backends) {
     for (const auto& name : BackendNames(b)) linalg::BackendRegistry::Instance().Get(name);
@@ -365,7 +378,7 @@ TuningBenchmarkReport RunTuningBenchmark(const TuningBenchmarkOptions& options) 
         report.notes.push_back(db_path + " holds training samples at the validation size " +
                                std::to_string(sample.size) +
                                " from an earlier use: the autotuner was trained on it; use a "
-                               "fresh --db");
+                               "fresh database");
       }
     }
   }

@@ -133,7 +133,7 @@ exec::Configuration BaselineConfiguration(const BenchmarkScenario& scenario, int
 TuningBenchmarkSummary Summarise(const std::vector<ValidationRow>& rows, double training_seconds,
                                  int steps);
 
-// Throws UsageError when a validation size, sparsity or group count is also a training one (the
+// Throws ArgumentError when a validation size, sparsity or group count is also a training one (the
 // autotuner must be judged on points it never saw), a list is empty, or a value is out of range.
 void CheckBenchmarkOptions(const TuningBenchmarkOptions& options);
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <set>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/store/database.h"
 #include "gesim/tuning/machine_fingerprint.h"
@@ -55,22 +56,51 @@ TEST(TuningBenchmark, DefaultGridsAreTheIssuesAndDisjoint) {
 TEST(TuningBenchmark, RefusesValidationPointsThatWereTrained) {
   TuningBenchmarkOptions o;
   o.validate_sizes = {150, 400};
-  EXPECT_THROW(CheckBenchmarkOptions(o), UsageError);
+  EXPECT_THROW(CheckBenchmarkOptions(o), ArgumentError);
   o = {};
   o.validate_sparsities = {70};
-  EXPECT_THROW(CheckBenchmarkOptions(o), UsageError);
+  EXPECT_THROW(CheckBenchmarkOptions(o), ArgumentError);
   o = {};
   o.validate_groups = {4};
-  EXPECT_THROW(CheckBenchmarkOptions(o), UsageError);
+  EXPECT_THROW(CheckBenchmarkOptions(o), ArgumentError);
   o = {};
   o.train_sizes = {};
-  EXPECT_THROW(CheckBenchmarkOptions(o), UsageError);
+  EXPECT_THROW(CheckBenchmarkOptions(o), ArgumentError);
   o = {};
   o.validate_sparsities = {100};
-  EXPECT_THROW(CheckBenchmarkOptions(o), UsageError);
+  EXPECT_THROW(CheckBenchmarkOptions(o), ArgumentError);
   o = {};
   o.backends = {"no-such-backend"};
   EXPECT_ANY_THROW(CheckBenchmarkOptions(o));
+}
+
+// Each refusal names the quantity, not the CLI's flag or command (the CLI adds those by the
+// reason).
+TEST(TuningBenchmark, RefusalsNameTheQuantityWithoutCommandLineSyntax) {
+  std::vector<TuningBenchmarkOptions> cases(7);
+  cases[0].validate_sizes = {150};
+  cases[1].train_sizes = {};
+  cases[2].validate_sparsities = {100};
+  cases[3].steps = 0;
+  cases[4].repetitions = 0;
+  cases[5].training_repetitions = 0;
+  cases[6].training_passes = 0;
+  const std::vector<std::string> quantities = {
+      "validation size",        "the training sizes",   "the validation sparsities",
+      "the step count",         "the repetition count", "the training repetition count",
+      "the training pass count"};
+  for (size_t i = 0; i < cases.size(); ++i) {
+    try {
+      CheckBenchmarkOptions(cases[i]);
+      ADD_FAILURE() << "case " << i << " was accepted";
+    } catch (const ArgumentError& e) {
+      const std::string m = e.what();
+      EXPECT_EQ(e.reason(), "tuning-benchmark") << m;
+      EXPECT_NE(m.find(quantities[i]), std::string::npos) << m;
+      EXPECT_EQ(m.find("--"), std::string::npos) << m;
+      EXPECT_EQ(m.find("gesim bench"), std::string::npos) << m;
+    }
+  }
 }
 
 TEST(TuningBenchmark, SummaryArithmetic) {

@@ -3,8 +3,8 @@
 // The message names the quantity, never an application's syntax; `reason` is a short
 // machine-readable token ("foreign-samples", "backend-choice", "unknown-mode"; "" when the
 // message says all) by which each application adds its own advice (the CLI its flags, the studio
-// its wording). The CLI maps it to exit code 2, as its own UsageError (core/error.h), which only
-// the command line and the modules it drives directly (mechanisms, output) throw.
+// its wording). The CLI maps it to exit code 2, as its own UsageError (apps/gesim/usage_error.h),
+// which no library module throws.
 #ifndef GESIM_CORE_ARGUMENT_ERROR_H_
 #define GESIM_CORE_ARGUMENT_ERROR_H_
 

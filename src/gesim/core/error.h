@@ -14,8 +14,9 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Bad input: a file that cannot be read or parsed, an unknown option value. The applications map
-// it to exit code 1 (I/O) unless it is a ModelError.
+// Bad input: a file that cannot be read or parsed, The applications map it to exit code 1 (I/O)
+// unless it is a ModelError. An invalid value the caller passed is an ArgumentError
+// (core/argument_error.h).
 class InputError : public Error {
  public:
   using Error::Error;
@@ -38,12 +39,6 @@ class ModelError : public Error {
 
 // Numerical trouble while solving (exit code 1): singular Jacobian, no convergence, branch flip.
 class NumericalError : public Error {
- public:
-  using Error::Error;
-};
-
-// A usage error of a command-line tool (exit code 2).
-class UsageError : public Error {
  public:
   using Error::Error;
 };

@@ -43,12 +43,11 @@ void CheckMachineFits(const Configuration& c, int logical_cores, int machine_gpu
   if (c.gpus < 0) throw ArgumentError(key + "the GPU count cannot be negative");
   if (c.gpus > machine_gpus) {
     throw ArgumentError(key + std::to_string(c.gpus) + " GPU" + (c.gpus == 1 ? "" : "s") +
-                        " asked for, but this machine has " +
-                        (machine_gpus == 0 ? std::string("none (no NVIDIA driver found)")
-                                           : std::to_string(machine_gpus)) +
-                        "; use gpus=" + std::to_string(machine_gpus) +
-                        " ('gesim backends' lists the "
-                        "devices)");
+                            " asked for, but this machine has " +
+                            (machine_gpus == 0 ? std::string("none (no NVIDIA driver found)")
+                                               : std::to_string(machine_gpus)) +
+                            "; use gpus=" + std::to_string(machine_gpus),
+                        "too-many-gpus");
   }
   if (c.gpus > c.explicit_threads) {
     throw ArgumentError(key + "each GPU is driven by one explicit thread, so gpus = " +

@@ -75,6 +75,13 @@ TEST(Devices, MoreGpusThanTheMachineHasAreRefusedNamingBothCounts) {
   const std::string two = Refusal(Threads(4, 1, 3), 8, 2);
   EXPECT_NE(two.find("3 GPUs asked for"), std::string::npos) << two;
   EXPECT_NE(two.find("has 2"), std::string::npos) << two;
+  // The library names the count; the CLI adds where its devices are listed (by the reason).
+  EXPECT_EQ(two.find("gesim "), std::string::npos) << two;
+  try {
+    CheckMachineFits(Threads(4, 1, 3), 8, 2, false);
+  } catch (const ArgumentError& e) {
+    EXPECT_EQ(e.reason(), "too-many-gpus");
+  }
   EXPECT_EQ(Refusal(Threads(4, 1, 2), 8, 2), "");
   EXPECT_NE(Refusal(Threads(4, 1, -1), 8, 2), "");
 }

@@ -4,6 +4,7 @@
 
 #include <numbers>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/mechanisms/builder.h"
 
@@ -39,9 +40,9 @@ TEST(Crank, HarmonicLawOscillatesAboutTheAngle) {
 }
 
 TEST(Crank, EveryParameterIsCheckedEvenWhenUnused) {
-  EXPECT_THROW(CrankLaw(Parameters(Info(), {{"crank-amplitude", "lots"}})), UsageError);
-  EXPECT_THROW(CrankLaw(Parameters(Info(), {{"crank-frequency", "0"}})), UsageError);
-  EXPECT_THROW(CrankLaw(Parameters(Info(), {{"crank-law", "random"}})), UsageError);
+  EXPECT_THROW(CrankLaw(Parameters(Info(), {{"crank-amplitude", "lots"}})), ArgumentError);
+  EXPECT_THROW(CrankLaw(Parameters(Info(), {{"crank-frequency", "0"}})), ArgumentError);
+  EXPECT_THROW(CrankLaw(Parameters(Info(), {{"crank-law", "random"}})), ArgumentError);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/kinematics/simulation.h"
 #include "gesim/kinematics/system.h"
@@ -156,9 +157,9 @@ TEST(FourBar, RefusesLinksThatCannotCloseOrLockDuringTheMotion) {
     EXPECT_EQ(e.element(), "dyad");
     EXPECT_NE(std::string(e.what()).find("Grashof"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(MakeMechanism("four-bar", {{"assembly", "left"}}), UsageError);
-  EXPECT_THROW(MakeMechanism("four-bar", {{"crank", "-0.3"}}), UsageError);
-  EXPECT_THROW(MakeMechanism("four-bar", {{"crank-law", "cubic"}}), UsageError);
+  EXPECT_THROW(MakeMechanism("four-bar", {{"assembly", "left"}}), ArgumentError);
+  EXPECT_THROW(MakeMechanism("four-bar", {{"crank", "-0.3"}}), ArgumentError);
+  EXPECT_THROW(MakeMechanism("four-bar", {{"crank-law", "cubic"}}), ArgumentError);
 }
 
 }  // namespace

@@ -27,7 +27,7 @@ struct MechanismInfo {
 const std::vector<MechanismInfo>& BuiltInMechanisms();
 
 // Builds the model of mechanism `name` with `parameters` (name -> value text) overriding the
-// defaults. Throws UsageError for an unknown mechanism, an unknown parameter or a bad value
+// defaults. Throws ArgumentError for an unknown mechanism, an unknown parameter or a bad value
 // (naming it and listing what is allowed), and ModelError when the geometry cannot be assembled
 // (e.g. a Stewart leg leaving its limits during the prescribed motion).
 model::Model MakeMechanism(const std::string& name,

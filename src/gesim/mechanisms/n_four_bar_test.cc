@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/kinematics/simulation.h"
 #include "gesim/kinematics/system.h"
@@ -123,9 +124,9 @@ TEST(NFourBar, ThousandLoopsAreParallelograms) {
 
 TEST(NFourBar, RefusesMotionsThroughTheSingularPositions) {
   // 90 +/- 85 deg reaches 5 deg, where each parallelogram is nearly flat.
-  EXPECT_THROW(MakeMechanism("n-four-bar", {{"crank-amplitude", "85"}}), UsageError);
-  EXPECT_THROW(MakeMechanism("n-four-bar", {{"n", "0"}}), UsageError);
-  EXPECT_THROW(MakeMechanism("n-four-bar", {{"n", "2.5"}}), UsageError);
+  EXPECT_THROW(MakeMechanism("n-four-bar", {{"crank-amplitude", "85"}}), ArgumentError);
+  EXPECT_THROW(MakeMechanism("n-four-bar", {{"n", "0"}}), ArgumentError);
+  EXPECT_THROW(MakeMechanism("n-four-bar", {{"n", "2.5"}}), ArgumentError);
 }
 
 }  // namespace

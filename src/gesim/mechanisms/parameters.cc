@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 
 namespace gesim::mechanisms {
@@ -47,9 +48,10 @@ Parameters::Parameters(const MechanismInfo& info,
   for (const auto& [name, value] : overrides) {
     if (values_.count(name) == 0) {
       std::vector<std::string> allowed;
-      for (const ParameterSpec& spec : info_.parameters) allowed.push_back("--" + spec.name);
-      throw UsageError(info_.name + ": unknown parameter --" + name + "; the parameters of " +
-                       info_.name + " are " + Join(allowed, ", "));
+      for (const ParameterSpec& spec : info_.parameters) allowed.push_back(spec.name);
+      throw ArgumentError(info_.name + ": unknown parameter '" + name + "'; the parameters of " +
+                              info_.name + " are " + Join(allowed, ", "),
+                          "unknown-parameter");
     }
     values_[name] = value;
   }
@@ -69,8 +71,9 @@ void Parameters::Fail(const std::string& name, const std::string& what) const {
   for (const ParameterSpec& spec : info_.parameters) {
     if (spec.name == name) unit = " (" + spec.description + ")";
   }
-  throw UsageError(info_.name + ": bad value '" + Text(name) + "' for --" + name + unit + ": " +
-                   what);
+  throw ArgumentError(
+      info_.name + ": bad value '" + Text(name) + "' for " + name + unit + ": " + what,
+      "bad-parameter-value");
 }
 
 double Parameters::Number(const std::string& name) const {
@@ -137,9 +140,9 @@ double Parameters::TEnd() const { return Positive("t-end"); }
 
 double Parameters::TIncr() const {
   double incr = Positive("t-incr");
-  if (incr > TEnd()) Fail("t-incr", "must not exceed --t-end " + Text("t-end"));
+  if (incr > TEnd()) Fail("t-incr", "must not exceed t-end " + Text("t-end"));
   // The solver runs round(tEnd / tIncr) steps; cap it so a typo does not ask for 1e12 steps.
-  if (TEnd() / incr > 1e8) Fail("t-incr", "gives more than 1e8 steps for --t-end " + Text("t-end"));
+  if (TEnd() / incr > 1e8) Fail("t-incr", "gives more than 1e8 steps for t-end " + Text("t-end"));
   return incr;
 }
 

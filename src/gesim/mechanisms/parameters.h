@@ -1,5 +1,5 @@
 // The command-line parameters of one built-in mechanism: the declared specs with the user's
-// overrides, parsed and range-checked on request. Every error is a UsageError that names the
+// overrides, parsed and range-checked on request. Every error is an ArgumentError that names the
 // mechanism, the parameter and what is allowed.
 #ifndef GESIM_MECHANISMS_PARAMETERS_H_
 #define GESIM_MECHANISMS_PARAMETERS_H_
@@ -14,7 +14,7 @@ namespace gesim::mechanisms {
 
 class Parameters {
  public:
-  // Throws UsageError when `overrides` names a parameter `info` does not declare.
+  // Throws ArgumentError when `overrides` names a parameter `info` does not declare.
   Parameters(const MechanismInfo& info, const std::map<std::string, std::string>& overrides);
 
   // The value text (override or default) of a declared parameter.
@@ -35,7 +35,8 @@ class Parameters {
   // true or false.
   bool Bool(const std::string& name) const;
 
-  // A UsageError naming the mechanism and `name`: "four-bar: --coupler 0.1: <what>".
+  // An ArgumentError naming the mechanism and the parameter:
+  // "four-bar: bad value 'x' for coupler (...): <what>".
   [[noreturn]] void Fail(const std::string& name, const std::string& what) const;
 
   // "gesim new NAME --p1 v1 --p2 v2 ..." with every parameter (defaults included), in spec order:

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 
 namespace gesim::mechanisms {
@@ -23,10 +24,10 @@ MechanismInfo Info() {
 std::string Message(const Parameters& p, void (*use)(const Parameters&)) {
   try {
     use(p);
-  } catch (const UsageError& e) {
+  } catch (const ArgumentError& e) {
     return e.what();
   }
-  return "(no UsageError)";
+  return "(no ArgumentError)";
 }
 
 TEST(Parameters, DefaultsAndOverridesParse) {
@@ -49,13 +50,13 @@ TEST(Parameters, DefaultsAndOverridesParse) {
 TEST(Parameters, UnknownParameterNamesItAndListsTheKnownOnes) {
   try {
     Parameters(Info(), {{"lenght", "1"}});
-    FAIL() << "expected a UsageError";
-  } catch (const UsageError& e) {
+    FAIL() << "expected an ArgumentError";
+  } catch (const ArgumentError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("widget"), std::string::npos) << m;
-    EXPECT_NE(m.find("--lenght"), std::string::npos) << m;
-    EXPECT_NE(m.find("--length, --count, --mode, --flag, --t-end, --t-incr"), std::string::npos)
-        << m;
+    EXPECT_NE(m.find("'lenght'"), std::string::npos) << m;
+    EXPECT_NE(m.find("length, count, mode, flag, t-end, t-incr"), std::string::npos) << m;
+    EXPECT_EQ(m.find("--"), std::string::npos) << m;  // the CLI's syntax is the CLI's
   }
 }
 
@@ -63,7 +64,8 @@ TEST(Parameters, BadValuesNameTheParameterTheValueAndTheRule) {
   const std::string not_a_number = Message(Parameters(Info(), {{"length", "0.5m"}}),
                                            [](const Parameters& p) { p.Number("length"); });
   EXPECT_NE(not_a_number.find("'0.5m'"), std::string::npos) << not_a_number;
-  EXPECT_NE(not_a_number.find("--length (a length (m))"), std::string::npos) << not_a_number;
+  EXPECT_NE(not_a_number.find("for length (a length (m))"), std::string::npos) << not_a_number;
+  EXPECT_EQ(not_a_number.find("--"), std::string::npos) << not_a_number;
   EXPECT_NE(not_a_number.find("expected a number"), std::string::npos) << not_a_number;
 
   const std::string negative = Message(Parameters(Info(), {{"length", "-1"}}),
@@ -92,15 +94,15 @@ TEST(Parameters, BadValuesNameTheParameterTheValueAndTheRule) {
   EXPECT_NE(flag.find("false, true"), std::string::npos) << flag;
 
   for (const char* bad : {"nan", "inf", "-inf", "", " 1", "1 ", "0x1p3"}) {
-    EXPECT_THROW(Parameters(Info(), {{"length", bad}}).Number("length"), UsageError) << bad;
+    EXPECT_THROW(Parameters(Info(), {{"length", bad}}).Number("length"), ArgumentError) << bad;
   }
 }
 
 TEST(Parameters, TimeSettingsMustBePositiveAndOrdered) {
-  EXPECT_THROW(Parameters(Info(), {{"t-end", "0"}}).TEnd(), UsageError);
-  EXPECT_THROW(Parameters(Info(), {{"t-incr", "-1e-3"}}).TIncr(), UsageError);
-  EXPECT_THROW(Parameters(Info(), {{"t-incr", "2"}}).TIncr(), UsageError);
-  EXPECT_THROW(Parameters(Info(), {{"t-end", "1e6"}, {"t-incr", "1e-6"}}).TIncr(), UsageError);
+  EXPECT_THROW(Parameters(Info(), {{"t-end", "0"}}).TEnd(), ArgumentError);
+  EXPECT_THROW(Parameters(Info(), {{"t-incr", "-1e-3"}}).TIncr(), ArgumentError);
+  EXPECT_THROW(Parameters(Info(), {{"t-incr", "2"}}).TIncr(), ArgumentError);
+  EXPECT_THROW(Parameters(Info(), {{"t-end", "1e6"}, {"t-incr", "1e-6"}}).TIncr(), ArgumentError);
   EXPECT_EQ(Parameters(Info(), {{"t-end", "2"}, {"t-incr", "0.5"}}).TIncr(), 0.5);
 }
 

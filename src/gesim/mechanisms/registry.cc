@@ -1,6 +1,7 @@
 // The table of built-in mechanisms behind mechanisms.h.
 #include <functional>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/mechanisms/four_bar.h"
 #include "gesim/mechanisms/mechanisms.h"
@@ -46,7 +47,7 @@ model::Model MakeMechanism(const std::string& name,
     if (e.info.name == name) return e.make(Parameters(e.info, parameters));
     names += (names.empty() ? "" : ", ") + e.info.name;
   }
-  throw UsageError("unknown mechanism '" + name + "'; the built-in mechanisms are " + names);
+  throw ArgumentError("unknown mechanism '" + name + "'; the built-in mechanisms are " + names);
 }
 
 }  // namespace gesim::mechanisms

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/diagnostic.h"
 #include "gesim/core/error.h"
 #include "gesim/kinematics/simulation.h"
@@ -63,10 +64,10 @@ TEST(Registry, TheManualListsEveryParameterWithItsDefault) {
 std::string UsageMessage(const std::string& name, const std::map<std::string, std::string>& p) {
   try {
     MakeMechanism(name, p);
-  } catch (const UsageError& e) {
+  } catch (const ArgumentError& e) {
     return e.what();
   }
-  return "(no UsageError)";
+  return "(no ArgumentError)";
 }
 
 TEST(Registry, RejectsUnknownMechanismsParametersAndBadValuesNamingThem) {
@@ -75,22 +76,25 @@ TEST(Registry, RejectsUnknownMechanismsParametersAndBadValuesNamingThem) {
   EXPECT_NE(unknown_mechanism.find("stewart, four-bar"), std::string::npos) << unknown_mechanism;
 
   const std::string unknown_parameter = UsageMessage("four-bar", {{"wobble", "1"}});
-  EXPECT_NE(unknown_parameter.find("--wobble"), std::string::npos) << unknown_parameter;
-  EXPECT_NE(unknown_parameter.find("--coupler"), std::string::npos) << unknown_parameter;
+  EXPECT_NE(unknown_parameter.find("'wobble'"), std::string::npos) << unknown_parameter;
+  EXPECT_NE(unknown_parameter.find("coupler"), std::string::npos) << unknown_parameter;
 
   const std::string bad_number = UsageMessage("stewart", {{"base-radius", "1.0m"}});
-  EXPECT_NE(bad_number.find("--base-radius"), std::string::npos) << bad_number;
+  EXPECT_NE(bad_number.find("base-radius"), std::string::npos) << bad_number;
   EXPECT_NE(bad_number.find("'1.0m'"), std::string::npos) << bad_number;
 
   const std::string bad_choice = UsageMessage("stewart", {{"drive", "both"}});
-  EXPECT_NE(bad_choice.find("--drive"), std::string::npos) << bad_choice;
+  EXPECT_NE(bad_choice.find("drive"), std::string::npos) << bad_choice;
   EXPECT_NE(bad_choice.find("pose, legs"), std::string::npos) << bad_choice;
+  for (const std::string& m : {unknown_mechanism, unknown_parameter, bad_number, bad_choice}) {
+    EXPECT_EQ(m.find("--"), std::string::npos) << m;  // no command-line syntax in the library
+  }
 
   for (const MechanismInfo& info : BuiltInMechanisms()) {
-    EXPECT_THROW(MakeMechanism(info.name, {{"t-incr", "0"}}), UsageError) << info.name;
-    EXPECT_THROW(MakeMechanism(info.name, {{"t-end", "-1"}}), UsageError) << info.name;
-    EXPECT_THROW(MakeMechanism(info.name, {{"t-incr", "2"}}), UsageError) << info.name;
-    EXPECT_THROW(MakeMechanism(info.name, {{"t-end", "inf"}}), UsageError) << info.name;
+    EXPECT_THROW(MakeMechanism(info.name, {{"t-incr", "0"}}), ArgumentError) << info.name;
+    EXPECT_THROW(MakeMechanism(info.name, {{"t-end", "-1"}}), ArgumentError) << info.name;
+    EXPECT_THROW(MakeMechanism(info.name, {{"t-incr", "2"}}), ArgumentError) << info.name;
+    EXPECT_THROW(MakeMechanism(info.name, {{"t-end", "inf"}}), ArgumentError) << info.name;
   }
 }
 

@@ -69,7 +69,7 @@ model::Model MakeSliderCrank(const Parameters& p) {
                            FormatNumber(phi * 180.0 / kPi) + " deg) the rod " + p.Text("rod") +
                            " m is too short to reach the slider line" +
                            (along2 > 0.0 ? " away from its singular position" : "") +
-                           "; lengthen --rod (it must clearly exceed the crank plus the offset)");
+                           "; lengthen rod (it must clearly exceed the crank plus the offset)");
     }
     *c = Eigen::Vector3d(b->x() + std::sqrt(along2), o.y(), o.z());
   };

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/kinematics/simulation.h"
 #include "gesim/kinematics/system.h"
@@ -172,8 +173,8 @@ TEST(SliderCrank, RefusesARodTooShortAndBadValues) {
   } catch (const ModelError& e) {
     EXPECT_EQ(e.element(), "rod");
   }
-  EXPECT_THROW(MakeMechanism("slider-crank", {{"spatial", "maybe"}}), UsageError);
-  EXPECT_THROW(MakeMechanism("slider-crank", {{"tilt", "90"}}), UsageError);
+  EXPECT_THROW(MakeMechanism("slider-crank", {{"spatial", "maybe"}}), ArgumentError);
+  EXPECT_THROW(MakeMechanism("slider-crank", {{"tilt", "90"}}), ArgumentError);
 }
 
 }  // namespace

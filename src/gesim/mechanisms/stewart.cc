@@ -98,11 +98,11 @@ model::Model MakeStewart(const Parameters& p) {
   const double piston = p.Positive("piston-length");
   const double leg_min = p.Positive("leg-min");
   if (!(leg_min > piston)) {
-    p.Fail("leg-min", "must exceed --piston-length " + p.Text("piston-length") +
+    p.Fail("leg-min", "must exceed piston-length " + p.Text("piston-length") +
                           " (the piston point D must stay above the base anchor)");
   }
   const double leg_max = p.Positive("leg-max");
-  if (!(leg_max > leg_min)) p.Fail("leg-max", "must exceed --leg-min " + p.Text("leg-min"));
+  if (!(leg_max > leg_min)) p.Fail("leg-max", "must exceed leg-min " + p.Text("leg-min"));
   const bool drive_legs = p.Choice("drive", {"pose", "legs"}) == "legs";
   const double omega = 2.0 * kPi * p.Positive("frequency");
   const double t_end = p.TEnd(), t_incr = p.TIncr();
@@ -168,7 +168,7 @@ model::Model MakeStewart(const Parameters& p) {
                          "stewart: " + leg + " length " + FormatNumber(length) +
                              " m at t = " + FormatNumber(t) + " s leaves [leg-min " +
                              p.Text("leg-min") + " m, leg-max " + p.Text("leg-max") +
-                             " m]; reduce the motion amplitudes or widen --leg-min/--leg-max");
+                             " m]; reduce the motion amplitudes or widen leg-min/leg-max");
       }
     }
   }

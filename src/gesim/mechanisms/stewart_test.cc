@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/kinematics/simulation.h"
 #include "gesim/kinematics/system.h"
@@ -344,12 +345,12 @@ TEST(Stewart, LegLeavingItsLimitsIsAModelErrorNamingTheLeg) {
 }
 
 TEST(Stewart, RejectsBadParameters) {
-  EXPECT_THROW(MakeMechanism("stewart", {{"drive", "joystick"}}), UsageError);
-  EXPECT_THROW(MakeMechanism("stewart", {{"base-angle", "60"}}), UsageError);
-  EXPECT_THROW(MakeMechanism("stewart", {{"piston-length", "0.9"}}), UsageError);  // > leg-min
-  EXPECT_THROW(MakeMechanism("stewart", {{"leg-max", "0.7"}}), UsageError);        // < leg-min
-  EXPECT_THROW(MakeMechanism("stewart", {{"height", "0"}}), UsageError);
-  EXPECT_THROW(MakeMechanism("stewart", {{"roll", "nan"}}), UsageError);
+  EXPECT_THROW(MakeMechanism("stewart", {{"drive", "joystick"}}), ArgumentError);
+  EXPECT_THROW(MakeMechanism("stewart", {{"base-angle", "60"}}), ArgumentError);
+  EXPECT_THROW(MakeMechanism("stewart", {{"piston-length", "0.9"}}), ArgumentError);  // > leg-min
+  EXPECT_THROW(MakeMechanism("stewart", {{"leg-max", "0.7"}}), ArgumentError);        // < leg-min
+  EXPECT_THROW(MakeMechanism("stewart", {{"height", "0"}}), ArgumentError);
+  EXPECT_THROW(MakeMechanism("stewart", {{"roll", "nan"}}), ArgumentError);
 }
 
 }  // namespace

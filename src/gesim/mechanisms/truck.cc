@@ -74,7 +74,7 @@ model::Model MakeTruck(const Parameters& p) {
   const double wheel_radius = p.Positive("wheel-radius");
   const double ride_height = p.Positive("ride-height");
   if (!(ride_height > wheel_radius)) {
-    p.Fail("ride-height", "must exceed --wheel-radius " + p.Text("wheel-radius"));
+    p.Fail("ride-height", "must exceed wheel-radius " + p.Text("wheel-radius"));
   }
   const double arm = p.Positive("arm-length");
   const double panhard_height = p.Number("panhard-height");

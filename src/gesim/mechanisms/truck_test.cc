@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/kinematics/simulation.h"
 #include "gesim/kinematics/system.h"
@@ -114,8 +115,8 @@ TEST(Truck, RoadBeyondTheArmsIsAModelErrorNamingTheAxle) {
     EXPECT_EQ(e.element().rfind("axle", 0), 0u) << e.element();
     EXPECT_NE(std::string(e.what()).find(e.element()), std::string::npos) << e.what();
   }
-  EXPECT_THROW(MakeMechanism("truck", {{"axles", "0"}}), UsageError);
-  EXPECT_THROW(MakeMechanism("truck", {{"ride-height", "0.4"}}), UsageError);  // < wheel radius
+  EXPECT_THROW(MakeMechanism("truck", {{"axles", "0"}}), ArgumentError);
+  EXPECT_THROW(MakeMechanism("truck", {{"ride-height", "0.4"}}), ArgumentError);  // < wheel radius
 }
 
 }  // namespace

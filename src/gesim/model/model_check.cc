@@ -938,7 +938,7 @@ class Checker {
         Add(At(k, "backends[" + std::to_string(i) + "]", At(k, "backends", w)), "scripts",
             "a backend choice is empty",
             "name a backend (dense-small) or one per group class "
-            "(\"terminal=dense-blis,structural=dense-small\"); `gesim backends` lists them");
+            "(\"terminal=dense-blis,structural=dense-small\") among the registered backends");
       }
     }
   }

@@ -1495,8 +1495,7 @@ std::string ReadModelFileText(const std::string& path) {
   // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below unread.
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
-    throw InputError(path + ": cannot open: " + std::strerror(errno) +
-                     "; check the path (create a model with 'gesim new')");
+    throw InputError(path + ": cannot open: " + std::strerror(errno) + "; check the path");
   }
   struct Closer {
     int fd;

@@ -23,7 +23,7 @@ void DrawChart(cairo_t* cr, const Chart& chart);
 // when Cairo cannot make the image (out of memory).
 std::string RenderPng(const Chart& chart);
 
-// LayOutChart, then RenderPng, written atomically. Throws UsageError for a column the table
+// LayOutChart, then RenderPng, written atomically. Throws ArgumentError for a column the table
 // lacks, InputError when the file cannot be written.
 void PlotPng(const TrajectoryTable& table, const std::vector<std::string>& ys,
              const std::string& path, const PlotOptions& options = {});

@@ -13,6 +13,7 @@
 #include <limits>
 #include <memory>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 
 namespace gesim::output {
@@ -243,7 +244,7 @@ TEST(CairoPlotTest, PlotPngWritesTheFileOrSaysWhyNot) {
   EXPECT_EQ(written, RenderPng(LayOutChart(table, {"q:a"})));  // deterministic, and whole
   std::filesystem::remove(path);
   EXPECT_THROW(PlotPng(table, {"q:a"}, "/nonexistent-dir/x.png"), InputError);
-  EXPECT_THROW(PlotPng(table, {"q:nope"}, path.string()), UsageError);
+  EXPECT_THROW(PlotPng(table, {"q:nope"}, path.string()), ArgumentError);
 }
 
 }  // namespace

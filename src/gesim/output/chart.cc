@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/output/nice_ticks.h"
 #include "gesim/output/plot_font.h"
@@ -29,7 +30,7 @@ constexpr std::array<Colour, 10> kColours = {{{0x1f, 0x77, 0xb4},
 
 const std::vector<double>& Column(const TrajectoryTable& table, const std::string& name) {
   const int i = table.Find(name);
-  if (i < 0) throw UsageError("the trajectory has no column '" + name + "'");
+  if (i < 0) throw ArgumentError("the trajectory has no column '" + name + "'");
   return table.columns[static_cast<std::size_t>(i)];
 }
 
@@ -51,7 +52,7 @@ std::string Colour::Hex() const {
 
 Chart LayOutChart(const TrajectoryTable& table, const std::vector<std::string>& ys,
                   const PlotOptions& options) {
-  if (ys.empty()) throw UsageError("nothing to plot: name at least one column");
+  if (ys.empty()) throw ArgumentError("nothing to plot: name at least one column");
   const std::vector<double>& xs = Column(table, options.x_column);
   std::vector<const std::vector<double>*> columns;
   for (const auto& name : ys) columns.push_back(&Column(table, name));

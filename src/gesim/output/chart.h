@@ -65,7 +65,7 @@ struct Chart {
   Colour axes_colour{0x33, 0x33, 0x33};
 };
 
-// Throws UsageError naming a column of `ys` (or the x column) the table lacks, and when `ys` is
+// Throws ArgumentError naming a column of `ys` (or the x column) the table lacks, and when `ys` is
 // empty.
 Chart LayOutChart(const TrajectoryTable& table, const std::vector<std::string>& ys,
                   const PlotOptions& options = {});

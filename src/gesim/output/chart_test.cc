@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 
 namespace gesim::output {
@@ -90,15 +91,15 @@ TEST(ChartTest, ManySeriesGetDashes) {
   EXPECT_EQ(chart.series[10].colour.Hex(), chart.series[0].colour.Hex());
 }
 
-TEST(ChartTest, NonFiniteSplitsRunsAndMissingColumnsAreUsageErrors) {
+TEST(ChartTest, NonFiniteSplitsRunsAndMissingColumnsAreArgumentErrors) {
   TrajectoryTable table = Table(1, 9);
   table.columns[1][3] = std::nan("");
   const Chart chart = LayOutChart(table, {"q:s0"});
   ASSERT_EQ(chart.series[0].runs.size(), 2u);
   EXPECT_EQ(chart.series[0].runs[0].size(), 3u);
   EXPECT_EQ(chart.series[0].runs[1].size(), 5u);
-  EXPECT_THROW(LayOutChart(table, {"q:nope"}), UsageError);
-  EXPECT_THROW(LayOutChart(table, {}), UsageError);
+  EXPECT_THROW(LayOutChart(table, {"q:nope"}), ArgumentError);
+  EXPECT_THROW(LayOutChart(table, {}), ArgumentError);
 }
 
 }  // namespace

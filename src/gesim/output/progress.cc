@@ -6,6 +6,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 
 namespace gesim::output {
@@ -39,8 +40,9 @@ ProgressStyle ParseProgressStyle(std::string_view text) {
   if (text == "bar") return ProgressStyle::kBar;
   if (text == "jsonl") return ProgressStyle::kJsonl;
   if (text == "none") return ProgressStyle::kNone;
-  throw UsageError("unknown progress style '" + std::string(text) +
-                   "'; use --progress=bar, --progress=jsonl or --progress=none");
+  throw ArgumentError(
+      "unknown progress style '" + std::string(text) + "'; the styles are bar, jsonl and none",
+      "progress-style");
 }
 
 ProgressReporter::ProgressReporter(ProgressStyle style, std::FILE* stream, ProgressOptions options)

@@ -22,7 +22,8 @@ namespace gesim::output {
 
 enum class ProgressStyle { kBar, kJsonl, kNone };
 
-// "bar", "jsonl" or "none"; throws UsageError naming the value otherwise.
+// "bar", "jsonl" or "none"; throws ArgumentError (reason
+// "progress-style") naming the value otherwise.
 ProgressStyle ParseProgressStyle(std::string_view text);
 
 struct ProgressOptions {

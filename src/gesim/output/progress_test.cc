@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 
 namespace gesim::output {
@@ -41,7 +42,21 @@ TEST(ProgressTest, ParsesStyles) {
   EXPECT_EQ(ParseProgressStyle("bar"), ProgressStyle::kBar);
   EXPECT_EQ(ParseProgressStyle("jsonl"), ProgressStyle::kJsonl);
   EXPECT_EQ(ParseProgressStyle("none"), ProgressStyle::kNone);
-  EXPECT_THROW(ParseProgressStyle("json"), UsageError);
+  EXPECT_THROW(ParseProgressStyle("json"), ArgumentError);
+}
+
+// The library names the styles; the CLI adds its --progress syntax by the reason.
+TEST(ProgressStyle, UnknownStyleNamesTheStylesWithoutCommandLineSyntax) {
+  try {
+    ParseProgressStyle("json");
+    FAIL() << "expected an ArgumentError";
+  } catch (const ArgumentError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(e.reason(), "progress-style");
+    EXPECT_NE(m.find("'json'"), std::string::npos) << m;
+    EXPECT_NE(m.find("bar, jsonl and none"), std::string::npos) << m;
+    EXPECT_EQ(m.find("--"), std::string::npos) << m;
+  }
 }
 
 TEST(ProgressTest, JsonlEventsParseAndTellTheStory) {

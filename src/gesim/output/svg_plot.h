@@ -14,7 +14,7 @@ namespace gesim::output {
 
 std::string RenderSvg(const Chart& chart);
 
-// LayOutChart, then RenderSvg. Throws UsageError for a column the table lacks.
+// LayOutChart, then RenderSvg. Throws ArgumentError for a column the table lacks.
 std::string RenderSvgPlot(const TrajectoryTable& table, const std::vector<std::string>& ys,
                           const PlotOptions& options = {});
 

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 
 namespace gesim::output {
@@ -139,9 +140,9 @@ TEST(SvgPlotTest, NonFiniteValuesSplitTheLine) {
   EXPECT_EQ(CountPoints(polylines[1]), 5);
 }
 
-TEST(SvgPlotTest, UnknownColumnIsAUsageError) {
-  EXPECT_THROW(RenderSvgPlot(Sines(3), {"q:nope"}), UsageError);
-  EXPECT_THROW(RenderSvgPlot(Sines(3), {}), UsageError);
+TEST(SvgPlotTest, UnknownColumnIsAArgumentError) {
+  EXPECT_THROW(RenderSvgPlot(Sines(3), {"q:nope"}), ArgumentError);
+  EXPECT_THROW(RenderSvgPlot(Sines(3), {}), ArgumentError);
 }
 
 }  // namespace

@@ -121,12 +121,12 @@ TrajectoryTable ParseTrajectoryCsv(std::string_view text, const std::string& fil
   if (!next_line(line) || line.empty()) {
     throw InputError(Where(file, 1) +
                      "empty file: expected a header line 't,q:NAME,...'; is this a trajectory.csv "
-                     "written by 'gesim run'?");
+                     "a run wrote?");
   }
   table.names = SplitHeader(line, file);
   if (table.names.front() != "t") {
     throw InputError(Where(file, 1) + "the first column is '" + table.names.front() +
-                     "', expected 't'; is this a trajectory.csv written by 'gesim run'?");
+                     "', expected 't'; is this a trajectory.csv a run wrote?");
   }
   std::set<std::string> seen;
   for (std::size_t c = 0; c < table.names.size(); ++c) {

@@ -361,7 +361,7 @@ Database Database::OpenForReading(const std::string& path, const MachineFingerpr
   if (kind == FileKind::kOther) {
     throw InputError(path +
                      " is a SQLite database but not a gesim results database: choose the "
-                     "database that gesim run wrote (gesim run FILE --mode normal --db FILE)");
+                     "database that a normal, training or autotuning run wrote");
   }
   CheckVersion(db);
   impl->machine_id = impl->FindMachine(machine);

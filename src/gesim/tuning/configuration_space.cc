@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/core/machine.h"
 #include "gesim/exec/devices.h"
@@ -122,9 +123,9 @@ ConfigurationSpace EnumerateConfigurations(const model::Scripts& scripts,
   if (space.configurations.empty()) {
     std::string why;
     for (const auto& n : space.notes) why += (why.empty() ? "" : "; ") + n;
-    throw UsageError("the scripts leave no configuration to run" +
-                     (why.empty() ? std::string() : " (" + why + ")") +
-                     "; fix the model's scripts section (threads, gpus, backends)");
+    throw ArgumentError("the scripts leave no configuration to run" +
+                        (why.empty() ? std::string() : " (" + why + ")") +
+                        "; fix the model's scripts section (threads, gpus, backends)");
   }
   return space;
 }

@@ -39,7 +39,7 @@ struct ConfigurationSpace {
 // present and E below the GPU count are left out with a note. A uniform backend that cannot
 // change its threads (no thread control) is tried with I = 1 only: I > 1 would run the same
 // calls on idle cores. GPU counts > 0 pair with the listed backends, or by default with every
-// GPU backend. Throws UsageError when nothing is left (naming why).
+// GPU backend. Throws ArgumentError when nothing is left (naming why).
 ConfigurationSpace EnumerateConfigurations(const model::Scripts& scripts,
                                            const SpaceContext& context);
 

@@ -4,6 +4,7 @@
 
 #include <set>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 
 namespace gesim::tuning {
@@ -103,11 +104,11 @@ TEST(ConfigurationSpace, GpuCountsNeedGpusAndOneExplicitThreadEach) {
   EXPECT_EQ(gpu, 2);  // (1,1) and (2,1); gpu-dense has no thread control
 }
 
-TEST(ConfigurationSpace, NothingLeftIsAUsageError) {
+TEST(ConfigurationSpace, NothingLeftIsAArgumentError) {
   model::Scripts scripts;
   scripts.max_threads = 1;
   scripts.threads = {{2, 1}};
-  EXPECT_THROW(EnumerateConfigurations(scripts, TwoCores()), UsageError);
+  EXPECT_THROW(EnumerateConfigurations(scripts, TwoCores()), ArgumentError);
 }
 
 TEST(ConfigurationSpace, BackendNamesOfAChoice) {

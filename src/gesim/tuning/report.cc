@@ -138,8 +138,8 @@ Table BestBackendTable(const std::vector<store::TrainingSample>& samples) {
   if (SeveralMachines(samples)) AddMachineColumn(&t, row_machines);
   if (t.rows.empty()) {
     t.notes.push_back(
-        "no factorisation and solve training samples on this machine: run "
-        "'gesim run MODEL --mode training' first");
+        "no factorisation and solve training samples on this machine: run a model in training "
+        "mode first");
   } else {
     t.notes.push_back(
         "threads: implicit threads per call (1 and the most trained); one call "
@@ -178,7 +178,7 @@ Table LowestTimeTable(const std::vector<store::RunRecord>& runs) {
   }
   if (SeveralMachines(runs)) AddMachineColumn(&t, row_machines);
   if (t.rows.empty()) {
-    t.notes.push_back("no successful runs on this machine: run 'gesim run MODEL --mode normal'");
+    t.notes.push_back("no successful runs on this machine: run a model in normal mode");
   } else {
     t.notes.push_back(
         "seconds of the time-step loop, every mode's runs; rank 1 is the fastest "
@@ -233,8 +233,8 @@ Table AutotunedTable(const std::vector<store::RunRecord>& runs) {
   if (SeveralMachines(runs)) AddMachineColumn(&t, row_machines);
   if (t.rows.empty()) {
     t.notes.push_back(
-        "no autotuned runs on this machine: run 'gesim run MODEL --mode "
-        "autotuning' (after --mode training)");
+        "no autotuned runs on this machine: run a model in autotuning mode (after training "
+        "mode)");
   } else {
     t.notes.push_back(
         "error_pct: (predicted - measured) / measured; deviation_pct: (autotuned "

@@ -44,7 +44,8 @@ TEST(Report, Table2PicksTheFastestFactorisationPlusSolve) {
   EXPECT_EQ(t.rows[1][5], "20.00");
   EXPECT_EQ(t.rows[1][8], "1");
   EXPECT_TRUE(BestBackendTable({}).rows.empty());
-  EXPECT_NE(BestBackendTable({}).notes[0].find("--mode training"), std::string::npos);
+  EXPECT_NE(BestBackendTable({}).notes[0].find("training mode"), std::string::npos);
+  EXPECT_EQ(BestBackendTable({}).notes[0].find("--"), std::string::npos);  // no CLI syntax
 }
 
 store::RunRecord MakeRun(int64_t id, const std::string& mode, int e, const std::string& backend,

@@ -9,6 +9,7 @@
 #include <exception>
 #include <string>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/linalg/backend_registry.h"
 #include "gesim/model/model.h"
@@ -46,10 +47,10 @@ std::vector<store::TrainingSample> TimeKernel(const KernelTiming& timing) {
   // The team below is opened with `copies` threads, each nesting `implicit_threads`: the
   // executor's thread limit holds here too (the OpenMP runtime crashes far above it).
   if (static_cast<long>(copies) * std::max(1, timing.implicit_threads) > model::kMaxThreads) {
-    throw UsageError("timing " + timing.backend + " with " + std::to_string(copies) +
-                     " concurrent copies x " + std::to_string(timing.implicit_threads) +
-                     " implicit threads: more than the " + std::to_string(model::kMaxThreads) +
-                     " threads a configuration may use in all");
+    throw ArgumentError("timing " + timing.backend + " with " + std::to_string(copies) +
+                        " concurrent copies x " + std::to_string(timing.implicit_threads) +
+                        " implicit threads: more than the " + std::to_string(model::kMaxThreads) +
+                        " threads a configuration may use in all");
   }
   const linalg::BackendRegistry& registry = linalg::BackendRegistry::Instance();
   registry.Get(timing.backend);  // an unknown backend fails before any thread starts

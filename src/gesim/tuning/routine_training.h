@@ -30,7 +30,7 @@ struct KernelTiming {
 };
 
 // One sample per routine (assembly first, then `routines` in order, each once), `calls` being
-// the timed calls of all copies. Throws UsageError when concurrent x implicit_threads exceeds
+// the timed calls of all copies. Throws ArgumentError when concurrent x implicit_threads exceeds
 // model::kMaxThreads (before any thread starts), and what the backend throws
 // (UnknownBackendError, SingularMatrixError, ...).
 std::vector<store::TrainingSample> TimeKernel(const KernelTiming& timing);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/linalg/backend_registry.h"
 #include "gesim/model/model.h"
@@ -62,10 +63,10 @@ TEST(RoutineTraining, MoreCopiesThanTheThreadLimitAreRefused) {
   timing.size = 4;
   timing.routines = {Routine::kSolve};
   timing.concurrent = 65536;
-  EXPECT_THROW(TimeKernel(timing), UsageError);
+  EXPECT_THROW(TimeKernel(timing), ArgumentError);
   timing.concurrent = 2;
   timing.implicit_threads = model::kMaxThreads;
-  EXPECT_THROW(TimeKernel(timing), UsageError);
+  EXPECT_THROW(TimeKernel(timing), ArgumentError);
 }
 
 }  // namespace

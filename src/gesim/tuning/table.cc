@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/core/number_text.h"
 #include "gesim/core/text.h"
@@ -34,11 +35,11 @@ nlohmann::ordered_json JsonCell(const std::string& cell) {
 
 }  // namespace
 
-TableFormat ParseTableFormat(const std::string& text, const std::string& option) {
+TableFormat ParseTableFormat(const std::string& text, const std::string& what) {
   if (text == "md" || text == "markdown") return TableFormat::kMarkdown;
   if (text == "csv") return TableFormat::kCsv;
   if (text == "json") return TableFormat::kJson;
-  throw UsageError(option + " must be md, csv or json, not '" + text + "'");
+  throw ArgumentError(what + " must be md, csv or json, not '" + text + "'");
 }
 
 std::string FormatTables(const std::vector<Table>& tables, TableFormat format) {

@@ -23,8 +23,9 @@ struct Table {
 
 enum class TableFormat { kMarkdown, kCsv, kJson };
 
-// "md", "csv" or "json"; throws UsageError naming `option` otherwise.
-TableFormat ParseTableFormat(const std::string& text, const std::string& option = "--format");
+// "md", "csv" or "json"; throws ArgumentError naming `what` otherwise (each application names
+// its own input: the CLI "--format").
+TableFormat ParseTableFormat(const std::string& text, const std::string& what = "the table format");
 
 // Markdown: "### title", the table, the notes. CSV: one header line "table,COLUMNS..." per table
 // then its rows (cells quoted as CsvField does); notes are left out. JSON: an

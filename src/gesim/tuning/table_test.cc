@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 
 namespace gesim::tuning {
@@ -81,7 +82,7 @@ TEST(Table, FormatsAndParsing) {
   EXPECT_EQ(ParseTableFormat("md"), TableFormat::kMarkdown);
   EXPECT_EQ(ParseTableFormat("csv"), TableFormat::kCsv);
   EXPECT_EQ(ParseTableFormat("json"), TableFormat::kJson);
-  EXPECT_THROW(ParseTableFormat("xml"), UsageError);
+  EXPECT_THROW(ParseTableFormat("xml"), ArgumentError);
   EXPECT_EQ(FormatSeconds(0.000123456), "0.0001235");
   EXPECT_EQ(FormatPercent(12.345), "12.3");
   EXPECT_EQ(FormatSeconds(std::nan("")), "");
