@@ -78,7 +78,7 @@ TEST(TuningBenchmark, RefusesValidationPointsThatWereTrained) {
 // reason).
 TEST(TuningBenchmark, RefusalsNameTheQuantityWithoutCommandLineSyntax) {
   std::vector<TuningBenchmarkOptions> cases(7);
-  cases[0].validate_sizes = {150};
+  cases[0].validate_sizes = {400};
   cases[1].train_sizes = {};
   cases[2].validate_sparsities = {100};
   cases[3].steps = 0;

@@ -136,7 +136,8 @@ TEST(ResultsReaderTest, RefusesWhatIsNotAGesimDatabaseAndCreatesNothing) {
   } catch (const InputError& e) {
     const std::string why = e.what();
     EXPECT_NE(why.find("not a gesim results database"), std::string::npos) << why;
-    EXPECT_NE(why.find("gesim run FILE --mode normal --db FILE"), std::string::npos) << why;
+    EXPECT_NE(why.find("a normal, training or autotuning run wrote"), std::string::npos) << why;
+    EXPECT_EQ(why.find("--"), std::string::npos) << why;  // the library names no CLI flag
   }
 }
 
