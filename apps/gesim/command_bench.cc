@@ -15,6 +15,7 @@
 #include "gesim/core/clock.h"
 #include "gesim/core/error.h"
 #include "gesim/core/machine.h"
+#include "gesim/core/text.h"
 #include "gesim/core/version.h"
 #include "gesim/exec/backend_choice.h"
 #include "gesim/kinematics/simulation.h"
@@ -63,6 +64,100 @@ double Pass(const kinematics::System& system, kinematics::Simulation& sim, int s
     }
   }
   return SecondsSince(start);
+}
+
+std::string Printf(const char* format, auto... values) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, format, values...);
+  return buf;
+}
+
+// `count` right-aligned columns after `first`.
+std::vector<tuning::ColumnAlign> Aligned(tuning::ColumnAlign first, std::size_t count,
+                                         tuning::ColumnAlign rest) {
+  std::vector<tuning::ColumnAlign> align(count + 1, rest);
+  align.front() = first;
+  return align;
+}
+
+// `text` as a CSV field that is always in quotes (as spreadsheets have read the free-text columns
+// so far): CsvField's quoting where the text needs it, plain quotes around it otherwise.
+std::string QuotedCsvField(const std::string& text) {
+  const std::string field = CsvField(text);
+  return field != text ? field : "\"" + field + "\"";
+}
+
+// What one `gesim bench model` measured, for the three formats to print.
+struct ModelBench {
+  std::string name;
+  std::string file;
+  int coordinates = 0;
+  std::size_t groups = 0;
+  int steps = 0;
+  std::vector<Repeat> repeats;
+  double median = 0.0;  // us per step
+  double min = 0.0;
+  double max = 0.0;
+  double steps_per_second = 0.0;
+  std::string backend;  // the --backend spec
+};
+
+std::string ModelBenchCsv(const ModelBench& b, const MachineInfo& machine) {
+  return "model,file,coordinates,groups,steps_per_pass,repeats,us_per_step_median,"
+         "us_per_step_min,us_per_step_max,steps_per_second,backend,explicit_threads,"
+         "implicit_threads,cpu,logical_cores\n" +
+         CsvField(b.name) + "," + CsvField(b.file) +
+         Printf(",%d,%zu,%d,%zu,%.6g,%.6g,%.6g,%.6g,", b.coordinates, b.groups, b.steps,
+                b.repeats.size(), b.median, b.min, b.max, b.steps_per_second) +
+         CsvField(b.backend) + ",1,1," + QuotedCsvField(machine.cpu_model) +
+         Printf(",%d\n", machine.logical_cores);
+}
+
+std::string ModelBenchMarkdown(const ModelBench& b, const MachineInfo& machine) {
+  using tuning::ColumnAlign;
+  tuning::Table t;
+  t.columns = {
+      "model", "coordinates", "groups",  "steps/pass", "repeats",        "us/step (median)",
+      "min",   "max",         "steps/s", "backend",    "threads (E x I)"};
+  t.align = Aligned(ColumnAlign::kLeft, 8, ColumnAlign::kRight);
+  t.align.resize(t.columns.size(), ColumnAlign::kLeft);
+  t.rows = {{b.name, std::to_string(b.coordinates), std::to_string(b.groups),
+             std::to_string(b.steps), std::to_string(b.repeats.size()), Printf("%.3f", b.median),
+             Printf("%.3f", b.min), Printf("%.3f", b.max), Printf("%.0f", b.steps_per_second),
+             b.backend, "1 x 1"}};
+  return tuning::FormatMarkdownTable(t) + "\nmachine: " + machine.cpu_model + ", " +
+         std::to_string(machine.logical_cores) + " logical cores, " + machine.os + "; gesim " +
+         kVersion + " (" + BuildDescription() + ")\n";
+}
+
+nlohmann::ordered_json ModelBenchJson(const ModelBench& b, const kinematics::System& system,
+                                      const std::vector<std::string>& group_backends,
+                                      const MachineInfo& machine) {
+  nlohmann::ordered_json repeats_json = nlohmann::ordered_json::array();
+  for (const auto& r : b.repeats) {
+    repeats_json.push_back({{"steps", r.steps},
+                            {"passes", r.passes},
+                            {"seconds", r.seconds},
+                            {"us_per_step", r.us_per_step()}});
+  }
+  nlohmann::ordered_json backends = nlohmann::ordered_json::array();
+  for (std::size_t g = 0; g < system.groups().size(); ++g) {
+    backends.push_back({{"group", system.groups()[g].name}, {"backend", group_backends[g]}});
+  }
+  return {{"model", {{"name", b.name}, {"file", b.file}}},
+          {"coordinates", b.coordinates},
+          {"groups", b.groups},
+          {"steps_per_pass", b.steps},
+          {"repeats", repeats_json},
+          {"us_per_step", {{"median", b.median}, {"min", b.min}, {"max", b.max}}},
+          {"steps_per_second", b.steps_per_second},
+          {"configuration",
+           {{"mode", "simple"},
+            {"explicit_threads", 1},
+            {"implicit_threads", 1},
+            {"backends", backends}}},
+          {"machine", output::MachineJson(machine)},
+          {"gesim", {{"version", kVersion}, {"build", BuildDescription()}}}};
 }
 
 int BenchModel(const Arguments& arguments) {
@@ -125,64 +220,28 @@ int BenchModel(const Arguments& arguments) {
       ++r.passes;
     } while (r.seconds < target);
   }
+  ModelBench b;
+  b.name = system.name();
+  b.file = file;
+  for (const auto& c : system.coordinates()) b.coordinates += c.fixed ? 0 : 1;
+  b.groups = system.groups().size();
+  b.steps = steps;
+  b.repeats = results;
   std::vector<double> us;
   for (const auto& r : results) us.push_back(r.us_per_step());
-  const double median = Median(us);
-  const double lo = *std::min_element(us.begin(), us.end());
-  const double hi = *std::max_element(us.begin(), us.end());
-  const double per_second = median > 0.0 ? 1e6 / median : 0.0;
-  int unknowns = 0;
-  for (const auto& c : system.coordinates()) unknowns += c.fixed ? 0 : 1;
+  b.median = Median(us);
+  b.min = *std::min_element(us.begin(), us.end());
+  b.max = *std::max_element(us.begin(), us.end());
+  b.steps_per_second = b.median > 0.0 ? 1e6 / b.median : 0.0;
+  b.backend = choice.ToString();
   const MachineInfo& machine = ThisMachine();
-  const std::string name = system.name();
 
   if (format == "json") {
-    nlohmann::ordered_json repeats_json = nlohmann::ordered_json::array();
-    for (const auto& r : results) {
-      repeats_json.push_back({{"steps", r.steps},
-                              {"passes", r.passes},
-                              {"seconds", r.seconds},
-                              {"us_per_step", r.us_per_step()}});
-    }
-    nlohmann::ordered_json backends = nlohmann::ordered_json::array();
-    for (std::size_t g = 0; g < system.groups().size(); ++g) {
-      backends.push_back({{"group", system.groups()[g].name}, {"backend", group_backends[g]}});
-    }
-    const nlohmann::ordered_json out = {
-        {"model", {{"name", name}, {"file", file}}},
-        {"coordinates", unknowns},
-        {"groups", system.groups().size()},
-        {"steps_per_pass", steps},
-        {"repeats", repeats_json},
-        {"us_per_step", {{"median", median}, {"min", lo}, {"max", hi}}},
-        {"steps_per_second", per_second},
-        {"configuration",
-         {{"mode", "simple"},
-          {"explicit_threads", 1},
-          {"implicit_threads", 1},
-          {"backends", backends}}},
-        {"machine", output::MachineJson(machine)},
-        {"gesim", {{"version", kVersion}, {"build", BuildDescription()}}}};
-    std::printf("%s\n", out.dump(2).c_str());
+    std::printf("%s\n", ModelBenchJson(b, system, group_backends, machine).dump(2).c_str());
   } else if (format == "csv") {
-    std::printf(
-        "model,file,coordinates,groups,steps_per_pass,repeats,us_per_step_median,"
-        "us_per_step_min,us_per_step_max,steps_per_second,backend,explicit_threads,"
-        "implicit_threads,cpu,logical_cores\n");
-    std::printf("%s,%s,%d,%zu,%d,%d,%.6g,%.6g,%.6g,%.6g,%s,1,1,\"%s\",%d\n", name.c_str(),
-                file.c_str(), unknowns, system.groups().size(), steps, repeats, median, lo, hi,
-                per_second, choice.ToString().c_str(), machine.cpu_model.c_str(),
-                machine.logical_cores);
+    std::fputs(ModelBenchCsv(b, machine).c_str(), stdout);
   } else {
-    std::printf(
-        "| model | coordinates | groups | steps/pass | repeats | us/step (median) | "
-        "min | max | steps/s | backend | threads (E x I) |\n");
-    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---|\n");
-    std::printf("| %s | %d | %zu | %d | %d | %.3f | %.3f | %.3f | %.0f | %s | 1 x 1 |\n",
-                name.c_str(), unknowns, system.groups().size(), steps, repeats, median, lo, hi,
-                per_second, choice.ToString().c_str());
-    std::printf("\nmachine: %s, %d logical cores, %s; gesim %s (%s)\n", machine.cpu_model.c_str(),
-                machine.logical_cores, machine.os.c_str(), kVersion, BuildDescription().c_str());
+    std::fputs(ModelBenchMarkdown(b, machine).c_str(), stdout);
   }
   return kExitOk;
 }
@@ -254,54 +313,42 @@ nlohmann::ordered_json SolversJson(const bench::SolverBenchReport& r) {
           {"gesim", {{"version", kVersion}, {"build", BuildDescription()}}}};
 }
 
-std::string Printf(const char* format, auto... values) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, format, values...);
-  return buf;
-}
-
 // The report as one CSV table: the kind of row first, then the timing columns; what does not
 // fit them in the last column, always quoted (as spreadsheets have read it so far).
 std::string SolversCsv(const bench::SolverBenchReport& r) {
   std::string out =
       "table,size,sparsity,nonzeros,threads,threads_used,backend,seconds,min,max,"
       "repeats,fastest,skipped\n";
-  const auto quoted = [](const std::string& text) { return "\"" + text + "\""; };
   for (const auto& t : r.timings) {
     out += Printf("timing,%d,%d,%d,%d,%d,", t.size, t.sparsity, t.nonzeros, t.threads,
                   t.threads_used) +
-           t.backend +
+           CsvField(t.backend) +
            Printf(",%.6g,%.6g,%.6g,%d,%d,", t.seconds, t.min, t.max, t.repeats, t.fastest ? 1 : 0) +
-           quoted(t.skipped) + "\n";
+           QuotedCsvField(t.skipped) + "\n";
   }
   for (const auto& h : r.overheads) {
-    out += Printf("overhead,%d,%d,,1,1,", h.size, h.sparsity) + h.backend +
+    out += Printf("overhead,%d,%d,,1,1,", h.size, h.sparsity) + CsvField(h.backend) +
            Printf(",%.6g,%.6g,,,,", h.backend_seconds, h.direct_seconds) +
-           quoted("direct: " + h.direct) + "\n";
+           QuotedCsvField("direct: " + h.direct) + "\n";
   }
   for (const auto& p : r.peaks) {
-    out += Printf("dgemm_rate,%d,0,,%d,%d,dense-blis,%.6g,%.6g,,,,", p.size, p.threads, p.threads,
-                  p.blis_lu_seconds, p.dgemm_seconds) +
-           quoted(Printf("GFLOP/s: dgemm %.2f, LU %.2f", p.dgemm_gflops, p.blis_lu_gflops)) + "\n";
+    out +=
+        Printf("dgemm_rate,%d,0,,%d,%d,dense-blis,%.6g,%.6g,,,,", p.size, p.threads, p.threads,
+               p.blis_lu_seconds, p.dgemm_seconds) +
+        QuotedCsvField(Printf("GFLOP/s: dgemm %.2f, LU %.2f", p.dgemm_gflops, p.blis_lu_gflops)) +
+        "\n";
   }
   for (const auto& e : r.nested) {
-    out += Printf("nested,%d,0,,%d,%d,dense-blis,%.6g,,,%d,,", e.size,
-                  e.explicit_threads * e.implicit_threads,
-                  e.explicit_threads_used * e.implicit_threads_used, e.wall_seconds, e.repeats) +
-           quoted(Printf("E %d x I %d%s: speed-up %.2f, busy cores %.2f", e.explicit_threads,
-                         e.implicit_threads, e.oversubscribed ? " oversubscribed" : "", e.speedup,
-                         e.busy_cores())) +
-           "\n";
+    out +=
+        Printf("nested,%d,0,,%d,%d,dense-blis,%.6g,,,%d,,", e.size,
+               e.explicit_threads * e.implicit_threads,
+               e.explicit_threads_used * e.implicit_threads_used, e.wall_seconds, e.repeats) +
+        QuotedCsvField(Printf("E %d x I %d%s: speed-up %.2f, busy cores %.2f", e.explicit_threads,
+                              e.implicit_threads, e.oversubscribed ? " oversubscribed" : "",
+                              e.speedup, e.busy_cores())) +
+        "\n";
   }
   return out;
-}
-
-// `count` right-aligned columns after `first`.
-std::vector<tuning::ColumnAlign> Aligned(tuning::ColumnAlign first, std::size_t count,
-                                         tuning::ColumnAlign rest) {
-  std::vector<tuning::ColumnAlign> align(count + 1, rest);
-  align.front() = first;
-  return align;
 }
 
 // The report as markdown: the map (fastest per size and sparsity, one thread and all threads),

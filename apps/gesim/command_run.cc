@@ -1,7 +1,6 @@
 // gesim run FILE [--mode simple|normal|training|autotuning]: reads and checks the model, resolves
 // the options (the command line over the model's config section) and runs the mode
 // through the library's run facade (gesim/run/run.h); run_modes.h prints what each mode did.
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -13,6 +12,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "gesim/core/argument_error.h"
+#include "gesim/core/clock.h"
 #include "gesim/core/error.h"
 #include "gesim/exec/backend_choice.h"
 #include "gesim/exec/configuration.h"
@@ -27,12 +27,6 @@
 namespace gesim::cli {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double Seconds(Clock::time_point from) {
-  return std::chrono::duration<double>(Clock::now() - from).count();
-}
 
 // "2x1" -> {2, 1}.
 std::pair<int, int> ParseThreads(const std::string& text) {
@@ -152,7 +146,7 @@ int CommandRun(const Arguments& arguments) {
   const std::string file = args.positional.front();
 
   // Read and check.
-  const auto start = Clock::now();
+  const auto start = SteadyClock::now();
   CheckedModel checked = ReadAndCheck(file, overrides);
   if (style == output::ProgressStyle::kJsonl) {
     // The stream stays one JSON object per line: the check's findings are events too.
@@ -205,10 +199,10 @@ int CommandRun(const Arguments& arguments) {
     plan.training_passes = ParseInt("--passes", args.Value("passes"), 1);
   }
 
-  const auto compile_start = Clock::now();
-  const double check_seconds = Seconds(start);
+  const auto compile_start = SteadyClock::now();
+  const double check_seconds = SecondsSince(start);
   const tuning::RunnableModel runnable = tuning::RunnableModel::Compile(m, file);
-  const double compile_seconds = Seconds(compile_start);
+  const double compile_seconds = SecondsSince(compile_start);
   if (plan.mode == run::Mode::kSimple && threads.size() > 1) {
     throw UsageError("gesim run: simple mode runs one --threads pair");
   }

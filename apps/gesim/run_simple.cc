@@ -2,7 +2,6 @@
 // through the run facade (gesim/run/run.h, which gesim-studio's Execute also calls); here only
 // the progress on stderr and the closing messages.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -11,6 +10,7 @@
 #include "exit_codes.h"
 #include "gesim/core/argument_error.h"
 #include "gesim/core/atomic_file.h"
+#include "gesim/core/clock.h"
 #include "gesim/core/error.h"
 #include "gesim/output/progress.h"
 #include "gesim/run/run.h"
@@ -20,12 +20,6 @@
 namespace gesim::cli {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double Seconds(Clock::time_point from) {
-  return std::chrono::duration<double>(Clock::now() - from).count();
-}
 
 // After a run that failed with an exception (an I/O error on --out, say), the folder must not
 // hold files that pass for this run's result: the results of an earlier run there are removed
@@ -53,7 +47,7 @@ std::string Where(const run::RunPlan& plan) {
 
 int RunSimple(const tuning::RunnableModel& model, const run::PreparedRun& prepared,
               output::ProgressStyle style) {
-  const auto start = Clock::now();
+  const auto start = SteadyClock::now();
   const run::RunPlan& plan = prepared.plan;
   const std::string& file = plan.file;
   output::ProgressReporter progress(style);
@@ -74,15 +68,15 @@ int RunSimple(const tuning::RunnableModel& model, const run::PreparedRun& prepar
   try {
     outcome = run::ExecuteRun(model, prepared, observer).simple;
   } catch (const ArgumentError&) {
-    progress.Done("error", steps_done, 0, Seconds(start));  // refused before anything ran
+    progress.Done("error", steps_done, 0, SecondsSince(start));  // refused before anything ran
     throw;
   } catch (const UsageError&) {
-    progress.Done("error", steps_done, 0, Seconds(start));
+    progress.Done("error", steps_done, 0, SecondsSince(start));
     throw;
   } catch (const Error& e) {
     RemoveResults(plan.out_dir);
     // The event stream still ends with its `done`; the error goes to stderr from main.
-    progress.Done("error", steps_done, 0, Seconds(start));
+    progress.Done("error", steps_done, 0, SecondsSince(start));
     // The library's advice in this command's options.
     std::string text = e.what();
     if (ReplaceEnd(&text, run::kOutFolderAdvice, "choose another with --out DIR")) {
@@ -96,10 +90,10 @@ int RunSimple(const tuning::RunnableModel& model, const run::PreparedRun& prepar
     throw;
   } catch (...) {
     RemoveResults(plan.out_dir);
-    progress.Done("error", steps_done, 0, Seconds(start));
+    progress.Done("error", steps_done, 0, SecondsSince(start));
     throw;
   }
-  progress.Done(outcome.status, outcome.steps_completed, outcome.failures, Seconds(start),
+  progress.Done(outcome.status, outcome.steps_completed, outcome.failures, SecondsSince(start),
                 plan.out_dir);
 
   const exec::ExecutionResult& result = outcome.result;

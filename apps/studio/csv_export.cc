@@ -4,24 +4,16 @@
 #include <exception>
 
 #include "gesim/core/atomic_file.h"
+#include "gesim/core/text.h"
 
 namespace gesim::studio {
-
-QString CsvField(const QString& text) {
-  const bool quote =
-      text.contains(',') || text.contains('"') || text.contains('\n') || text.contains('\r');
-  if (!quote) return text;
-  QString doubled = text;
-  doubled.replace('"', QStringLiteral("\"\""));
-  return '"' + doubled + '"';
-}
 
 QString FormatCsv(const QAbstractItemModel& model) {
   QString out;
   auto line = [&out](const QStringList& fields) {
     for (qsizetype i = 0; i < fields.size(); ++i) {
       if (i > 0) out += ',';
-      out += CsvField(fields[i]);
+      out += QString::fromStdString(CsvField(fields[i].toStdString()));
     }
     out += QStringLiteral("\r\n");
   };

@@ -13,9 +13,6 @@ class QAbstractItemModel;
 
 namespace gesim::studio {
 
-// One field, quoted when it must be.
-QString CsvField(const QString& text);
-
 // The CSV text of `model` (its horizontal header, then its rows).
 QString FormatCsv(const QAbstractItemModel& model);
 

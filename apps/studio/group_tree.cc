@@ -5,16 +5,11 @@
 #include <QTreeWidgetItemIterator>
 #include <set>
 
+#include "gesim/core/text.h"
 #include "group_graph.h"
 
 namespace gesim::studio {
 namespace {
-
-QString Join(const std::vector<std::string>& names) {
-  QStringList out;
-  for (const auto& n : names) out << QString::fromStdString(n);
-  return out.join(", ");
-}
 
 constexpr int kKindRole = Qt::UserRole + 1;  // ToString(ElementKind) of an element item
 constexpr int kNameRole = Qt::UserRole + 2;  // the element's name
@@ -94,7 +89,7 @@ void GroupTree::ShowModel(const model::Model& model) {
     };
     if (model.is_synthetic()) {
       item->setText(1, tr("%1 x %2, %3% zeros").arg(node.size).arg(node.size).arg(node.sparsity));
-      child(tr("routines"), Join(node.routines));
+      child(tr("routines"), QString::fromStdString(Join(node.routines)));
     } else {
       item->setText(
           1, tr("%1 coordinates, %2 equations").arg(node.coordinates).arg(node.equation_count));
@@ -103,7 +98,8 @@ void GroupTree::ShowModel(const model::Model& model) {
       grouped.insert(node.unknowns.begin(), node.unknowns.end());
       grouped.insert(node.equations.begin(), node.equations.end());
     }
-    child(tr("after"), after.empty() ? tr("(none: solved first)") : Join(after));
+    child(tr("after"),
+          after.empty() ? tr("(none: solved first)") : QString::fromStdString(Join(after)));
     if (node.implicit) item->setToolTip(0, tr("not written in the file: the default"));
     if (name == selected && !selected_element) item->setSelected(true);
   }

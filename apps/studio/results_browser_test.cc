@@ -22,6 +22,7 @@
 
 #include "csv_export.h"
 #include "gesim/core/atomic_file.h"
+#include "gesim/core/text.h"
 #include "gesim/kinematics/simulation.h"
 #include "gesim/kinematics/system.h"
 #include "gesim/mechanisms/mechanisms.h"
@@ -295,12 +296,14 @@ TEST(ResultsBrowserTest, ExportedCsvReadsBackToTheSameCells) {
 }
 
 TEST(ResultsBrowserTest, CsvQuotingFollowsRfc4180) {
-  EXPECT_EQ(CsvField("plain"), "plain");
-  EXPECT_EQ(CsvField("a,b"), "\"a,b\"");
-  EXPECT_EQ(CsvField("say \"hi\""), "\"say \"\"hi\"\"\"");
-  EXPECT_EQ(CsvField("two\nlines"), "\"two\nlines\"");
   QList<QStringList> rows;
   QString error;
+  // The quoting FormatCsv uses (core's CsvField, over UTF-8) reads back through ParseCsv.
+  const QString awkward = QString::fromUtf8("Z\u00fcrich, \"\u03bc\"\r\nline");
+  ASSERT_TRUE(ParseCsv(QString::fromStdString(gesim::CsvField(awkward.toStdString())) + "\r\n",
+                       &rows, &error));
+  ASSERT_EQ(rows.size(), 1);
+  EXPECT_EQ(rows[0], QStringList{awkward});
   ASSERT_TRUE(ParseCsv("a,\"b,\"\"c\"\"\",\r\n\"x\ny\",,z\r\n", &rows, &error));
   ASSERT_EQ(rows.size(), 2);
   EXPECT_EQ(rows[0], (QStringList{"a", "b,\"c\"", ""}));

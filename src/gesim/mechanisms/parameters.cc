@@ -7,19 +7,11 @@
 #include <stdexcept>
 
 #include "gesim/core/error.h"
+#include "gesim/core/text.h"
 
 namespace gesim::mechanisms {
 
 namespace {
-
-std::string Join(const std::vector<std::string>& items, const std::string& separator) {
-  std::string out;
-  for (size_t i = 0; i < items.size(); ++i) {
-    if (i > 0) out += separator;
-    out += items[i];
-  }
-  return out;
-}
 
 std::string FormatNumber(double v) {
   std::ostringstream s;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "gesim/core/number_text.h"
+#include "gesim/core/text.h"
 #include "gesim/model/edit.h"
 #include "gesim/model/group_resolution.h"
 #include "gesim/model/utf8.h"
@@ -33,12 +34,6 @@ std::string Number(double x) { return NumberText(x); }
 // "1 equation", "2 equations"; `plural` for irregular nouns.
 std::string Count(int n, const std::string& noun, const std::string& plural = "") {
   return std::to_string(n) + " " + (n == 1 ? noun : plural.empty() ? noun + "s" : plural);
-}
-
-std::string Join(const std::vector<std::string>& items, const std::string& separator = ", ") {
-  std::string out;
-  for (size_t i = 0; i < items.size(); ++i) out += (i ? separator : "") + items[i];
-  return out;
 }
 
 const char* AxisName(int axis) {

@@ -21,18 +21,13 @@
 #include <vector>
 
 #include "gesim/core/error.h"
+#include "gesim/core/text.h"
 #include "gesim/model/expression.h"
 #include "gesim/model/utf8.h"
 
 namespace gesim::model {
 
 namespace {
-
-std::string Join(const std::vector<std::string>& items, const std::string& separator = ", ") {
-  std::string out;
-  for (size_t i = 0; i < items.size(); ++i) out += (i ? separator : "") + items[i];
-  return out;
-}
 
 Location Where(const YAML::Node& node) {
   const YAML::Mark mark = node.Mark();

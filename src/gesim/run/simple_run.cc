@@ -1,7 +1,6 @@
 #include "gesim/run/simple_run.h"
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -9,6 +8,7 @@
 #include <vector>
 
 #include "gesim/core/atomic_file.h"
+#include "gesim/core/clock.h"
 #include "gesim/core/error.h"
 #include "gesim/core/version.h"
 #include "gesim/exec/backend_choice.h"
@@ -28,12 +28,6 @@
 namespace gesim::run {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double Seconds(Clock::time_point from) {
-  return std::chrono::duration<double>(Clock::now() - from).count();
-}
 
 // A trajectory bigger than this is refused before anything is computed.
 constexpr double kMaxTrajectoryBytes = 4.0 * 1024 * 1024 * 1024;
@@ -150,9 +144,9 @@ SimpleRunOutcome RunMechanism(const tuning::RunnableModel& model, const SimpleRu
     output::WriteSummaryJson(summary, summary_path);
     if (stopped && !result.cancelled) outcome.failure = stop_status.Describe(system);
   } else {
-    const auto write_start = Clock::now();
+    const auto write_start = SteadyClock::now();
     recorder.WriteCsv(csv_path);
-    summary.timings.write_s = Seconds(write_start);
+    summary.timings.write_s = SecondsSince(write_start);
     summary.trajectory = "trajectory.csv";
     summary.status = summary.failures_total > 0 ? "failures" : "ok";
     if (summary.failures_total > 0) outcome.first_failure = summary.failures.front().message;
