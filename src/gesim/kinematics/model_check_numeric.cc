@@ -213,8 +213,262 @@ void CheckAssemblyDistance(const System& system, std::span<const double> q, Diag
       "check the assembly mode: give initial guesses (at:) nearer the configuration you mean"));
 }
 
+// The unknown coordinates, the constraint equations (drivers excluded) and the number of
+// driver equations: what the mobility count compares.
+struct Counts {
+  std::vector<int> unknowns;     // coordinate indices
+  std::vector<int> constraints;  // equation indices
+  int drivers = 0;
+  int nu() const { return static_cast<int>(unknowns.size()); }
+  int nc() const { return static_cast<int>(constraints.size()); }
+  bool square() const { return nu() == nc() + drivers; }
+};
+
+Counts CountEquations(const SystemData& d) {
+  Counts n;
+  for (int c = 0; c < d.dimension; ++c) {
+    if (!d.coordinates[c].fixed) n.unknowns.push_back(c);
+  }
+  for (int e = 0; e < static_cast<int>(d.equations.size()); ++e) {
+    if (d.equations[e].is_driver) {
+      ++n.drivers;
+    } else {
+      n.constraints.push_back(e);
+    }
+  }
+  return n;
+}
+
+// The rank of the constraint Jacobian and the constraints found redundant on the way.
+struct Redundancy {
+  int rank = 0;
+  std::vector<std::string> lines;  // "NAME, line N" of each redundant constraint
+  std::string first;               // the first redundant constraint
+  int first_line = 0;
+};
+
+// Where the rank matters: the assembled configuration when the model assembles (guesses are
+// rough, and near a special position they may have any rank), else the guess q.
+std::vector<double> RankConfiguration(const model::Model& model, const SystemData& d,
+                                      const std::vector<double>& q, bool groups_ok) {
+  std::vector<double> at = q;
+  if (groups_ok) {
+    const System system = System::Compile(model, "");
+    Simulation sim(system);
+    if (sim.Initialise().ok()) {
+      for (int c = 0; c < d.dimension; ++c) at[c] = sim.positions()[c];
+    }
+  }
+  return at;
+}
+
+// Jacobian of the constraints (drivers excluded) with respect to the unknowns, at `at`.
+Eigen::MatrixXd ConstraintJacobian(const SystemData& d, const Counts& n,
+                                   const std::vector<double>& at, const std::vector<Jet>& slots) {
+  std::vector<int> column(d.dimension + 1, -1);
+  for (int k = 0; k < n.nu(); ++k) column[n.unknowns[k]] = k;
+  Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(n.nc(), n.nu());
+  for (int r = 0; r < n.nc(); ++r) {
+    for (const RawTerm& t : d.equation_terms[n.constraints[r]]) {
+      const double c = t.coef * slots[t.slot].value;
+      // A square c (q_a - q_b)^2 has the derivatives 2 c (q_a - q_b) and its negative.
+      const double da = t.square ? 2.0 * c * (at[t.a] - at[t.b]) : c * at[t.b];
+      const double db = t.square ? -da : c * at[t.a];
+      if (column[t.a] >= 0) jac(r, column[t.a]) += da;
+      if (column[t.b] >= 0) jac(r, column[t.b]) += db;
+    }
+  }
+  return jac;
+}
+
+// The rank of the constraint Jacobian at the rank configuration, with a diagnostic per
+// redundant constraint: a warning when the mechanism still runs, else an error.
+Redundancy FindRedundantConstraints(const model::Model& model, const SystemData& d, const Counts& n,
+                                    const std::vector<double>& q, const std::vector<Jet>& slots,
+                                    bool groups_ok, Diagnostics& out) {
+  const std::vector<double> at = RankConfiguration(model, d, q, groups_ok);
+  const Eigen::MatrixXd jac = ConstraintJacobian(d, n, at, slots);
+  // Rows in model order: a row dependent on the rows before it is redundant (Gram-Schmidt,
+  // twice for orthogonality).
+  std::vector<Eigen::VectorXd> basis;
+  std::map<std::string, int> redundant;  // element -> dependent equations
+  std::vector<std::string> order;
+  for (int r = 0; r < n.nc(); ++r) {
+    Eigen::VectorXd row = jac.row(r).transpose();
+    const double norm = row.norm();
+    for (int pass = 0; pass < 2; ++pass) {
+      for (const auto& b : basis) row -= b.dot(row) * b;
+    }
+    const double left = row.norm();
+    if (norm == 0.0 || left <= kDependence * norm) {
+      const std::string& el = d.equations[n.constraints[r]].element;
+      if (redundant[el]++ == 0) order.push_back(el);
+      continue;
+    }
+    basis.push_back(row / left);
+  }
+  Redundancy result;
+  result.rank = static_cast<int>(basis.size());
+  // Consistent redundancy (the drivers match the true mobility, and the model assembles) is a
+  // warning: the mechanism runs, its groups solved in the least-squares sense. Otherwise the
+  // redundant constraints are the first thing to fix.
+  const bool runs = groups_ok && n.drivers == n.nu() - result.rank;
+  for (const auto& el : order) {
+    int line = 0;
+    for (const auto& e : d.equations) {
+      if (e.element == el) line = e.line;
+    }
+    if (result.lines.empty()) {
+      result.first = el;
+      result.first_line = line;
+    }
+    result.lines.push_back(el + (line > 0 ? ", line " + std::to_string(line) : ""));
+    const int k = redundant[el];
+    const std::string what = "constraint '" + el + "' is redundant: " +
+                             (k == 1 ? std::string("its equation depends")
+                                     : std::to_string(k) + " of its equations depend") +
+                             " linearly on the constraints before it (at the " +
+                             (at == q ? "initial guess" : "assembled configuration") + ")";
+    if (runs) {
+      out.push_back(Warning(line, el,
+                            what + "; the mechanism still has mobility " +
+                                std::to_string(n.nu() - result.rank) +
+                                ", so its group is solved in the least-squares sense and the "
+                                "dependent equations are checked at every step",
+                            "nothing to do for a mechanism over-constrained by design; "
+                            "removing the constraint saves work"));
+    } else {
+      out.push_back(Error(line, el, what,
+                          "remove it, or replace it by a condition the other constraints do "
+                          "not already impose"));
+    }
+  }
+  return result;
+}
+
+// An error when the drivers do not match the mobility (unknowns less the Jacobian's rank).
+void CheckMobility(const SystemData& d, const Counts& n, const Redundancy& redundancy,
+                   Diagnostics& out) {
+  const int drivers = n.drivers;
+  const int rank = redundancy.rank;
+  const int mobility = n.nu() - rank;
+  if (drivers == mobility) return;
+  // The last driver (one too many, or where more go), else the last constraint.
+  int line = 0;
+  std::string element;
+  for (const auto& e : d.equations) {
+    if (e.is_driver || drivers == 0) {
+      line = e.line;
+      element = e.element;
+    }
+  }
+  const std::string counts =
+      "the model has " + Count(drivers, "driver equation") + " but its mobility is " +
+      std::to_string(mobility) + " (" + std::to_string(n.nu()) +
+      " unknown coordinates, constraint Jacobian of rank " + std::to_string(rank) + ")";
+  std::string hint;
+  if (!redundancy.lines.empty() && drivers < mobility) {
+    // Each redundant row raises the mobility by one: adding drivers would hide the fault.
+    line = redundancy.first_line;
+    element = redundancy.first;
+    std::string names;
+    for (const auto& r : redundancy.lines) names += (names.empty() ? "" : "; ") + r;
+    hint = "replace the redundant constraint" +
+           std::string(redundancy.lines.size() == 1 ? "" : "s") + " first (" + names +
+           "): then count the drivers again";
+  } else if (drivers > mobility) {
+    hint = "remove " + Count(drivers - mobility, "driver equation") + " (" + element +
+           (line > 0 ? ", line " + std::to_string(line) : "") +
+           "), or free as many constrained coordinates";
+  } else {
+    hint = "add " + Count(mobility - drivers, "driver equation") + " (one per degree of freedom)";
+  }
+  out.push_back(Error(line, element, counts, hint));
+}
+
+// The error for an assembly at t = 0 that failed with `st`: which group, why, and its equation
+// farthest from zero at the last iterate.
+Diagnostic AssemblyFailure(const System& system, const Simulation& sim, const StepStatus& st) {
+  const SystemData& sd = system.data();
+  const GroupInfo& g = sd.groups[st.group];
+  std::vector<double> x(sim.positions().begin(), sim.positions().end());
+  x.push_back(1.0);
+  std::vector<Jet> s0(sd.slots.size());
+  sd.EvaluateSlots(0.0, s0.data());
+  int worst = g.equations.empty() ? -1 : g.equations[0];
+  double worst_value = -1.0;
+  for (int e : g.equations) {
+    double phi = 0.0;
+    for (const RawTerm& t : sd.equation_terms[e]) {
+      phi += RawTermValue(t, s0[t.slot].value, x.data());
+    }
+    if (std::abs(phi) > worst_value) {
+      worst_value = std::abs(phi);
+      worst = e;
+    }
+  }
+  const int line = g.line > 0 ? g.line : (worst >= 0 ? sd.equations[worst].line : 0);
+  std::string worst_text;
+  if (worst >= 0) {
+    worst_text =
+        "; the largest residual is in '" + sd.equations[worst].name + "'" +
+        (sd.equations[worst].line > 0 ? " (line " + std::to_string(sd.equations[worst].line) + ")"
+                                      : std::string());
+  }
+  if (st.failure == StepStatus::Failure::kSingularJacobian && st.residual <= 1e-6) {
+    return Error(line, g.name,
+                 "the Jacobian of group '" + g.name +
+                     "' is singular at the assembled configuration (t = 0, residual " +
+                     Number(st.residual) + ")",
+                 "the group's equations are dependent there: check for redundant "
+                 "constraints, or start from a non-singular configuration");
+  }
+  std::string what;
+  switch (st.failure) {
+    case StepStatus::Failure::kSingularJacobian:
+      what = "its Jacobian became singular after " + std::to_string(st.iterations) + " iterations";
+      break;
+    case StepStatus::Failure::kNonFinite:
+      what = "NaN or Inf after " + std::to_string(st.iterations) + " iterations";
+      break;
+    case StepStatus::Failure::kInconsistent:
+      what = "its redundant equations conflict, they cannot all hold at once (" +
+             UnsatisfiedEquations(sd, g, x, s0) + ")";
+      break;
+    default:
+      what = "no convergence after " + std::to_string(st.iterations) + " iterations";
+      break;
+  }
+  const bool conflict = st.failure == StepStatus::Failure::kInconsistent;
+  return Error(line, g.name,
+               "the initial configuration does not assemble at t = 0: group '" + g.name +
+                   "': " + what + ", residual " + Number(st.residual) + worst_text,
+               conflict ? "the over-constrained structure cannot assemble: make the "
+                          "conflicting constraints agree (lengths, axes), or remove "
+                          "the redundant ones"
+                        : "move the initial guesses (at:) closer to an assembled "
+                          "configuration, or check the lengths and the drivers' values "
+                          "at t = 0 (the loop may not close at t = 0)");
+}
+
+// Assembly at t = 0 from the initial guesses: an error when it fails, a warning when it lands
+// far from the guesses.
+void CheckAssembly(const model::Model& model, Diagnostics& out) {
+  System system = System::Compile(model, "");
+  Simulation sim(system);
+  const StepStatus st = sim.Initialise();
+  if (st.ok() || st.failure == StepStatus::Failure::kBranchFlip) {
+    CheckAssemblyDistance(system, sim.positions(), out);
+  } else {
+    out.push_back(AssemblyFailure(system, sim, st));
+  }
+}
+
 }  // namespace
 
+// The numeric check in steps: compile the equations, count unknowns against constraints and
+// drivers, find the rank (and the redundant constraints) unless every group is square and
+// regular, compare the drivers with the mobility, then the tolerances and the assembly.
 Diagnostics CheckNumerics(const model::Model& model) {
   Diagnostics out;
   std::unique_ptr<SystemData> data;
@@ -225,20 +479,7 @@ Diagnostics CheckNumerics(const model::Model& model) {
     return out;
   }
   const SystemData& d = *data;
-  std::vector<int> unknowns, constraints;
-  int drivers = 0;
-  for (int c = 0; c < d.dimension; ++c) {
-    if (!d.coordinates[c].fixed) unknowns.push_back(c);
-  }
-  for (int e = 0; e < static_cast<int>(d.equations.size()); ++e) {
-    if (d.equations[e].is_driver) {
-      ++drivers;
-    } else {
-      constraints.push_back(e);
-    }
-  }
-  const int nu = static_cast<int>(unknowns.size());
-  const int nc = static_cast<int>(constraints.size());
+  const Counts n = CountEquations(d);
   const std::vector<double> q = InitialPositions(d);
   std::vector<Jet> slots(d.slots.size());
   d.EvaluateSlots(0.0, slots.data());
@@ -249,130 +490,18 @@ Diagnostics CheckNumerics(const model::Model& model) {
     CompileGroups(*data);
   } catch (const ModelError& e) {
     groups_ok = false;
-    if (nu == nc + drivers) {
+    if (n.square()) {
       out.push_back(Error(e.line(), e.element(), e.what()));
       return out;
     }
   }
 
-  int rank = nc;
-  std::vector<std::string> redundant_lines;  // "NAME, line N" of each redundant constraint
-  std::string first_redundant;
-  int first_redundant_line = 0;
-  if (!(groups_ok && nu == nc + drivers && AllGroupJacobiansRegular(d, q, slots))) {
-    // The rank where it matters: at the assembled configuration when the model assembles
-    // (guesses are rough, and near a special position they may have any rank), else at the guess.
-    std::vector<double> at = q;
-    if (groups_ok) {
-      const System system = System::Compile(model, "");
-      Simulation sim(system);
-      if (sim.Initialise().ok()) {
-        for (int c = 0; c < d.dimension; ++c) at[c] = sim.positions()[c];
-      }
-    }
-    // Jacobian of the constraints (drivers excluded) with respect to the unknowns.
-    std::vector<int> column(d.dimension + 1, -1);
-    for (int k = 0; k < nu; ++k) column[unknowns[k]] = k;
-    Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(nc, nu);
-    for (int r = 0; r < nc; ++r) {
-      for (const RawTerm& t : d.equation_terms[constraints[r]]) {
-        const double c = t.coef * slots[t.slot].value;
-        // A square c (q_a - q_b)^2 has the derivatives 2 c (q_a - q_b) and its negative.
-        const double da = t.square ? 2.0 * c * (at[t.a] - at[t.b]) : c * at[t.b];
-        const double db = t.square ? -da : c * at[t.a];
-        if (column[t.a] >= 0) jac(r, column[t.a]) += da;
-        if (column[t.b] >= 0) jac(r, column[t.b]) += db;
-      }
-    }
-    // Rows in model order: a row dependent on the rows before it is redundant (Gram-Schmidt,
-    // twice for orthogonality).
-    std::vector<Eigen::VectorXd> basis;
-    std::map<std::string, int> redundant;  // element -> dependent equations
-    std::vector<std::string> order;
-    for (int r = 0; r < nc; ++r) {
-      Eigen::VectorXd row = jac.row(r).transpose();
-      const double norm = row.norm();
-      for (int pass = 0; pass < 2; ++pass) {
-        for (const auto& b : basis) row -= b.dot(row) * b;
-      }
-      const double left = row.norm();
-      if (norm == 0.0 || left <= kDependence * norm) {
-        const std::string& el = d.equations[constraints[r]].element;
-        if (redundant[el]++ == 0) order.push_back(el);
-        continue;
-      }
-      basis.push_back(row / left);
-    }
-    rank = static_cast<int>(basis.size());
-    // Consistent redundancy (the drivers match the true mobility, and the model assembles) is a
-    // warning: the mechanism runs, its groups solved in the least-squares sense. Otherwise the
-    // redundant constraints are the first thing to fix.
-    const bool runs = groups_ok && drivers == nu - rank;
-    for (const auto& el : order) {
-      int line = 0;
-      for (const auto& e : d.equations) {
-        if (e.element == el) line = e.line;
-      }
-      if (redundant_lines.empty()) {
-        first_redundant = el;
-        first_redundant_line = line;
-      }
-      redundant_lines.push_back(el + (line > 0 ? ", line " + std::to_string(line) : ""));
-      const int k = redundant[el];
-      const std::string what = "constraint '" + el + "' is redundant: " +
-                               (k == 1 ? std::string("its equation depends")
-                                       : std::to_string(k) + " of its equations depend") +
-                               " linearly on the constraints before it (at the " +
-                               (at == q ? "initial guess" : "assembled configuration") + ")";
-      if (runs) {
-        out.push_back(Warning(line, el,
-                              what + "; the mechanism still has mobility " +
-                                  std::to_string(nu - rank) +
-                                  ", so its group is solved in the least-squares sense and the "
-                                  "dependent equations are checked at every step",
-                              "nothing to do for a mechanism over-constrained by design; "
-                              "removing the constraint saves work"));
-      } else {
-        out.push_back(Error(line, el, what,
-                            "remove it, or replace it by a condition the other constraints do "
-                            "not already impose"));
-      }
-    }
+  Redundancy redundancy;
+  redundancy.rank = n.nc();
+  if (!(groups_ok && n.square() && AllGroupJacobiansRegular(d, q, slots))) {
+    redundancy = FindRedundantConstraints(model, d, n, q, slots, groups_ok, out);
   }
-  const int mobility = nu - rank;
-  if (drivers != mobility) {
-    // The last driver (one too many, or where more go), else the last constraint.
-    int line = 0;
-    std::string element;
-    for (const auto& e : d.equations) {
-      if (e.is_driver || drivers == 0) {
-        line = e.line;
-        element = e.element;
-      }
-    }
-    const std::string counts =
-        "the model has " + Count(drivers, "driver equation") + " but its mobility is " +
-        std::to_string(mobility) + " (" + std::to_string(nu) +
-        " unknown coordinates, constraint Jacobian of rank " + std::to_string(rank) + ")";
-    std::string hint;
-    if (!redundant_lines.empty() && drivers < mobility) {
-      // Each redundant row raises the mobility by one: adding drivers would hide the fault.
-      line = first_redundant_line;
-      element = first_redundant;
-      std::string names;
-      for (const auto& r : redundant_lines) names += (names.empty() ? "" : "; ") + r;
-      hint = "replace the redundant constraint" +
-             std::string(redundant_lines.size() == 1 ? "" : "s") + " first (" + names +
-             "): then count the drivers again";
-    } else if (drivers > mobility) {
-      hint = "remove " + Count(drivers - mobility, "driver equation") + " (" + element +
-             (line > 0 ? ", line " + std::to_string(line) : "") +
-             "), or free as many constrained coordinates";
-    } else {
-      hint = "add " + Count(mobility - drivers, "driver equation") + " (one per degree of freedom)";
-    }
-    out.push_back(Error(line, element, counts, hint));
-  }
+  CheckMobility(d, n, redundancy, out);
   if (HasErrors(out)) return out;
   if (!groups_ok) {
     try {
@@ -384,78 +513,7 @@ Diagnostics CheckNumerics(const model::Model& model) {
   }
 
   CheckAbsoluteTolerances(d, out);
-
-  // Assembly at t = 0 from the initial guesses.
-  System system = System::Compile(model, "");
-  Simulation sim(system);
-  const StepStatus st = sim.Initialise();
-  if (st.ok() || st.failure == StepStatus::Failure::kBranchFlip) {
-    CheckAssemblyDistance(system, sim.positions(), out);
-  } else {
-    const SystemData& sd = system.data();
-    const GroupInfo& g = sd.groups[st.group];
-    // The group's equation farthest from zero at the last iterate.
-    std::vector<double> x(sim.positions().begin(), sim.positions().end());
-    x.push_back(1.0);
-    std::vector<Jet> s0(sd.slots.size());
-    sd.EvaluateSlots(0.0, s0.data());
-    int worst = g.equations.empty() ? -1 : g.equations[0];
-    double worst_value = -1.0;
-    for (int e : g.equations) {
-      double phi = 0.0;
-      for (const RawTerm& t : sd.equation_terms[e]) {
-        phi += RawTermValue(t, s0[t.slot].value, x.data());
-      }
-      if (std::abs(phi) > worst_value) {
-        worst_value = std::abs(phi);
-        worst = e;
-      }
-    }
-    const int line = g.line > 0 ? g.line : (worst >= 0 ? sd.equations[worst].line : 0);
-    std::string worst_text;
-    if (worst >= 0) {
-      worst_text =
-          "; the largest residual is in '" + sd.equations[worst].name + "'" +
-          (sd.equations[worst].line > 0 ? " (line " + std::to_string(sd.equations[worst].line) + ")"
-                                        : std::string());
-    }
-    if (st.failure == StepStatus::Failure::kSingularJacobian && st.residual <= 1e-6) {
-      out.push_back(Error(line, g.name,
-                          "the Jacobian of group '" + g.name +
-                              "' is singular at the assembled configuration (t = 0, residual " +
-                              Number(st.residual) + ")",
-                          "the group's equations are dependent there: check for redundant "
-                          "constraints, or start from a non-singular configuration"));
-    } else {
-      std::string what;
-      switch (st.failure) {
-        case StepStatus::Failure::kSingularJacobian:
-          what =
-              "its Jacobian became singular after " + std::to_string(st.iterations) + " iterations";
-          break;
-        case StepStatus::Failure::kNonFinite:
-          what = "NaN or Inf after " + std::to_string(st.iterations) + " iterations";
-          break;
-        case StepStatus::Failure::kInconsistent:
-          what = "its redundant equations conflict, they cannot all hold at once (" +
-                 UnsatisfiedEquations(sd, g, x, s0) + ")";
-          break;
-        default:
-          what = "no convergence after " + std::to_string(st.iterations) + " iterations";
-          break;
-      }
-      const bool conflict = st.failure == StepStatus::Failure::kInconsistent;
-      out.push_back(Error(line, g.name,
-                          "the initial configuration does not assemble at t = 0: group '" + g.name +
-                              "': " + what + ", residual " + Number(st.residual) + worst_text,
-                          conflict ? "the over-constrained structure cannot assemble: make the "
-                                     "conflicting constraints agree (lengths, axes), or remove "
-                                     "the redundant ones"
-                                   : "move the initial guesses (at:) closer to an assembled "
-                                     "configuration, or check the lengths and the drivers' values "
-                                     "at t = 0 (the loop may not close at t = 0)"));
-    }
-  }
+  CheckAssembly(model, out);
   return out;
 }
 
