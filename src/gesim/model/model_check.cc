@@ -15,6 +15,8 @@
 #include "gesim/core/text.h"
 #include "gesim/model/edit.h"
 #include "gesim/model/group_resolution.h"
+#include "gesim/model/model_check_run_sections.h"
+#include "gesim/model/structure_report.h"
 #include "gesim/model/utf8.h"
 
 namespace gesim::model {
@@ -25,7 +27,6 @@ namespace {
 
 constexpr double kUnitTolerance = 1e-9;
 constexpr double kMaxSteps = 1e8;
-constexpr int kMaxDimension = 20000;  // of a synthetic group's matrices
 
 // The shortest text that reads back as exactly x (std::to_string's %f would print -1e-7 as
 // "-0.000000").
@@ -73,7 +74,7 @@ std::vector<Reference> Uses(const Driver& d) {
   return refs;
 }
 
-class Checker {
+class Checker : private StructureReport {
  public:
   explicit Checker(const Model& m) : m_(m) {}
 
@@ -88,8 +89,8 @@ class Checker {
     CheckOutputs();
     CheckSettings();
     if (m_.is_synthetic()) {
-      CheckScenario();
-      CheckNoMechanism();
+      CheckScenario(m_, *this);
+      CheckNoMechanism(m_, *this);
     }
     if (m_.groups.empty()) {
       if (m_.is_synthetic() && m_.auto_groups) {
@@ -103,21 +104,21 @@ class Checker {
     } else {
       ReportDagProblems();
       if (m_.is_synthetic()) {
-        CheckSyntheticGroups();
+        CheckSyntheticGroups(m_, *this);
       } else {
         CheckGroups();
       }
       if (!m_.is_synthetic()) CheckAncestors();
     }
-    CheckScripts();
-    CheckConfig();
-    // File order; problems without a line (models built in code) first.
-    std::stable_sort(out_.begin(), out_.end(),
-                     [](const Diagnostic& a, const Diagnostic& b) { return a.line < b.line; });
-    return std::move(out_);
+    CheckScripts(m_, *this);
+    CheckConfig(m_, *this);
+    return Finish();
   }
 
  private:
+  using StructureReport::Add;
+  using StructureReport::At;
+
   struct Equation {
     Location where;
     int count = 0;
@@ -140,18 +141,6 @@ class Checker {
     }
     int equations() const { return constraint_equations + driver_equations; }
   };
-
-  void Add(const Location& where, const std::string& element, const std::string& message,
-           const std::string& hint, Diagnostic::Severity severity = Diagnostic::Severity::kError) {
-    Diagnostic d;
-    d.severity = severity;
-    d.line = where.line;
-    d.column = where.column;
-    d.element = element;
-    d.message = message;
-    d.hint = hint;
-    out_.push_back(std::move(d));
-  }
 
   static Location At(const Scalar& s, const Location& fallback) {
     return s.where.line > 0 ? s.where : fallback;
@@ -701,7 +690,7 @@ class Checker {
   // groups may not have), from the one resolution of the groups.
   void ReportDagProblems() {
     const GroupResolution r = ResolveGroups(m_);
-    for (const GroupProblem& p : r.problems) out_.push_back(p.diagnostic);
+    for (const GroupProblem& p : r.problems) Add(p.diagnostic);
     edges_ = r.edges;
   }
 
@@ -785,206 +774,6 @@ class Checker {
     equation_owner_ = std::move(equation_owner);
   }
 
-  // --- synthetic models, scripts, config ------------------------------------------------------
-
-  static Location At(const KeyLocations& keys, const std::string& key, const Location& fallback) {
-    auto it = keys.find(key);
-    return it != keys.end() && it->second.line > 0 ? it->second : fallback;
-  }
-
-  static bool Blank(const std::string& s) {
-    return std::all_of(s.begin(), s.end(),
-                       [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; });
-  }
-
-  // `value` in [low, high] (high < 0: no upper bound); otherwise an error at the key.
-  bool InRange(int value, int low, int high, const KeyLocations& keys, const Location& section,
-               const std::string& element, const std::string& key, const std::string& hint) {
-    if (value >= low && (high < 0 || value <= high)) return true;
-    const std::string range = high < 0
-                                  ? "at least " + std::to_string(low)
-                                  : "from " + std::to_string(low) + " to " + std::to_string(high);
-    Add(At(keys, key, section), element,
-        key + " must be " + range + ", not " + std::to_string(value), hint);
-    return false;
-  }
-
-  void CheckScenario() {
-    const Scenario& sc = *m_.scenario;
-    const KeyLocations& k = sc.key_where;
-    const Location& w = sc.where;
-    InRange(sc.num_sg, 0, -1, k, w, "scenario", "numSG",
-            "give the number of structural groups solved after the terminal one (6 for the "
-            "Stewart platform's legs; 0 for the terminal group alone)");
-    InRange(sc.dim_t, 1, kMaxDimension, k, w, "scenario", "dimT",
-            "give the dimension of the terminal group's matrices (12 for the Stewart platform)");
-    InRange(sc.dim_sg, 1, kMaxDimension, k, w, "scenario", "dimSG",
-            "give the dimension of each structural group's matrices (15 for a Stewart leg)");
-    InRange(sc.sparsity, 0, 99, k, w, "scenario", "sparsity",
-            "give the percentage of zeros of the matrices (0 dense .. 99)");
-    InRange(sc.n_int_iter, 1, -1, k, w, "scenario", "nIntIter",
-            "give the internal iterations per group and time step (1 or more)");
-    const std::string known = "solve, multiply, add";
-    if (sc.routines.empty()) {
-      Add(At(k, "routines", w), "scenario", "routines is empty: the groups would do no work",
-          "list the basic routines each group runs, in order: routines: [solve, multiply, add]");
-    }
-    for (size_t i = 0; i < sc.routines.size(); ++i) {
-      const std::string& r = sc.routines[i];
-      if (r != "solve" && r != "multiply" && r != "add") {
-        Add(At(k, "routines[" + std::to_string(i) + "]", At(k, "routines", w)), "scenario",
-            "unknown routine '" + r + "'",
-            "the routines are " + known +
-                " (solve: factorise and solve A x = b; multiply: C = A B; add: C = A + B)");
-      }
-    }
-  }
-
-  // A synthetic model runs generated matrices: mechanism elements would never be solved.
-  void CheckNoMechanism() {
-    auto none = [&](bool present, const Location& first, const std::string& section) {
-      if (!present) return;
-      Add(first, "",
-          "a synthetic model (one with a scenario) solves no mechanism, so it takes no " + section,
-          "remove the " + section +
-              " section, or remove scenario to make this a mechanism "
-              "model");
-    };
-    none(!m_.points.empty(), m_.points.empty() ? Location() : m_.points.front().where, "points");
-    none(!m_.vectors.empty(), m_.vectors.empty() ? Location() : m_.vectors.front().where,
-         "vectors");
-    none(!m_.constraints.empty(),
-         m_.constraints.empty() ? Location() : m_.constraints.front().where, "constraints");
-    none(!m_.drivers.empty(), m_.drivers.empty() ? Location() : m_.drivers.front().where,
-         "drivers");
-    none(!m_.outputs.empty(), m_.outputs.empty() ? Location() : m_.outputs.front().where,
-         "outputs");
-  }
-
-  void CheckSyntheticGroups() {
-    for (const Group& g : m_.groups) {
-      if (!g.unknowns.empty()) {
-        Add(g.unknowns_where.line > 0 ? g.unknowns_where : g.where, g.name,
-            "a group of a synthetic model owns no unknowns",
-            "remove unknowns; give the group's matrix dimension as size: N instead");
-      }
-      if (!g.equations.empty()) {
-        Add(g.equations_where.line > 0 ? g.equations_where : g.where, g.name,
-            "a group of a synthetic model owns no equations",
-            "remove equations; the scenario's routines are what each group runs");
-      }
-      if (g.size < 0 || g.size > kMaxDimension) {
-        Add(g.where, g.name,
-            "size must be from 1 to " + std::to_string(kMaxDimension) + ", not " +
-                std::to_string(g.size),
-            "give the dimension of the group's matrices, or leave size out for the scenario's "
-            "dimT (a group without predecessors) or dimSG");
-      }
-      if (g.sparsity < -1 || g.sparsity > 99) {
-        Add(g.where, g.name, "sparsity must be from 0 to 99, not " + std::to_string(g.sparsity),
-            "give the percentage of zeros of the group's matrices, or leave sparsity out for "
-            "the scenario's");
-      }
-    }
-  }
-
-  void CheckScripts() {
-    const Scripts& sc = m_.scripts;
-    const KeyLocations& k = sc.key_where;
-    const Location& w = sc.where;
-    const bool max_ok = InRange(sc.max_threads, 0, kMaxThreads, k, w, "scripts", "maxThreads",
-                                "give the most threads E x I may use, or 0 for the machine's "
-                                "logical cores");
-    for (size_t i = 0; i < sc.threads.size(); ++i) {
-      const auto [e, t] = sc.threads[i];
-      const std::string text = std::to_string(e) + "x" + std::to_string(t);
-      const Location at = At(k, "threads[" + std::to_string(i) + "]", At(k, "threads", w));
-      if (e < 1 || t < 1) {
-        Add(at, "scripts", "threads '" + text + "' needs at least 1 explicit and 1 implicit thread",
-            "write \"ExI\" with E, I >= 1 (\"1x1\" is one thread in all)");
-      } else if (static_cast<long>(e) * t > long{kMaxThreads}) {
-        Add(at, "scripts",
-            "threads '" + text + "' uses " + std::to_string(static_cast<long>(e) * t) +
-                " threads, more than the " + std::to_string(kMaxThreads) +
-                " a configuration may use in all",
-            "lower E or I so that E x I is at most " + std::to_string(kMaxThreads) +
-                ", or remove the pair");
-      } else if (max_ok && sc.max_threads > 0 &&
-                 static_cast<long>(e) * t > static_cast<long>(sc.max_threads)) {
-        Add(at, "scripts",
-            "threads '" + text + "' uses " + std::to_string(static_cast<long>(e) * t) +
-                " threads, more than maxThreads " + std::to_string(sc.max_threads),
-            "raise maxThreads (0: the machine's logical cores), or remove the pair");
-      }
-    }
-    if (sc.gpus.empty()) {
-      Add(At(k, "gpus", w), "scripts", "gpus is empty: the sweep would try no GPU count",
-          "write gpus: [0] for CPU-only runs, or [0, 1] to compare with one GPU");
-    }
-    for (size_t i = 0; i < sc.gpus.size(); ++i) {
-      if (sc.gpus[i] < 0) {
-        Add(At(k, "gpus[" + std::to_string(i) + "]", At(k, "gpus", w)), "scripts",
-            "a GPU count must be 0 or more, not " + std::to_string(sc.gpus[i]),
-            "write gpus: [0, 1] (the GPU counts to try)");
-      }
-    }
-    for (size_t i = 0; i < sc.backends.size(); ++i) {
-      if (Blank(sc.backends[i])) {
-        Add(At(k, "backends[" + std::to_string(i) + "]", At(k, "backends", w)), "scripts",
-            "a backend choice is empty",
-            "name a backend (dense-small) or one per group class "
-            "(\"terminal=dense-blis,structural=dense-small\"); `gesim backends` lists them");
-      }
-    }
-  }
-
-  void CheckConfig() {
-    const RunConfig& c = m_.config;
-    const KeyLocations& k = c.key_where;
-    const Location& w = c.where;
-    static const std::vector<std::string> modes = {"simple", "normal", "training", "autotuning"};
-    if (std::find(modes.begin(), modes.end(), c.mode) == modes.end()) {
-      Add(At(k, "mode", w), "config", "unknown mode '" + c.mode + "'",
-          "write mode: simple (the configuration below), normal (every combination of the "
-          "scripts), training or autotuning");
-    }
-    InRange(c.repetitions, 1, -1, k, w, "config", "repetitions",
-            "give the runs per combination in the normal and training modes (3)");
-    const bool e_ok = InRange(c.explicit_threads, 1, kMaxThreads, k, w, "config", "explicitThreads",
-                              "give the threads over independent groups");
-    const bool i_ok = InRange(c.implicit_threads, 1, kMaxThreads, k, w, "config", "implicitThreads",
-                              "give the threads inside each library call");
-    if (e_ok && i_ok &&
-        static_cast<long>(c.explicit_threads) * c.implicit_threads > long{kMaxThreads}) {
-      Add(At(k, "implicitThreads", w), "config",
-          "explicitThreads x implicitThreads = " +
-              std::to_string(static_cast<long>(c.explicit_threads) * c.implicit_threads) +
-              " threads, more than the " + std::to_string(kMaxThreads) +
-              " a configuration may use in all",
-          "lower explicitThreads or implicitThreads so that their product is at most " +
-              std::to_string(kMaxThreads));
-    }
-    if (!c.backend.empty() && Blank(c.backend)) {
-      Add(At(k, "backend", w), "config", "the backend choice is blank",
-          "name a backend (dense-small), or leave backend out for the default");
-    }
-    if (InRange(c.gpus, 0, -1, k, w, "config", "gpus",
-                "give the number of GPUs to use (0: none)") &&
-        e_ok && c.gpus > c.explicit_threads) {
-      Add(At(k, "gpus", w), "config",
-          "gpus: " + std::to_string(c.gpus) +
-              " needs as many explicit threads (one drives each "
-              "GPU), but explicitThreads is " +
-              std::to_string(c.explicit_threads),
-          "raise explicitThreads to " + std::to_string(c.gpus) + " or more, or use fewer GPUs");
-    }
-    if (c.gpu_interface != "device" && c.gpu_interface != "host-solve") {
-      Add(At(k, "gpuInterface", w), "config", "unknown gpuInterface '" + c.gpu_interface + "'",
-          "write gpuInterface: device (data kept on the GPU) or host-solve (factorise on the "
-          "GPU, solve on the CPU)");
-    }
-  }
-
   // Whether `a` is solved before `g`: `a` reaches `g` through connections.
   bool IsAncestor(size_t a, size_t g) {
     auto it = ancestors_.find(g);
@@ -1037,7 +826,6 @@ class Checker {
   }
 
   const Model& m_;
-  Diagnostics out_;
   std::map<std::string, const Point*> coordinates_;  // points and vectors, first definition
   std::map<std::string, Equation> equations_;        // constraints and drivers, first definition
   std::map<std::string, size_t> owner_;              // unknown -> group
