@@ -66,6 +66,7 @@ double Pass(const kinematics::System& system, kinematics::Simulation& sim, int s
   return SecondsSince(start);
 }
 
+// One printf-formatted number or short line (the tables' cells keep printf's formats).
 std::string Printf(const char* format, auto... values) {
   char buf[256];
   std::snprintf(buf, sizeof buf, format, values...);
