@@ -3,14 +3,19 @@
 #include <cstdio>
 
 #include "gesim/core/atomic_file.h"
+#include "gesim/output/plot_font.h"
 
 namespace gesim::output {
 
 namespace {
 
+// `text` as XML 1.0 character data: valid UTF-8 (PlotText: each stray byte becomes '?'), no
+// control characters other than tab and line ends (also '?'), the markup characters escaped. A
+// column name or title from a file is whatever bytes the file held.
 std::string Escape(const std::string& text) {
   std::string out;
-  for (char c : text) {
+  for (char c : PlotText(text)) {
+    if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') c = '?';
     switch (c) {
       case '&':
         out += "&amp;";

@@ -97,6 +97,17 @@ TEST(SvgPlotTest, IsWellFormedWithOnePolylinePerSeries) {
   EXPECT_NE(svg.find("q:c&lt;&amp;&gt;"), std::string::npos);  // legend, escaped
 }
 
+TEST(SvgPlotTest, StrayBytesInTextStayWellFormedXml) {
+  PlotOptions options;
+  options.title = "bad \xff\x01 title \xc3\xa9";  // a stray byte, a control, then a valid é
+  const std::string svg = RenderSvgPlot(Sines(11), {"q:a"}, options);
+  std::string why;
+  EXPECT_TRUE(WellFormed(svg, why)) << why;
+  EXPECT_NE(svg.find(">bad ?? title \xc3\xa9</text>"), std::string::npos);
+  EXPECT_EQ(svg.find('\xff'), std::string::npos);
+  EXPECT_EQ(svg.find('\x01'), std::string::npos);
+}
+
 TEST(SvgPlotTest, SeriesHaveDistinctColours) {
   const std::string svg = RenderSvgPlot(Sines(5), {"q:a", "q:b", "q:c<&>"});
   const auto strokes = PolylineAttribute(svg, "stroke");
