@@ -13,20 +13,6 @@ namespace {
 
 using model::Model;
 
-ActionResult Refuse(const Model& m, std::string error) {
-  ActionResult r;
-  r.model = m;
-  r.error = std::move(error);
-  return r;
-}
-
-ActionResult Done(Model m, std::string summary) {
-  ActionResult r;
-  r.model = std::move(m);
-  r.summary = std::move(summary);
-  return r;
-}
-
 // A scenario without groups runs the default DAG (T, then SG1..SGn, each after T). The first
 // edit of its groups writes that DAG out (sizes 0 and sparsity -1 keep dimT, dimSG and the
 // scenario's sparsity), so that adding or removing one group keeps the others.
@@ -65,19 +51,21 @@ ActionResult RemoveElement(const Model& m, const ElementRef& element) {
 
 ActionResult Decompose(const Model& m) {
   if (m.is_synthetic()) {
-    return Refuse(m,
-                  "cannot decompose a synthetic scenario: its groups run generated matrices, "
-                  "it has no equations");
+    return ActionResult::Refused(
+        m,
+        "cannot decompose a synthetic scenario: its groups run generated matrices, "
+        "it has no equations");
   }
   kinematics::Decomposition d;
   try {
     d = kinematics::Decompose(m);
   } catch (const Error& e) {
-    return Refuse(m, std::string("cannot decompose the model: ") + e.what());
+    return ActionResult::Refused(m, std::string("cannot decompose the model: ") + e.what());
   }
   const std::size_t groups = d.groups.size();
-  return Done(kinematics::WithGroups(m, d),
-              "decompose into " + std::to_string(groups) + " group" + (groups == 1 ? "" : "s"));
+  return ActionResult::Done(
+      kinematics::WithGroups(m, d),
+      "decompose into " + std::to_string(groups) + " group" + (groups == 1 ? "" : "s"));
 }
 
 bool ApplyAction(Document* document, const ActionResult& result, QString* error) {

@@ -47,6 +47,20 @@ std::string ConnectionName(const std::string& from, const std::string& to) {
   return from + " -> " + to;
 }
 
+EditResult EditResult::Refused(const Model& unchanged, std::string why) {
+  EditResult r;
+  r.model = unchanged;
+  r.error = std::move(why);
+  return r;
+}
+
+EditResult EditResult::Done(Model edited, std::string summary) {
+  EditResult r;
+  r.model = std::move(edited);
+  r.summary = std::move(summary);
+  return r;
+}
+
 namespace edit {
 namespace {
 
@@ -172,17 +186,11 @@ std::vector<Reference> References(const Model& m, const ElementRef& element) {
 namespace {
 
 EditResult Refuse(const Model& m, std::string error) {
-  EditResult r;
-  r.model = m;
-  r.error = std::move(error);
-  return r;
+  return EditResult::Refused(m, std::move(error));
 }
 
 EditResult Done(Model m, std::string summary) {
-  EditResult r;
-  r.model = std::move(m);
-  r.summary = std::move(summary);
-  return r;
+  return EditResult::Done(std::move(m), std::move(summary));
 }
 
 bool Contains(const std::vector<std::string>& list, const std::string& name) {

@@ -66,6 +66,9 @@ struct EditResult {
   std::string error;    // why it was refused; "" when done
   std::string summary;  // a one-line description: "add point B1", "remove group leg3"
   bool ok() const { return error.empty(); }
+
+  static EditResult Refused(const Model& unchanged, std::string why);
+  static EditResult Done(Model edited, std::string summary);
 };
 
 // The model's own fields: name, description, dimension (only while it has no points or vectors:
