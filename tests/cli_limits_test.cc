@@ -90,7 +90,8 @@ TEST_F(CliLimitsTest, ARunTooLargeForTheMachineIsEstimatedAndRefused) {
 // within a second and is reported as interrupted, as during the steps.
 TEST_F(CliLimitsTest, ASignalDuringTheSetUpInterruptsTheRun) {
   // 400 groups: generating and warming up each takes milliseconds, all of them about 3.5 s on
-  // the 2-core CI machine (the signal comes after 0.4 s).
+  // the 2-core CI machine, longer under the sanitizers (the signal comes after 1 s, so that a
+  // loaded machine has started gesim and its handler by then).
   Write("slow.yaml",
         "gesim: 1\nname: slow-setup\n"
         "scenario: {numSG: 400, dimT: 20, dimSG: 250, sparsity: 95, routines: [solve]}\n"
@@ -105,7 +106,7 @@ TEST_F(CliLimitsTest, ASignalDuringTheSetUpInterruptsTheRun) {
           static_cast<char*>(nullptr));
     _exit(102);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
   ASSERT_EQ(kill(child, SIGINT), 0);
   const auto signalled = std::chrono::steady_clock::now();
   int status = 0;

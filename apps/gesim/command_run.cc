@@ -11,6 +11,7 @@
 #include "args.h"
 #include "commands.h"
 #include "exit_codes.h"
+#include "interrupt.h"
 #include "gesim/core/argument_error.h"
 #include "gesim/core/clock.h"
 #include "gesim/core/error.h"
@@ -145,6 +146,10 @@ int CommandRun(const Arguments& arguments) {
                      args.Value("gpu-interface") + "'");
   }
   const std::string file = args.positional.front();
+
+  // Ctrl-C from here on stops the run cleanly ("interrupted after 0 steps"); installed before
+  // the model is read so that a signal during a slow start is not the default, fatal one.
+  (void)InterruptFlag();
 
   // Read and check.
   const auto start = SteadyClock::now();
