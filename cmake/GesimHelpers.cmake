@@ -55,14 +55,16 @@ function(gesim_add_library name)
   # Everything the installed package holds is in the component "library" (the rest is in
   # cmake/GesimPackage.cmake), so that it installs without building the applications.
   install(TARGETS gesim_${name} EXPORT gesimTargets COMPONENT library)
-  # The module's headers, as they are included: gesim/NAME/x.h. Headers only the tests use and
-  # the CUDA backends' private ones (they include the toolkit's headers) are not installed.
+  # The module's headers, as they are included: gesim/NAME/x.h. Headers only the tests use,
+  # the CUDA backends' private ones (they include the toolkit's headers) and private headers
+  # shared by the files of one concept (*_internal.h: they may name private dependencies'
+  # types) are not installed.
   file(RELATIVE_PATH header_folder ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${header_folder} COMPONENT library
           FILES_MATCHING PATTERN "*.h"
           PATTERN "testing" EXCLUDE PATTERN "tools" EXCLUDE PATTERN "*test*" EXCLUDE
-          PATTERN "cuda_*.h" EXCLUDE
+          PATTERN "cuda_*.h" EXCLUDE PATTERN "*_internal.h" EXCLUDE
           PATTERN "allocation_counter.h" EXCLUDE)
   # The umbrella target gesim::gesim, the pkg-config file and the module graph check read this.
   set_property(GLOBAL APPEND PROPERTY GESIM_LIBRARIES gesim_${name})

@@ -1,9 +1,11 @@
 # The model document: file I/O (YAML, format v1), expressions, the structural coherence check.
-# yaml-cpp stays private: no header of this module names a yaml-cpp type.
+# yaml-cpp stays private: no installed header of this module names a yaml-cpp type (the
+# reader's model_reader_internal.h does, and is not installed).
 gesim_add_library(model
-  SOURCES model.cc expression.cc model_reader.cc model_writer.cc model_check.cc
-          model_check_run_sections.cc structure_report.cc
-          group_resolution.cc utf8.cc edit.cc
+  SOURCES model.cc expression.cc model_reader.cc model_reader_values.cc
+          model_reader_mechanism.cc model_reader_scenario.cc model_reader_shared.cc
+          model_writer.cc model_check.cc model_check_mechanism.cc model_check_groups.cc
+          model_check_run_sections.cc structure_report.cc group_resolution.cc utf8.cc edit.cc
   DEPS gesim::core
   PRIVATE_DEPS yaml-cpp)
 
