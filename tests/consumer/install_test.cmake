@@ -22,6 +22,11 @@ set(prefix ${WORK_DIR}/prefix)
 run("building the libraries" ${CMAKE_COMMAND} --build ${BUILD_DIR} --target gesim_libraries)
 run("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --component library
     --prefix ${prefix})
+# Private headers (*_internal.h, cmake/GesimHelpers.cmake) stay out of the package.
+file(GLOB_RECURSE private_headers ${prefix}/*_internal.h)
+if(private_headers)
+  message(FATAL_ERROR "install_test: private headers were installed: ${private_headers}")
+endif()
 
 set(launcher)
 if(LAUNCHER)

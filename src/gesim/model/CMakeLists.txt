@@ -10,9 +10,12 @@ gesim_add_library(model
   PRIVATE_DEPS yaml-cpp)
 
 gesim_add_test(model_test
-  SOURCES model_test.cc expression_test.cc model_reader_test.cc model_writer_test.cc
-          model_check_test.cc group_resolution_test.cc model_format_doc_test.cc utf8_test.cc
-          edit_test.cc model_check_run_sections_test.cc structure_report_test.cc
+  SOURCES model_test.cc expression_test.cc model_reader_test.cc model_reader_values_test.cc
+          model_reader_mechanism_test.cc model_reader_scenario_test.cc
+          model_reader_shared_test.cc model_writer_test.cc model_check_test.cc
+          model_check_mechanism_test.cc model_check_groups_test.cc group_resolution_test.cc
+          model_format_doc_test.cc utf8_test.cc edit_test.cc model_check_run_sections_test.cc
+          structure_report_test.cc
   DEPS gesim::model)
 
 # The JSON Schema against the documented examples, with Debian's python3-jsonschema and

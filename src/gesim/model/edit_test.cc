@@ -9,40 +9,13 @@
 #include "gesim/core/comma_locale_testing.h"
 #include "gesim/model/model_check.h"
 #include "gesim/model/model_reader.h"
+#include "gesim/model/model_testing.h"
 #include "gesim/model/model_writer.h"
 
 namespace gesim::model::edit {
 namespace {
 
-// A planar four-bar in two groups.
-const char* const kFourBar = R"yaml(gesim: 1
-name: four-bar
-dimension: 2
-parameters:
-  - {name: L1, value: 1}
-  - {name: L2, value: 3}
-points:
-  - {name: A, fixed: [0, 0]}
-  - {name: D, fixed: [3, 0]}
-  - {name: B, at: [0, L1]}
-  - {name: C, at: [3, 2]}
-vectors:
-  - {name: ex, fixed: [1, 0]}
-constraints:
-  - {name: crank, kind: distance, points: [A, B], length: L1}
-  - {name: coupler, kind: distance, points: [B, C], length: L2}
-  - {name: rocker, kind: distance, points: [D, C], length: 2.5}
-drivers:
-  - {name: phi, kind: angle, a: ex, b: [A, B], law: {type: linear, value: 1.5, rate: 1}}
-groups:
-  - {name: input, unknowns: [B], equations: [crank, phi]}
-  - {name: dyad, unknowns: [C], equations: [coupler, rocker]}
-connections:
-  - {from: input, to: dyad}
-outputs:
-  - {name: Cx, kind: coordinate, point: C, axis: x}
-settings: {tEnd: 1, tIncr: 0.01}
-)yaml";
+using fixture::kFourBar;
 
 Model Read(const std::string& text) {
   ReadResult r = ReadModelText(text);
@@ -152,7 +125,7 @@ TEST(EditTest, RenamingRefusesATakenNameAndAUsedParameter) {
   EXPECT_NE(RenameElement(m, {ElementKind::kDriver, "phi"}, "crank").error.find("is taken"),
             std::string::npos);
   EXPECT_FALSE(RenameElement(m, {ElementKind::kPoint, "nope"}, "B2").ok());
-  EXPECT_EQ(RenameElement(m, {ElementKind::kParameter, "L2"}, "L3").error,
+  EXPECT_EQ(RenameElement(m, {ElementKind::kParameter, "L2"}, "L5").error,
             "cannot rename parameter 'L2': it is used by coupler (expressions keep "
             "their text); change those first");
   Parameter unused;

@@ -5,180 +5,25 @@
 #include <algorithm>
 
 #include "gesim/model/model_reader.h"
+#include "gesim/model/model_testing.h"
 #include "gesim/model/utf8.h"
 
 namespace gesim::model {
 namespace {
 
-std::string Dump(const Diagnostics& diagnostics) {
-  std::string out;
-  for (const Diagnostic& d : diagnostics) out += d.Format("t.yaml") + "\n";
-  return out;
-}
-
-// A clean planar four-bar in two groups; the line numbers below are the tests' reference.
-const char* const kFourBar = R"yaml(gesim: 1
-name: four-bar
-dimension: 2
-parameters:
-  - {name: L1, value: 1}
-  - {name: L2, value: 3}
-  - {name: L3, value: 2.5}
-  - {name: L4, value: 3}
-points:
-  - {name: A, fixed: [0, 0]}
-  - {name: D, fixed: [L4, 0]}
-  - {name: B, at: [0, L1]}
-  - {name: C, at: [3, 2]}
-vectors:
-  - {name: ex, fixed: [1, 0]}
-constraints:
-  - {name: crank, kind: distance, points: [A, B], length: L1}
-  - {name: coupler, kind: distance, points: [B, C], length: L2}
-  - {name: rocker, kind: distance, points: [D, C], length: L3}
-drivers:
-  - {name: phi, kind: angle, a: ex, b: [A, B], law: {type: linear, value: 1.5, rate: 1}}
-groups:
-  - {name: input, unknowns: [B], equations: [crank, phi]}
-  - {name: dyad, unknowns: [C], equations: [coupler, rocker]}
-connections:
-  - {from: input, to: dyad}
-outputs:
-  - {name: Cx, kind: coordinate, point: C, axis: x}
-settings: {tEnd: 1, tIncr: 0.01}
-)yaml";
-
-// A clean spatial body (one global group): a point on a spherical joint and a driven frame.
-const char* const kFrame = R"yaml(gesim: 1
-dimension: 3
-points:
-  - {name: O, fixed: [0, 0, 0]}
-  - {name: P, at: [0, 0, 1]}
-vectors:
-  - {name: ez, fixed: [0, 0, 1]}
-  - {name: ex, fixed: [1, 0, 0]}
-  - {name: u, at: [1, 0, 0]}
-  - {name: v, at: [0, 1, 0]}
-  - {name: w, at: [0, 0, 1]}
-constraints:
-  - {name: s, kind: spherical, points: [O, P]}
-  - {name: uu, kind: unit, vector: u}
-  - {name: vv, kind: unit, vector: v}
-  - {name: ww, kind: unit, vector: w}
-  - {name: uv, kind: dot, a: u, b: v, value: 0}
-  - {name: vw, kind: dot, a: v, b: w, value: 0}
-  - {name: wu, kind: dot, a: w, b: u, angle: "pi/2"}
-drivers:
-  - {name: att, kind: orientation, vectors: [u, v, w], roll: {type: constant, value: 0}, pitch: {type: constant, value: 0}, yaw: {type: linear, value: 0, rate: 1}}
-settings: {tEnd: 1, tIncr: 0.01}
-)yaml";
-
-// `text` with its one occurrence of `from` replaced (the line count stays the same).
-std::string Edit(std::string text, const std::string& from, const std::string& to) {
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
-
-Diagnostics Check(const std::string& yaml) {
-  ReadResult r = ReadModelText(yaml);
-  EXPECT_TRUE(r.ok()) << Dump(r.diagnostics);
-  return CheckStructure(r.model);
-}
-
-// True when an error at `line` names `element` and says `words`; also asserts that every
-// diagnostic has a line and a hint.
-::testing::AssertionResult Has(const Diagnostics& diagnostics, int line, const std::string& element,
-                               const std::string& words) {
-  for (const Diagnostic& d : diagnostics) {
-    if (d.line <= 0 || d.hint.empty()) {
-      return ::testing::AssertionFailure() << "no line or no hint: " << d.Format("t.yaml");
-    }
-  }
-  for (const Diagnostic& d : diagnostics) {
-    const std::string text = d.Format("t.yaml");
-    if (d.severity == Diagnostic::Severity::kError && d.line == line && d.element == element &&
-        (element.empty() || text.find("'" + element + "'") != std::string::npos) &&
-        text.find(words) != std::string::npos) {
-      return ::testing::AssertionSuccess();
-    }
-  }
-  return ::testing::AssertionFailure() << "no error at line " << line << " naming '" << element
-                                       << "' with \"" << words << "\" in:\n"
-                                       << Dump(diagnostics);
-}
+using fixture::Check;
+using fixture::Dump;
+using fixture::Edit;
+using fixture::Has;
+using fixture::kFourBar;
+using fixture::kFrame;
 
 TEST(ModelCheckTest, CleanModelsHaveNoDiagnostics) {
   EXPECT_TRUE(Check(kFourBar).empty()) << Dump(Check(kFourBar));
   EXPECT_TRUE(Check(kFrame).empty()) << Dump(Check(kFrame));
 }
 
-// --- unknown references -------------------------------------------------------------------
-
-TEST(ModelCheckTest, UnknownPoint) {
-  auto d = Check(Edit(kFourBar, "points: [B, C], length: L2", "points: [B, X], length: L2"));
-  EXPECT_TRUE(Has(d, 18, "coupler", "unknown point 'X'"));
-}
-
-TEST(ModelCheckTest, UnknownVector) {
-  auto d = Check(Edit(kFrame, "vector: w}", "vector: q}"));
-  EXPECT_TRUE(Has(d, 16, "ww", "unknown vector 'q'"));
-}
-
-TEST(ModelCheckTest, UnknownOperandPoint) {
-  auto d = Check(Edit(kFourBar, "b: [A, B]", "b: [A, Z]"));
-  EXPECT_TRUE(Has(d, 21, "phi", "unknown point 'Z'"));
-}
-
-TEST(ModelCheckTest, VectorWherePointIsNeeded) {
-  auto d = Check(Edit(kFourBar, "points: [A, B], length: L1", "points: [A, ex], length: L1"));
-  EXPECT_TRUE(Has(d, 17, "crank", "'ex' is a vector"));
-}
-
-TEST(ModelCheckTest, PointWhereVectorIsNeeded) {
-  auto d = Check(Edit(kFourBar, "a: ex, b: [A, B]", "a: A, b: [A, B]"));
-  EXPECT_TRUE(Has(d, 21, "phi", "'A' is a point"));
-}
-
-TEST(ModelCheckTest, UnknownReferenceInAnOutput) {
-  auto d = Check(Edit(kFourBar, "point: C, axis: x", "point: K, axis: x"));
-  EXPECT_TRUE(Has(d, 28, "Cx", "unknown point or vector 'K'"));
-}
-
-TEST(ModelCheckTest, UnknownEquationInAGroup) {
-  auto d = Check(Edit(kFourBar, "equations: [crank, phi]", "equations: [crank, phy]"));
-  EXPECT_TRUE(Has(d, 23, "input", "'phy', which is neither a constraint nor a driver"));
-}
-
-TEST(ModelCheckTest, UnknownUnknownInAGroup) {
-  auto d = Check(Edit(kFourBar, "unknowns: [B]", "unknowns: [B, E]"));
-  EXPECT_TRUE(Has(d, 23, "input", "'E', which is neither a point nor a vector"));
-}
-
-TEST(ModelCheckTest, ConnectionToAnUnknownGroup) {
-  auto d = Check(Edit(kFourBar, "{from: input, to: dyad}", "{from: input, to: dead}"));
-  EXPECT_TRUE(Has(d, 26, "dead", "unknown group 'dead'"));
-  d = Check(Edit(kFourBar, "{from: input, to: dyad}", "{from: inp, to: dyad}"));
-  EXPECT_TRUE(Has(d, 26, "inp", "'from' names an unknown group 'inp'"));
-}
-
 // --- duplicate names ----------------------------------------------------------------------
-
-TEST(ModelCheckTest, DuplicateNameAcrossPointsAndVectors) {
-  auto d = Check(Edit(kFourBar, "{name: ex, fixed", "{name: A, fixed"));
-  EXPECT_TRUE(Has(d, 15, "A", "already defined at line 10"));
-}
-
-TEST(ModelCheckTest, DuplicateNameAcrossConstraintsAndDrivers) {
-  auto d = Check(Edit(kFourBar, "{name: phi, kind: angle", "{name: crank, kind: angle"));
-  EXPECT_TRUE(Has(d, 21, "crank", "already defined at line 17"));
-}
-
-TEST(ModelCheckTest, DuplicateGroupName) {
-  auto d = Check(Edit(kFourBar, "{name: dyad, unknowns", "{name: input, unknowns"));
-  EXPECT_TRUE(Has(d, 24, "input", "duplicate group name"));
-}
 
 TEST(ModelCheckTest, DuplicateParameterAndOutputNames) {
   auto d = Check(Edit(Edit(kFourBar, "{name: L4, value: 3}", "{name: L1, value: 3}"),
@@ -286,196 +131,9 @@ TEST(ModelCheckTest, EachToleranceMayBeZeroButNotAll) {
   EXPECT_TRUE(Has(d, 29, "settings", "absoluteTolerance must be 0 or positive, not -1e-12"));
 }
 
-TEST(ModelCheckTest, DistanceLengthMustBePositive) {
-  auto d = Check(Edit(kFourBar, "length: L2", "length: \"L1 - 1\""));
-  EXPECT_TRUE(Has(d, 18, "coupler", "length must be positive"));
-}
-
 TEST(ModelCheckTest, DimensionMustBe2Or3) {
   auto d = Check(Edit(kFourBar, "dimension: 2", "dimension: 4"));
   EXPECT_TRUE(Has(d, 3, "", "dimension must be 2 or 3"));
-}
-
-TEST(ModelCheckTest, FixedVectorsHaveUnitLength) {
-  auto d = Check(Edit(kFourBar, "{name: ex, fixed: [1, 0]}", "{name: ex, fixed: [1, 1e-4]}"));
-  EXPECT_TRUE(Has(d, 15, "ex", "unit length"));
-  // Within 1e-9 is accepted: the nearest double to 0.6 and 0.8 are not exact either.
-  d = Check(Edit(kFourBar, "{name: ex, fixed: [1, 0]}", "{name: ex, fixed: [0.6, 0.8]}"));
-  EXPECT_TRUE(d.empty()) << Dump(d);
-}
-
-TEST(ModelCheckTest, TableLaws) {
-  const std::string law = "law: {type: linear, value: 1.5, rate: 1}";
-  auto d = Check(Edit(kFourBar, law, "law: {type: table, t: [0, 1, 1], values: [0, 1, 2]}"));
-  EXPECT_TRUE(Has(d, 21, "phi", "must increase strictly"));
-  d = Check(Edit(kFourBar, law, "law: {type: table, t: [0], values: [0]}"));
-  EXPECT_TRUE(Has(d, 21, "phi", "at least 2 knots"));
-  d = Check(Edit(kFourBar, law, "law: {type: table, t: [0, 1], values: [0, 1, 2]}"));
-  EXPECT_TRUE(Has(d, 21, "phi", "2 times but 3 values"));
-  d = Check(Edit(kFourBar, law, "law: {type: polynomial, coefficients: []}"));
-  EXPECT_TRUE(Has(d, 21, "phi", "has no coefficients"));
-}
-
-TEST(ModelCheckTest, AxisMustExistInTheDimension) {
-  auto d = Check(Edit(kFourBar, "point: C, axis: x", "point: C, axis: z"));
-  EXPECT_TRUE(Has(d, 28, "Cx", "axis z does not exist in a 2D model"));
-  d = Check(
-      Edit(kFourBar,
-           "{name: phi, kind: angle, a: ex, b: [A, B], law: {type: linear, value: 1.5, "
-           "rate: 1}}",
-           "{name: phi, kind: coordinate, point: B, axis: z, law: {type: constant, value: 1}}"));
-  EXPECT_TRUE(Has(d, 21, "phi", "axis z does not exist"));
-}
-
-TEST(ModelCheckTest, OrientationDriverOnlyIn3D) {
-  auto d = Check(Edit(kFourBar,
-                      "{name: phi, kind: angle, a: ex, b: [A, B], law: {type: linear, value: "
-                      "1.5, rate: 1}}",
-                      "{name: phi, kind: orientation, vectors: [ex, ex, ex], roll: {type: "
-                      "constant, value: 0}, pitch: {type: constant, value: 0}, yaw: {type: "
-                      "constant, value: 0}}"));
-  EXPECT_TRUE(Has(d, 21, "phi", "an orientation driver exists only in 3D"));
-}
-
-TEST(ModelCheckTest, UniversalJointOnlyIn3D) {
-  auto d = Check(Edit(kFourBar, "{name: crank, kind: distance, points: [A, B], length: L1}",
-                      "{name: crank, kind: universal, points: [A, B], vectors: [ex, ex]}"));
-  EXPECT_TRUE(Has(d, 17, "crank", "exists only in 3D"));
-}
-
-TEST(ModelCheckTest, SpatialAngleDriverNeedsAFixedAxis) {
-  const std::string att =
-      "{name: att, kind: orientation, vectors: [u, v, w], roll: {type: constant, value: 0}, "
-      "pitch: {type: constant, value: 0}, yaw: {type: linear, value: 0, rate: 1}}";
-  auto d = Check(Edit(kFrame, att,
-                      "{name: att, kind: angle, a: ex, b: u, law: {type: "
-                      "constant, value: 0}}"));
-  EXPECT_TRUE(Has(d, 21, "att", "needs the axis it measures about"));
-  d = Check(Edit(kFrame, att,
-                 "{name: att, kind: angle, a: ex, b: u, axis: w, law: {type: "
-                 "constant, value: 0}}"));
-  EXPECT_TRUE(Has(d, 21, "att", "must be a fixed vector"));
-  d = Check(Edit(kFourBar, "a: ex, b: [A, B],", "a: ex, b: [A, B], axis: ex,"));
-  EXPECT_TRUE(Has(d, 21, "phi", "a planar angle driver takes no axis"));
-}
-
-TEST(ModelCheckTest, JointShapes) {
-  auto d = Check(Edit(kFrame, "points: [O, P]}", "points: [P, P]}"));
-  EXPECT_TRUE(Has(d, 13, "s", "names 'P' twice"));
-  d = Check(Edit(kFrame, "{name: s, kind: spherical, points: [O, P]}",
-                 "{name: s, kind: revolute, points: [O, P]}"));
-  EXPECT_TRUE(Has(d, 13, "s", "'vectors' must list 2"));
-  d = Check(Edit(kFourBar, "{name: crank, kind: distance, points: [A, B], length: L1}",
-                 "{name: crank, kind: revolute, points: [A, B], vectors: [ex, ex]}"));
-  EXPECT_TRUE(Has(d, 17, "crank", "planar revolute joint takes points only"));
-  d = Check(Edit(kFrame, "{name: s, kind: spherical, points: [O, P]}",
-                 "{name: s, kind: cylindrical, points: [O, P], vectors: [ez, w], normals: [u]}"));
-  EXPECT_TRUE(Has(d, 13, "s", "'normals' must list 2 vectors"));
-  d = Check(Edit(kFrame, "{name: uv, kind: dot, a: u, b: v, value: 0}",
-                 "{name: uv, kind: dot, a: u, b: v, value: 1.5}"));
-  EXPECT_TRUE(Has(d, 17, "uv", "lies in [-1, 1]"));
-  d = Check(Edit(kFrame, "{name: s, kind: spherical, points: [O, P]}",
-                 "{name: s, kind: linear, target: P, terms: [[1, u]]}"));
-  EXPECT_TRUE(Has(d, 13, "s", "needs a base point"));
-  d = Check(Edit(kFrame, "{name: s, kind: spherical, points: [O, P]}",
-                 "{name: s, kind: linear, target: P, base: u, terms: [[1, u]]}"));
-  EXPECT_TRUE(Has(d, 13, "s", "both points or both vectors"));
-}
-
-// --- groups -------------------------------------------------------------------------------
-
-TEST(ModelCheckTest, UnknownInNoGroup) {
-  auto d = Check(Edit(kFourBar, "unknowns: [C]", "unknowns: []"));
-  EXPECT_TRUE(Has(d, 13, "C", "belongs to no group"));
-}
-
-TEST(ModelCheckTest, UnknownInTwoGroups) {
-  auto d = Check(Edit(kFourBar, "unknowns: [C]", "unknowns: [C, B]"));
-  EXPECT_TRUE(Has(d, 24, "dyad", "'B' is already an unknown of group 'input'"));
-}
-
-TEST(ModelCheckTest, FixedPointAsAGroupUnknown) {
-  auto d = Check(Edit(kFourBar, "unknowns: [B]", "unknowns: [B, A]"));
-  EXPECT_TRUE(Has(d, 23, "input", "'A' is fixed"));
-}
-
-TEST(ModelCheckTest, EquationInNoGroup) {
-  auto d = Check(Edit(kFourBar, "equations: [coupler, rocker]", "equations: [coupler]"));
-  EXPECT_TRUE(Has(d, 19, "rocker", "belongs to no group"));
-}
-
-TEST(ModelCheckTest, EquationInTwoGroups) {
-  auto d = Check(Edit(kFourBar, "equations: [coupler, rocker]", "equations: [coupler, crank]"));
-  EXPECT_TRUE(Has(d, 24, "dyad", "'crank' already belongs to group 'input'"));
-}
-
-TEST(ModelCheckTest, NonSquareGroup) {
-  // phi is then in no group as well.
-  auto d = Check(Edit(kFourBar, "equations: [crank, phi]", "equations: [crank]"));
-  EXPECT_TRUE(Has(d, 23, "input",
-                  "the group has too few equations: 2 unknown coordinates (1 unknown x 2) but 1 "
-                  "equation (crank: 1);"))
-      << Dump(d);
-}
-
-// More equations than unknowns may be redundant constraints of a mechanism that still moves,
-// or drivers beyond its mobility: only the Jacobian's rank tells them apart, so the structural
-// check leaves both to the numerical one (kinematics/model_check_numeric_test.cc names the
-// surplus driver, the redundant constraint, or the conflict).
-TEST(ModelCheckTest, MoreEquationsThanUnknownsAreLeftToTheNumericalCheck) {
-  // A second driver on B: the input group has 3 equations for 2 coordinates.
-  const std::string extra =
-      "  - {name: phi2, kind: coordinate, point: B, axis: y, law: {type: constant, value: 1}}\n";
-  auto d = Check(Edit(Edit(kFourBar, "groups:\n", extra + "groups:\n"), "equations: [crank, phi]",
-                      "equations: [crank, phi, phi2]"));
-  EXPECT_TRUE(d.empty()) << Dump(d);
-  // The same in a model without groups.
-  d = Check(Edit(kFrame, "settings:",
-                 "  - {name: px, kind: coordinate, point: P, axis: x, law: {type: constant, "
-                 "value: 0}}\nsettings:"));
-  EXPECT_TRUE(d.empty()) << Dump(d);
-  // A fourth constraint in the dyad.
-  d = Check(Edit(Edit(kFourBar, "drivers:\n",
-                      "  - {name: extra, kind: distance, points: [A, C], length: 3}\n"
-                      "drivers:\n"),
-                 "equations: [coupler, rocker]", "equations: [coupler, rocker, extra]"));
-  EXPECT_TRUE(d.empty()) << Dump(d);
-}
-
-TEST(ModelCheckTest, CycleNamesTheGroupsOnIt) {
-  auto d = Check(Edit(kFourBar, "  - {from: input, to: dyad}\n",
-                      "  - {from: input, to: dyad}\n  - {from: dyad, to: input}\n"));
-  EXPECT_TRUE(Has(d, 27, "input", "cycle: input -> dyad -> input"));
-  d = Check(Edit(kFourBar, "{from: input, to: dyad}", "{from: dyad, to: dyad}"));
-  EXPECT_TRUE(Has(d, 26, "dyad", "cycle: dyad -> dyad"));
-}
-
-TEST(ModelCheckTest, EquationsUsingUnknownsOfANonAncestorGroup) {
-  // Reversed connection: the dyad's coupler uses B of 'input', which is solved after it.
-  auto d = Check(Edit(kFourBar, "{from: input, to: dyad}", "{from: dyad, to: input}"));
-  EXPECT_TRUE(Has(d, 24, "dyad",
-                  "constraint 'coupler' of group 'dyad' uses 'B', an unknown of group 'input'"));
-  // No connection at all.
-  d = Check(Edit(kFourBar, "connections:\n  - {from: input, to: dyad}\n", "\n\n"));
-  EXPECT_TRUE(Has(d, 24, "dyad", "not solved before 'dyad'"));
-}
-
-TEST(ModelCheckTest, GlobalModelMustBeSquare) {
-  auto d = Check(Edit(kFrame, "  - {name: wu, kind: dot, a: w, b: u, angle: \"pi/2\"}\n", "\n"));
-  EXPECT_TRUE(Has(d, 21, "",
-                  "12 unknown coordinates (4 unknowns x 3) but 11 equations (8 constraint "
-                  "equations, 3 driver equations); add 1 driver or constraint equation"))
-      << Dump(d);
-}
-
-TEST(ModelCheckTest, ConnectionsWithoutGroupsAndRepeatedConnections) {
-  auto d = Check(std::string(kFrame) + "connections:\n  - {from: a, to: b}\n");
-  EXPECT_TRUE(Has(d, 24, "", "no groups"));
-  d = Check(Edit(kFourBar, "  - {from: input, to: dyad}\n",
-                 "  - {from: input, to: dyad}\n  - {from: input, to: dyad}\n"));
-  ASSERT_EQ(d.size(), 1u) << Dump(d);
-  EXPECT_EQ(d[0].severity, Diagnostic::Severity::kWarning);
-  EXPECT_EQ(d[0].line, 27);
 }
 
 // --- synthetic models, scripts, config --------------------------------------------------------
@@ -583,15 +241,6 @@ TEST(ModelCheckTest, SyntheticGroupSizesAndSparsities) {
                   "size must be from 1 to 20000, not 20001"));
   EXPECT_TRUE(Has(Check(Edit(kScenario, "{name: SG1, sparsity: 60}", "{name: SG1, sparsity: 100}")),
                   16, "SG1", "sparsity must be from 0 to 99, not 100"));
-}
-
-TEST(ModelCheckTest, MechanismGroupsHaveNoSizeOrSparsity) {
-  auto d =
-      Check(Edit(kFourBar, "{name: dyad, unknowns: [C]", "{name: dyad, size: 4, unknowns: [C]"));
-  EXPECT_TRUE(Has(d, 24, "dyad", "'size' is only for the groups of a synthetic model"));
-  d = Check(
-      Edit(kFourBar, "{name: dyad, unknowns: [C]", "{name: dyad, sparsity: 0, unknowns: [C]"));
-  EXPECT_TRUE(Has(d, 24, "dyad", "'sparsity' is only for the groups of a synthetic model"));
 }
 
 TEST(ModelCheckTest, SyntheticDagUsesTheSameRulesAsMechanisms) {
@@ -721,44 +370,6 @@ TEST(ModelCheckTest, GroupsAutoIsForMechanismsOnly) {
       "constraints:\n  - {name: AB, kind: distance, points: [A, B], "
       "length: 1}\ngroups: auto\n";
   EXPECT_TRUE(Has(Check(planar), 7, "", "the model has too few equations")) << Dump(Check(planar));
-}
-
-}  // namespace
-}  // namespace gesim::model
-
-namespace gesim::model {
-namespace {
-
-// The ancestor check counts what the equations read, as the compiled terms do: an orientation
-// driver reads u and v (not w), so w may be solved after it (as the automatic decomposition
-// puts it: u, v from the attitude, then w from u and v).
-TEST(ModelCheckTest, AnOrientationDriverDoesNotUseItsThirdVector) {
-  const std::string model =
-      "gesim: 1\n"
-      "vectors:\n"
-      "  - {name: u, at: [1, 0, 0]}\n"
-      "  - {name: v, at: [0, 1, 0]}\n"
-      "  - {name: w, at: [0, 0, 1]}\n"
-      "constraints:\n"
-      "  - {name: u_unit, kind: unit, vector: u}\n"
-      "  - {name: v_unit, kind: unit, vector: v}\n"
-      "  - {name: w_unit, kind: unit, vector: w}\n"
-      "  - {name: u_v, kind: dot, a: u, b: v, value: 0}\n"
-      "  - {name: u_w, kind: dot, a: u, b: w, value: 0}\n"
-      "  - {name: v_w, kind: dot, a: v, b: w, value: 0}\n"
-      "drivers:\n"
-      "  - {name: att, kind: orientation, vectors: [u, v, w], roll: {type: constant, value: 0},\n"
-      "     pitch: {type: constant, value: 0}, yaw: {type: constant, value: 0}}\n"
-      "groups:\n"
-      "  - {name: uv, unknowns: [u, v], equations: [u_unit, v_unit, u_v, att]}\n"
-      "  - {name: w, unknowns: [w], equations: [w_unit, u_w, v_w]}\n"
-      "connections:\n"
-      "  - {from: uv, to: w}\n";
-  EXPECT_TRUE(Check(model).empty()) << Dump(Check(model));
-  // With the groups the other way round, u and v are read before they are solved.
-  std::string reversed = model;
-  reversed.replace(reversed.find("{from: uv, to: w}"), 17, "{from: w, to: uv}");
-  EXPECT_TRUE(Has(Check(reversed), 18, "w", "uses 'u'"));
 }
 
 }  // namespace

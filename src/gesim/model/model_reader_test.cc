@@ -13,24 +13,14 @@
 #include <vector>
 
 #include "gesim/core/error.h"
+#include "gesim/model/model_testing.h"
 
 namespace gesim::model {
 namespace {
 
-std::string Dump(const Diagnostics& diagnostics) {
-  std::string out;
-  for (const Diagnostic& d : diagnostics) out += d.Format("t.yaml") + "\n";
-  return out;
-}
-
-// The first error, after asserting there is one.
-Diagnostic FirstError(const ReadResult& r) {
-  EXPECT_FALSE(r.ok());
-  for (const Diagnostic& d : r.diagnostics) {
-    if (d.severity == Diagnostic::Severity::kError) return d;
-  }
-  return {};
-}
+using fixture::Dump;
+using fixture::FirstError;
+using fixture::Repeat;
 
 const char* const kFourBar = R"yaml(gesim: 1
 name: four-bar
@@ -107,109 +97,12 @@ TEST(ModelReaderTest, MalformedYamlGivesTheParsersLineAndColumn) {
   EXPECT_NE(d.message.find("malformed YAML"), std::string::npos) << d.message;
 }
 
-TEST(ModelReaderTest, TypoInAKeyIsReportedWithItsLineAndTheAllowedKeys) {
-  ReadResult r = ReadModelText(
-      "gesim: 1\n"
-      "constraints:\n"
-      "  - {name: crank, kind: distance, points: [A, B], length: 1}\n"
-      "  - {name: coupler, kind: distance, points: [B, C], lenght: 2}\n");
-  Diagnostic d = FirstError(r);
-  EXPECT_EQ(d.line, 4);
-  EXPECT_EQ(d.element, "coupler");
-  EXPECT_NE(d.message.find("unknown key 'lenght'"), std::string::npos) << d.message;
-  EXPECT_NE(d.hint.find("name, kind, points, length"), std::string::npos) << d.hint;
-  // And the required key it replaced is missing.
-  ASSERT_EQ(r.diagnostics.size(), 2u) << Dump(r.diagnostics);
-  EXPECT_NE(r.diagnostics[1].message.find("needs 'length'"), std::string::npos);
-}
-
 TEST(ModelReaderTest, UnknownTopLevelSectionListsTheSections) {
   ReadResult r = ReadModelText("gesim: 1\nscenarios: {}\n");
   Diagnostic d = FirstError(r);
   EXPECT_EQ(d.line, 2);
   EXPECT_NE(d.message.find("unknown key 'scenarios'"), std::string::npos);
   EXPECT_NE(d.hint.find("parameters, points, vectors, constraints"), std::string::npos) << d.hint;
-}
-
-TEST(ModelReaderTest, RepeatedKeyIsReported) {
-  Diagnostic d =
-      FirstError(ReadModelText("gesim: 1\npoints:\n  - {name: A, at: [0, 0, 0], at: [1, 1, 1]}\n"));
-  EXPECT_EQ(d.line, 3);
-  EXPECT_NE(d.message.find("appears twice"), std::string::npos) << d.message;
-}
-
-TEST(ModelReaderTest, WrongTypesAreReported) {
-  Diagnostic d = FirstError(ReadModelText(
-      "gesim: 1\nconstraints:\n  - {name: c, kind: distance, points: A, length: 1}\n"));
-  EXPECT_EQ(d.line, 3);
-  EXPECT_EQ(d.element, "c");
-  EXPECT_NE(d.message.find("'points' must be a list of 2 point names"), std::string::npos)
-      << d.message;
-  d = FirstError(ReadModelText("gesim: 1\npoints:\n  - {name: A, fixed: [0, [1], 0]}\n"));
-  EXPECT_EQ(d.line, 3);
-  EXPECT_NE(d.message.find("must be a number or an expression"), std::string::npos);
-  d = FirstError(ReadModelText("gesim: 1\ndimension: three\n"));
-  EXPECT_EQ(d.line, 2);
-  EXPECT_NE(d.message.find("whole number"), std::string::npos);
-  d = FirstError(ReadModelText("gesim: 1\npoints: {A: 1}\n"));
-  EXPECT_EQ(d.line, 2);
-  EXPECT_NE(d.message.find("must be a list"), std::string::npos);
-  d = FirstError(ReadModelText("gesim: 1\nsettings: {onFailure: maybe}\n"));
-  EXPECT_NE(d.message.find("stop or continue"), std::string::npos);
-  d = FirstError(
-      ReadModelText("gesim: 1\ndrivers:\n  - {name: d, kind: coordinate, point: P, axis: w, "
-                    "law: {type: constant, value: 0}}\n"));
-  EXPECT_EQ(d.line, 3);
-  EXPECT_NE(d.message.find("x, y or z"), std::string::npos);
-  d = FirstError(ReadModelText("gesim: 1\nconstraints:\n  - {name: c, kind: distanse}\n"));
-  EXPECT_NE(d.message.find("unknown constraint kind 'distanse'"), std::string::npos);
-  EXPECT_NE(d.hint.find("distance, unit, dot"), std::string::npos);
-  d = FirstError(ReadModelText(
-      "gesim: 1\ndrivers:\n  - {name: d, kind: distance, points: [A, B], law: {type: sine}}\n"));
-  EXPECT_NE(d.message.find("unknown motion law type 'sine'"), std::string::npos);
-}
-
-TEST(ModelReaderTest, WrongArrayLengthMustEqualTheDimension) {
-  Diagnostic d =
-      FirstError(ReadModelText("gesim: 1\ndimension: 2\npoints:\n  - {name: A, fixed: [0, 0]}\n  - "
-                               "{name: B, at: [0, 0, 1]}\n"));
-  EXPECT_EQ(d.line, 5);
-  EXPECT_EQ(d.element, "B");
-  EXPECT_NE(d.message.find("has 3 entries but the model's dimension is 2"), std::string::npos)
-      << d.message;
-}
-
-TEST(ModelReaderTest, BadExpressionsAndUnknownParametersAreReported) {
-  Diagnostic d = FirstError(
-      ReadModelText("gesim: 1\nparameters:\n  - {name: L1, value: 1}\nconstraints:\n"
-                    "  - {name: c, kind: distance, points: [A, B], length: \"2*L3\"}\n"));
-  EXPECT_EQ(d.line, 5);
-  EXPECT_EQ(d.element, "c");
-  EXPECT_NE(d.message.find("unknown parameter 'L3'"), std::string::npos) << d.message;
-  EXPECT_NE(d.hint.find("define 'L3' under parameters"), std::string::npos) << d.hint;
-  d = FirstError(ReadModelText("gesim: 1\nparameters:\n  - {name: L1, value: \"(1 + \"}\n"));
-  EXPECT_EQ(d.line, 3);
-  EXPECT_NE(d.message.find("unexpected end of expression"), std::string::npos) << d.message;
-}
-
-TEST(ModelReaderTest, ParametersMayUseEarlierParametersOnly) {
-  ReadResult r = ReadModelText(
-      "gesim: 1\nparameters:\n  - {name: a, value: 2}\n  - {name: b, value: \"a^2 + 1\"}\n"
-      "  - {name: c, value: \"b*a\"}\n");
-  ASSERT_TRUE(r.ok()) << Dump(r.diagnostics);
-  EXPECT_EQ(r.model.parameters[2].value.value, 10.0);
-  Diagnostic d = FirstError(ReadModelText(
-      "gesim: 1\nparameters:\n  - {name: b, value: \"2*a\"}\n  - {name: a, value: 1}\n"));
-  EXPECT_EQ(d.line, 3);
-  EXPECT_NE(d.hint.find("evaluated in order"), std::string::npos) << d.hint;
-}
-
-TEST(ModelReaderTest, ReservedParameterNamesAreRejected) {
-  Diagnostic d = FirstError(ReadModelText("gesim: 1\nparameters:\n  - {name: pi, value: 3}\n"));
-  EXPECT_EQ(d.line, 3);
-  EXPECT_NE(d.message.find("reserved"), std::string::npos);
-  d = FirstError(ReadModelText("gesim: 1\nparameters:\n  - {name: \"my length\", value: 3}\n"));
-  EXPECT_NE(d.message.find("word usable in expressions"), std::string::npos);
 }
 
 TEST(ModelReaderTest, OverridesReplaceParametersBeforeEvaluation) {
@@ -224,38 +117,6 @@ TEST(ModelReaderTest, OverridesReplaceParametersBeforeEvaluation) {
   EXPECT_EQ(d.element, "L9");
   EXPECT_NE(d.message.find("no parameter 'L9'"), std::string::npos);
   EXPECT_NE(d.hint.find("L1, L2"), std::string::npos);
-}
-
-TEST(ModelReaderTest, AngleOfADotConstraintIsStoredAsItsCosine) {
-  ReadResult r = ReadModelText(
-      "gesim: 1\nconstraints:\n  - {name: right, kind: dot, a: u, b: v, angle: \"pi/3\"}\n"
-      "  - {name: flat, kind: dot, a: u, b: v, angle: 0}\n");
-  ASSERT_TRUE(r.ok()) << Dump(r.diagnostics);
-  EXPECT_EQ(r.model.constraints[0].value.value, std::cos(std::numbers::pi / 3));
-  EXPECT_EQ(r.model.constraints[0].value.text, "cos(pi/3)");
-  EXPECT_EQ(r.model.constraints[1].value.value, 1.0);
-  EXPECT_EQ(r.model.constraints[1].value.text, "cos(0)");
-  Diagnostic d = FirstError(ReadModelText(
-      "gesim: 1\nconstraints:\n  - {name: bad, kind: dot, a: u, b: [A, B], angle: 1}\n"));
-  EXPECT_EQ(d.line, 3);
-  EXPECT_NE(d.message.find("only meaningful between two unit vectors"), std::string::npos);
-}
-
-TEST(ModelReaderTest, LinearTermsAndOperands) {
-  ReadResult r = ReadModelText(
-      "gesim: 1\nconstraints:\n"
-      "  - {name: Bdef, kind: linear, target: B, base: P, terms: [[b1, u], [0.5, [P, Q]]]}\n"
-      "parameters:\n  - {name: b1, value: 2}\n");
-  ASSERT_TRUE(r.ok()) << Dump(r.diagnostics);
-  const Constraint& c = r.model.constraints[0];
-  EXPECT_EQ(c.target, "B");
-  EXPECT_EQ(c.base, "P");
-  ASSERT_EQ(c.terms.size(), 2u);
-  EXPECT_EQ(c.coefficients[0].value, 2.0);  // parameters are read first, whatever the order
-  EXPECT_EQ(c.terms[0].vector, "u");
-  EXPECT_EQ(c.terms[1].from, "P");
-  EXPECT_EQ(c.terms[1].to, "Q");
-  EXPECT_EQ(c.coefficients[1].value, 0.5);
 }
 
 TEST(ModelReaderTest, FormatVersionIsRequiredAndChecked) {
@@ -277,92 +138,6 @@ TEST(ModelReaderTest, DiagnosticsComeInFileOrder) {
   EXPECT_EQ(r.diagnostics[1].line, 4);
 }
 
-// A synthetic model in block style, so that every key has its own line.
-const char* const kScenario = R"yaml(gesim: 1
-name: scenario
-scenario:
-  numSG: 2
-  dimT: 40
-  dimSG: 30
-  sparsity: 80
-  nIntIter: 3
-  pattern: banded
-  routines:
-    - multiply
-    - solve
-  seed: 4000000000
-groups:
-  - {name: T, size: 50}
-  - {name: SG1, sparsity: 60}
-  - {name: SG2}
-connections:
-  - {from: T, to: SG1}
-  - {from: T, to: SG2}
-settings: {tEnd: 0.5, tIncr: 0.01}
-scripts:
-  maxThreads: 8
-  threads: ["1x1", 2x4, "10x1"]
-  gpus: [0, 1]
-  backends: [dense-small, "terminal=dense-blis,structural=dense-small"]
-config:
-  mode: normal
-  repetitions: 5
-  database: results.db
-  explicitThreads: 2
-  implicitThreads: 4
-  backend: "terminal=dense-blis,structural=dense-small"
-  gpus: 1
-  gpuInterface: host-solve
-)yaml";
-
-TEST(ModelReaderTest, ReadsScenarioScriptsAndConfigWithTheLineOfEveryKey) {
-  ReadResult r = ReadModelText(kScenario);
-  ASSERT_TRUE(r.ok()) << Dump(r.diagnostics);
-  const Model& m = r.model;
-  ASSERT_TRUE(m.is_synthetic());
-  const Scenario& sc = *m.scenario;
-  EXPECT_EQ(sc.num_sg, 2);
-  EXPECT_EQ(sc.dim_t, 40);
-  EXPECT_EQ(sc.dim_sg, 30);
-  EXPECT_EQ(sc.sparsity, 80);
-  EXPECT_EQ(sc.n_int_iter, 3);
-  EXPECT_EQ(sc.pattern, Scenario::Pattern::kBanded);
-  EXPECT_EQ(sc.routines, (std::vector<std::string>{"multiply", "solve"}));
-  EXPECT_EQ(sc.seed, 4000000000u);  // above INT_MAX: read as unsigned
-  EXPECT_EQ(sc.where.line, 4);
-  EXPECT_EQ(sc.key_where.at("numSG").line, 4);
-  EXPECT_EQ(sc.key_where.at("nIntIter").line, 8);
-  EXPECT_EQ(sc.key_where.at("routines[1]").line, 12);
-  EXPECT_EQ(sc.key_where.at("seed").line, 13);
-  EXPECT_EQ(sc.key_where.at("seed").column, 9);
-  ASSERT_EQ(m.groups.size(), 3u);
-  EXPECT_EQ(m.groups[0].size, 50);
-  EXPECT_EQ(m.groups[0].sparsity, -1);  // not written: the scenario's
-  EXPECT_EQ(m.groups[1].size, 0);       // not written: dimSG
-  EXPECT_EQ(m.groups[1].sparsity, 60);
-  EXPECT_TRUE(m.groups[2].unknowns.empty());
-  EXPECT_EQ(m.connections.size(), 2u);
-  EXPECT_EQ(m.settings.t_end.value, 0.5);
-  EXPECT_TRUE(m.has_scripts);
-  EXPECT_EQ(m.scripts.max_threads, 8);
-  EXPECT_EQ(m.scripts.threads, (std::vector<std::pair<int, int>>{{1, 1}, {2, 4}, {10, 1}}));
-  EXPECT_EQ(m.scripts.gpus, (std::vector<int>{0, 1}));
-  EXPECT_EQ(m.scripts.backends, (std::vector<std::string>{
-                                    "dense-small", "terminal=dense-blis,structural=dense-small"}));
-  EXPECT_EQ(m.scripts.key_where.at("threads[2]").line, 24);
-  EXPECT_TRUE(m.has_config);
-  const RunConfig& c = m.config;
-  EXPECT_EQ(c.mode, "normal");
-  EXPECT_EQ(c.repetitions, 5);
-  EXPECT_EQ(c.database, "results.db");
-  EXPECT_EQ(c.explicit_threads, 2);
-  EXPECT_EQ(c.implicit_threads, 4);
-  EXPECT_EQ(c.backend, "terminal=dense-blis,structural=dense-small");
-  EXPECT_EQ(c.gpus, 1);
-  EXPECT_EQ(c.gpu_interface, "host-solve");
-  EXPECT_EQ(c.key_where.at("gpuInterface").line, 35);
-}
-
 TEST(ModelReaderTest, EmptySectionsMeanTheDefaults) {
   ReadResult r = ReadModelText("gesim: 1\nscenario: {}\nscripts:\nconfig: {}\n");
   ASSERT_TRUE(r.ok()) << Dump(r.diagnostics);
@@ -380,146 +155,6 @@ TEST(ModelReaderTest, EmptySectionsMeanTheDefaults) {
   EXPECT_FALSE(r.model.is_synthetic());
   EXPECT_FALSE(r.model.has_scripts);
   EXPECT_FALSE(r.model.has_config);
-}
-
-TEST(ModelReaderTest, ScenarioKeysAreCheckedWithTheirLines) {
-  auto read = [](const std::string& from, const std::string& to) {
-    std::string text = kScenario;
-    const size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    return FirstError(ReadModelText(text));
-  };
-  Diagnostic d = read("  dimT: 40", "  dimt: 40");
-  EXPECT_EQ(d.line, 5);
-  EXPECT_EQ(d.element, "scenario");
-  EXPECT_NE(d.message.find("unknown key 'dimt' in scenario"), std::string::npos) << d.message;
-  EXPECT_NE(d.hint.find("numSG, dimT, dimSG, sparsity, nIntIter, pattern, routines, seed"),
-            std::string::npos)
-      << d.hint;
-  d = read("dimSG: 30", "dimSG: 30.5");
-  EXPECT_EQ(d.line, 6);
-  EXPECT_NE(d.message.find("'dimSG' must be a whole number, not '30.5'"), std::string::npos);
-  EXPECT_NE(d.hint.find("write dimSG: 15"), std::string::npos) << d.hint;
-  d = read("pattern: banded", "pattern: diagonal");
-  EXPECT_EQ(d.line, 9);
-  EXPECT_NE(d.message.find("random, banded or block, not 'diagonal'"), std::string::npos);
-  d = read("seed: 4000000000", "seed: -1");
-  EXPECT_EQ(d.line, 13);
-  EXPECT_NE(d.message.find("'seed' must be a whole number from 0 to 4294967295"), std::string::npos)
-      << d.message;
-  d = read("    - solve\n", "    - [solve]\n");
-  EXPECT_EQ(d.line, 12);
-  EXPECT_NE(d.message.find("an entry of 'routines' must be a routine name, not a list"),
-            std::string::npos)
-      << d.message;
-  d = FirstError(ReadModelText("gesim: 1\nscenario: [6, 12, 15]\n"));
-  EXPECT_EQ(d.line, 2);
-  EXPECT_NE(d.message.find("'scenario' must be a map, not a list"), std::string::npos);
-  EXPECT_NE(d.hint.find("scenario: {numSG: 6"), std::string::npos);
-}
-
-TEST(ModelReaderTest, ThreadsAreExIStringsAndNothingElse) {
-  auto threads = [](const std::string& list) {
-    return ReadModelText("gesim: 1\nscripts:\n  threads: " + list + "\n");
-  };
-  Diagnostic d = FirstError(threads("[[2, 1]]"));
-  EXPECT_EQ(d.line, 3);
-  EXPECT_EQ(d.element, "scripts");
-  EXPECT_NE(d.message.find("must be the text \"ExI\", not the list [2, 1]"), std::string::npos)
-      << d.message;
-  EXPECT_NE(d.hint.find("write \"2x1\" instead"), std::string::npos) << d.hint;
-  for (const char* bad : {"[\"2*1\"]", "[\"2X1\"]", "[\"x1\"]", "[\"2x\"]", "[\"2x1x1\"]",
-                          "[\"-1x2\"]", "[\" 2x1\"]", "[2]", "[\"99999999999x1\"]"}) {
-    d = FirstError(threads(bad));
-    EXPECT_EQ(d.line, 3) << bad;
-    EXPECT_NE(d.message.find("an entry of 'threads' must be \"ExI\""), std::string::npos)
-        << bad << ": " << d.message;
-  }
-  d = FirstError(threads("\"2x1\""));
-  EXPECT_NE(d.message.find("'threads' must be a list, not '2x1'"), std::string::npos) << d.message;
-  ReadResult r = threads("[]");  // empty: every pair up to maxThreads
-  ASSERT_TRUE(r.ok()) << Dump(r.diagnostics);
-  EXPECT_TRUE(r.model.scripts.threads.empty());
-  d = FirstError(ReadModelText("gesim: 1\nscripts: {gpus: [0, one]}\n"));
-  EXPECT_NE(d.message.find("an entry of 'gpus' must be a whole number, not 'one'"),
-            std::string::npos)
-      << d.message;
-  d = FirstError(ReadModelText("gesim: 1\nscripts: {backend: [dense-small]}\n"));
-  EXPECT_NE(d.message.find("unknown key 'backend' in scripts"), std::string::npos);
-  EXPECT_NE(d.hint.find("maxThreads, threads, gpus, backends"), std::string::npos);
-}
-
-TEST(ModelReaderTest, ConfigKeysAreCheckedWithTheirLines) {
-  Diagnostic d = FirstError(ReadModelText("gesim: 1\nconfig:\n  mode: simple\n  threads: 2\n"));
-  EXPECT_EQ(d.line, 4);
-  EXPECT_EQ(d.element, "config");
-  EXPECT_NE(d.message.find("unknown key 'threads' in config"), std::string::npos);
-  EXPECT_NE(d.hint.find("explicitThreads, implicitThreads"), std::string::npos) << d.hint;
-  d = FirstError(ReadModelText("gesim: 1\nconfig:\n  mode: simple\n  repetitions: three\n"));
-  EXPECT_EQ(d.line, 4);
-  EXPECT_NE(d.message.find("'repetitions' must be a whole number"), std::string::npos);
-  d = FirstError(ReadModelText("gesim: 1\nconfig: {backend: [a, b]}\n"));
-  EXPECT_NE(d.message.find("'backend' must be a backend choice, not a list"), std::string::npos)
-      << d.message;
-  d = FirstError(ReadModelText("gesim: 1\nconfig: simple\n"));
-  EXPECT_NE(d.message.find("'config' must be a map"), std::string::npos);
-}
-
-TEST(ModelReaderTest, SyntheticGroupsNeedNoUnknownsButMechanismGroupsDo) {
-  ReadResult r = ReadModelText("gesim: 1\nscenario: {}\ngroups:\n  - {name: T}\n");
-  ASSERT_TRUE(r.ok()) << Dump(r.diagnostics);
-  // Without a scenario the same group is a mechanism group, which lists what it owns.
-  Diagnostic d = FirstError(ReadModelText("gesim: 1\ngroups:\n  - {name: T}\n"));
-  EXPECT_EQ(d.line, 3);
-  EXPECT_NE(d.message.find("a group needs 'unknowns'"), std::string::npos) << d.message;
-  // The scenario may come after the groups: the file's sections are known first.
-  EXPECT_TRUE(ReadModelText("gesim: 1\ngroups:\n  - {name: T}\nscenario: {}\n").ok());
-  // 0 and -1 stand for "the scenario's" and cannot be written.
-  d = FirstError(ReadModelText("gesim: 1\nscenario: {}\ngroups:\n  - {name: T, size: 0}\n"));
-  EXPECT_EQ(d.line, 4);
-  EXPECT_EQ(d.element, "T");
-  EXPECT_NE(d.message.find("'size' must be at least 1, not 0"), std::string::npos);
-  d = FirstError(ReadModelText("gesim: 1\nscenario: {}\ngroups:\n  - {name: T, sparsity: -1}\n"));
-  EXPECT_NE(d.message.find("'sparsity' must be 0 or more, not -1"), std::string::npos);
-  d = FirstError(ReadModelText("gesim: 1\nscenario: {}\ngroups:\n  - {name: T, size: big}\n"));
-  EXPECT_NE(d.message.find("'size' must be a whole number"), std::string::npos);
-  d = FirstError(ReadModelText("gesim: 1\nscenario: {}\ngroups:\n  - {name: T, dim: 3}\n"));
-  EXPECT_NE(d.hint.find("name, unknowns, equations, size, sparsity"), std::string::npos);
-}
-
-std::string Repeat(const std::string& piece, std::size_t count) {
-  std::string out;
-  out.reserve(piece.size() * count);
-  for (std::size_t i = 0; i < count; ++i) out += piece;
-  return out;
-}
-
-// The circle of kFourBar's first lines with `length` as written.
-std::string WithLength(const std::string& length) {
-  return "gesim: 1\ndimension: 2\npoints:\n  - {name: A, fixed: [0, 0]}\n  - {name: B, at: [1, "
-         "0]}\nconstraints:\n  - name: c\n    kind: distance\n    points: [A, B]\n    length: \"" +
-         length + "\"\n";
-}
-
-// The expressions that crashed the reader (issue 16) are refused at their line, with a hint,
-// the message quoting only the start of the expression.
-TEST(ModelReaderTest, ExpressionLimitsAreLocatedErrors) {
-  for (const std::string& expression :
-       {Repeat("(", 19400) + "0.3" + Repeat(")", 19400), Repeat("-", 1000000) + "1",
-        Repeat("1^", 4000) + "1", Repeat("abs(", 2000) + "1" + Repeat(")", 2000)}) {
-    const Diagnostic d = FirstError(ReadModelText(WithLength(expression)));
-    EXPECT_EQ(d.line, 10) << d.message.substr(0, 80);
-    EXPECT_EQ(d.element, "c");
-    EXPECT_TRUE(d.message.find("more than the limit of 10000") != std::string::npos ||
-                d.message.find("nested more than 200 deep") != std::string::npos)
-        << d.message.substr(0, 200);
-    EXPECT_LT(d.message.size(), 200u);
-    EXPECT_NE(d.hint.find("split the expression"), std::string::npos) << d.hint;
-  }
-  ReadResult ok = ReadModelText(WithLength(Repeat("(", 200) + "0.3" + Repeat(")", 200)));
-  ASSERT_TRUE(ok.ok()) << Dump(ok.diagnostics);
-  EXPECT_EQ(ok.model.constraints[0].length.value, 0.3);
 }
 
 // Bytes that are not UTF-8 in a name passed the check and broke the run's JSON (issue 16): the
@@ -689,35 +324,6 @@ TEST_F(ModelFileTest, UnreadableFileIsAnInputErrorOrOneDiagnostic) {
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics[0].line, 0);
   EXPECT_NE(r.diagnostics[0].message.find("missing.yaml"), std::string::npos);
-}
-
-}  // namespace
-}  // namespace gesim::model
-
-namespace gesim::model {
-namespace {
-
-TEST(ModelReaderTest, GroupsAutoAsksForTheAutomaticDecomposition) {
-  const std::string text =
-      "gesim: 1\ndimension: 2\npoints:\n  - {name: A, fixed: [0, 0]}\n"
-      "groups: auto\n";
-  ReadResult r = ReadModelText(text);
-  ASSERT_TRUE(r.ok());
-  EXPECT_TRUE(r.model.auto_groups);
-  EXPECT_TRUE(r.model.groups.empty());
-  EXPECT_EQ(r.model.auto_groups_where.line, 5);
-  ReadResult absent = ReadModelText("gesim: 1\ndimension: 2\n");
-  ASSERT_TRUE(absent.ok());
-  EXPECT_FALSE(absent.model.auto_groups);
-}
-
-TEST(ModelReaderTest, GroupsAnotherWordIsAnErrorThatOffersAuto) {
-  ReadResult r = ReadModelText("gesim: 1\ndimension: 2\ngroups: automatic\n");
-  const Diagnostic d = FirstError(r);
-  EXPECT_EQ(d.line, 3);
-  EXPECT_NE(d.message.find("a list of groups or 'auto', not 'automatic'"), std::string::npos)
-      << d.message;
-  EXPECT_NE(d.hint.find("groups: auto"), std::string::npos) << d.hint;
 }
 
 }  // namespace
