@@ -8,23 +8,11 @@
 #include <utility>
 
 #include "gesim/core/error.h"
+#include "gesim/model/structure_report.h"
 
 namespace gesim::model {
 
 namespace {
-
-Diagnostic MakeDiagnostic(const Location& where, const std::string& element,
-                          const std::string& message, const std::string& hint,
-                          Diagnostic::Severity severity = Diagnostic::Severity::kError) {
-  Diagnostic d;
-  d.severity = severity;
-  d.line = where.line;
-  d.column = where.column;
-  d.element = element;
-  d.message = message;
-  d.hint = hint;
-  return d;
-}
 
 class Resolver {
  public:

@@ -11,6 +11,7 @@
 #include "gesim/core/text.h"
 #include "gesim/model/expression.h"
 #include "gesim/model/model_reader_internal.h"
+#include "gesim/model/structure_report.h"
 
 namespace gesim::model::internal {
 
@@ -76,14 +77,7 @@ std::optional<double> PlainNumber(std::string s) {
 
 void Reader::Error(const YAML::Node& at, const std::string& element, const std::string& message,
                    const std::string& hint) {
-  Diagnostic d;
-  const Location where = Where(at);
-  d.line = where.line;
-  d.column = where.column;
-  d.element = element;
-  d.message = message;
-  d.hint = hint;
-  diagnostics_.push_back(std::move(d));
+  diagnostics_.push_back(MakeDiagnostic(Where(at), element, message, hint));
 }
 
 Entries Reader::Map(const YAML::Node& map, const std::vector<std::string>& allowed,

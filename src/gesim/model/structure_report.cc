@@ -6,7 +6,7 @@
 
 namespace gesim::model {
 
-void StructureReport::Add(const Location& where, const std::string& element,
+Diagnostic MakeDiagnostic(const Location& where, const std::string& element,
                           const std::string& message, const std::string& hint,
                           Diagnostic::Severity severity) {
   Diagnostic d;
@@ -16,7 +16,13 @@ void StructureReport::Add(const Location& where, const std::string& element,
   d.element = element;
   d.message = message;
   d.hint = hint;
-  out_.push_back(std::move(d));
+  return d;
+}
+
+void StructureReport::Add(const Location& where, const std::string& element,
+                          const std::string& message, const std::string& hint,
+                          Diagnostic::Severity severity) {
+  out_.push_back(MakeDiagnostic(where, element, message, hint, severity));
 }
 
 bool StructureReport::InRange(int value, int low, int high, const KeyLocations& keys,

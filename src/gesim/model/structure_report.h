@@ -1,5 +1,5 @@
 // The diagnostics the structural check (model_check.h) gathers, and the helpers every part of it
-// reports through: the mechanism's checks in model_check.cc, the synthetic scenario's and the
+// reports through: the mechanism's checks in model_check*.cc, the synthetic scenario's and the
 // run sections' in model_check_run_sections.cc.
 #ifndef GESIM_MODEL_STRUCTURE_REPORT_H_
 #define GESIM_MODEL_STRUCTURE_REPORT_H_
@@ -10,6 +10,12 @@
 #include "gesim/model/model.h"
 
 namespace gesim::model {
+
+// One finding at `where` (a zero line: a model built in code), as every part of the reader and
+// the structural check reports it.
+Diagnostic MakeDiagnostic(const Location& where, const std::string& element,
+                          const std::string& message, const std::string& hint,
+                          Diagnostic::Severity severity = Diagnostic::Severity::kError);
 
 class StructureReport {
  public:

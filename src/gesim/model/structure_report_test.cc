@@ -5,6 +5,19 @@
 namespace gesim::model {
 namespace {
 
+TEST(StructureReport, MakeDiagnosticTakesEachFieldFromItsArgument) {
+  const Diagnostic d = MakeDiagnostic({12, 4}, "crank", "length must be positive", "give > 0");
+  EXPECT_EQ(d.line, 12);
+  EXPECT_EQ(d.column, 4);
+  EXPECT_EQ(d.element, "crank");
+  EXPECT_EQ(d.message, "length must be positive");
+  EXPECT_EQ(d.hint, "give > 0");
+  EXPECT_EQ(d.severity, Diagnostic::Severity::kError);
+  EXPECT_EQ(d.Format("m.yaml"), "m.yaml:12:4: error: 'crank': length must be positive; give > 0");
+  EXPECT_EQ(MakeDiagnostic({}, "", "m", "h", Diagnostic::Severity::kWarning).severity,
+            Diagnostic::Severity::kWarning);
+}
+
 TEST(StructureReport, InRangeReportsAtTheKeyElseAtTheSection) {
   StructureReport report;
   const KeyLocations keys = {{"dimT", {7, 3}}};
