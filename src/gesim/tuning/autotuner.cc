@@ -1,10 +1,10 @@
 #include "gesim/tuning/autotuner.h"
 
 #include <algorithm>
-#include <chrono>
 #include <map>
 
 #include "gesim/core/argument_error.h"
+#include "gesim/core/clock.h"
 #include "gesim/core/error.h"
 #include "gesim/exec/backend_choice.h"
 #include "gesim/exec/schedule.h"
@@ -94,7 +94,7 @@ std::vector<ConfigurationPrediction> PredictSpace(const RunnableModel& model,
 AutotuneOutcome Autotune(const RunnableModel& model, const ConfigurationSpace& space,
                          store::Database& database, const store::MachineFingerprint& this_machine,
                          const AutotuneOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = SteadyClock::now();
   AutotuneOutcome outcome;
   const std::vector<store::TrainingSample> samples =
       UsableSamples(database, this_machine, options.allow_foreign, &outcome.used_foreign);
@@ -102,8 +102,7 @@ AutotuneOutcome Autotune(const RunnableModel& model, const ConfigurationSpace& s
   const CostModel cost = CostModel::Fit(samples);
   const int steps = options.steps < 0 ? model.step_count() : options.steps;
   outcome.predictions = PredictSpace(model, space, cost, steps);
-  outcome.training_free_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  outcome.training_free_seconds = SecondsSince(start);
   if (outcome.predictions.empty() || !outcome.predictions.front().ok) {
     const std::string why =
         outcome.predictions.empty() ? "the space is empty" : outcome.predictions.front().missing;

@@ -1,8 +1,7 @@
 #include "gesim/tuning/normal_mode.h"
 
-#include <chrono>
-
 #include "gesim/core/argument_error.h"
+#include "gesim/core/clock.h"
 #include "gesim/core/error.h"
 #include "gesim/exec/executor.h"
 #include "gesim/tuning/run_record.h"
@@ -19,7 +18,7 @@ std::optional<store::RunRecord> BestRun(const std::vector<store::RunRecord>& run
 
 SweepOutcome RunNormalSweep(const RunnableModel& model, const ConfigurationSpace& space,
                             store::Database& database, const SweepOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = SteadyClock::now();
   const int repetitions = std::max(1, options.repetitions);
   const int steps = options.steps < 0 ? model.step_count() : options.steps;
   SweepOutcome outcome;
@@ -100,7 +99,7 @@ SweepOutcome RunNormalSweep(const RunnableModel& model, const ConfigurationSpace
   filter.model_hash = model.record().hash;
   outcome.runs = database.Runs(filter);
   outcome.best = BestRun(outcome.runs);
-  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  outcome.seconds = SecondsSince(start);
   return outcome;
 }
 

@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <exception>
 #include <string>
 
 #include "gesim/core/argument_error.h"
+#include "gesim/core/clock.h"
 #include "gesim/core/error.h"
 #include "gesim/linalg/backend_registry.h"
 #include "gesim/model/model.h"
@@ -111,12 +111,12 @@ std::vector<store::TrainingSample> TimeKernel(const KernelTiming& timing) {
     for (auto& v : mine) v.reserve(kMaxRepetitions);
     // Rounds until both the repetitions and the minimum time are reached (thread 0 decides
     // between rounds, so barrier waits on a busy machine count towards the time too).
-    const auto rounds_start = std::chrono::steady_clock::now();
+    const auto rounds_start = SteadyClock::now();
     for (int rep = 1;; ++rep) {
       // Thread 0 writes stop only after this barrier, which every thread reaches after reading
       // it below: a slow thread never sees the next round's decision early.
 #pragma omp barrier
-      const auto round_start = std::chrono::steady_clock::now();
+      const auto round_start = SteadyClock::now();
       // Every copy starts each round together: they compete as the groups of a level do.
       if (kernel && !errors[static_cast<std::size_t>(t)]) {
         try {
@@ -138,16 +138,14 @@ std::vector<store::TrainingSample> TimeKernel(const KernelTiming& timing) {
         }
       }
       if (t == 0) {
-        const double elapsed =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - rounds_start).count();
+        const double elapsed = SecondsSince(rounds_start);
         stop = rep >= kMaxRepetitions ||
                (rep >= repetitions && (elapsed >= timing.min_seconds || warm <= 0.0));
       }
 #pragma omp barrier
       // The others write busy again only after the next round's first barrier.
       if (t == 0 && team > 1) {
-        const double wall =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - round_start).count();
+        const double wall = SecondsSince(round_start);
         double mean = 0.0;
         for (int k = 0; k < team; ++k) mean += busy[static_cast<std::size_t>(k)] / team;
         if (mean > 0.0) stretch.push_back(wall / mean);

@@ -1,11 +1,11 @@
 #include "gesim/tuning/training_mode.h"
 
 #include <algorithm>
-#include <chrono>
 #include <map>
 #include <set>
 
 #include "gesim/core/argument_error.h"
+#include "gesim/core/clock.h"
 #include "gesim/core/error.h"
 #include "gesim/exec/backend_choice.h"
 #include "gesim/exec/executor.h"
@@ -93,7 +93,7 @@ std::vector<TrainingJob> PlanTraining(const RunnableModel& model, const Configur
 
 TrainingOutcome RunTraining(const RunnableModel& model, const ConfigurationSpace& space,
                             store::Database& database, const TrainingOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = SteadyClock::now();
   TrainingOutcome outcome;
   const std::vector<TrainingJob> jobs = PlanTraining(model, space, options);
   outcome.planned = static_cast<int>(jobs.size());
@@ -204,7 +204,7 @@ TrainingOutcome RunTraining(const RunnableModel& model, const ConfigurationSpace
     }
     if (options.progress) options.progress(done, outcome.planned, job, false);
   }
-  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  outcome.seconds = SecondsSince(start);
   return outcome;
 }
 
