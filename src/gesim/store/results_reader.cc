@@ -16,6 +16,14 @@ void BindFilter(Query& query, const ResultsFilter& filter) {
   query.Bind(3, filter.scenario ? 1 : 0).Bind(4, filter.scenario.value_or(""));
 }
 
+// Every row `query` returns, each made by `read` from the query standing on it.
+template <typename Row, typename Read>
+std::vector<Row> AllRows(Query& query, Read read) {
+  std::vector<Row> rows;
+  while (query.Step()) rows.push_back(read(query));
+  return rows;
+}
+
 }  // namespace
 
 ResultsReader ResultsReader::Open(const std::string& path, const MachineFingerprint& machine) {
@@ -23,21 +31,17 @@ ResultsReader ResultsReader::Open(const std::string& path, const MachineFingerpr
 }
 
 std::vector<std::string> ResultsReader::Models() const {
-  std::vector<std::string> names;
   Query query(db_.connection(),
               "SELECT DISTINCT mo.name FROM runs r JOIN models mo ON mo.id = r.model_id "
               "ORDER BY 1");
-  while (query.Step()) names.push_back(query.Text(0));
-  return names;
+  return AllRows<std::string>(query, [](const Query& q) { return q.Text(0); });
 }
 
 std::vector<std::string> ResultsReader::Scenarios() const {
-  std::vector<std::string> scenarios;
   Query query(db_.connection(),
               "SELECT DISTINCT coalesce(s.parameters, '') FROM runs r "
               "LEFT JOIN scenarios s ON s.id = r.scenario_id ORDER BY 1");
-  while (query.Step()) scenarios.push_back(query.Text(0));
-  return scenarios;
+  return AllRows<std::string>(query, [](const Query& q) { return q.Text(0); });
 }
 
 std::vector<RunRow> ResultsReader::Runs(const ResultsFilter& filter) const {
@@ -53,27 +57,25 @@ std::vector<RunRow> ResultsReader::Runs(const ResultsFilter& filter) const {
       kFilter + " ORDER BY r.id";
   Query query(db_.connection(), sql.c_str());
   BindFilter(query, filter);
-  std::vector<RunRow> runs;
-  while (query.Step()) {
+  return AllRows<RunRow>(query, [](const Query& q) {
     RunRow r;
-    r.id = query.Int64(0);
-    r.model = query.Text(1);
-    r.scenario = query.Text(2);
-    r.configuration = query.Text(3);
-    r.mode = query.Text(4);
-    r.sweep = query.Text(5);
-    r.repetition = query.Int(6);
-    r.explicit_threads_used = query.Int(7);
-    r.implicit_threads_used = query.Int(8);
-    r.steps = query.Int(9);
-    r.wall_seconds = query.Double(10);
-    r.ok = query.Int(11) != 0;
-    r.failure = query.Text(12);
-    r.machine = query.Text(13);
-    r.created = query.Text(14);
-    runs.push_back(std::move(r));
-  }
-  return runs;
+    r.id = q.Int64(0);
+    r.model = q.Text(1);
+    r.scenario = q.Text(2);
+    r.configuration = q.Text(3);
+    r.mode = q.Text(4);
+    r.sweep = q.Text(5);
+    r.repetition = q.Int(6);
+    r.explicit_threads_used = q.Int(7);
+    r.implicit_threads_used = q.Int(8);
+    r.steps = q.Int(9);
+    r.wall_seconds = q.Double(10);
+    r.ok = q.Int(11) != 0;
+    r.failure = q.Text(12);
+    r.machine = q.Text(13);
+    r.created = q.Text(14);
+    return r;
+  });
 }
 
 std::vector<ConfigurationRow> ResultsReader::Configurations(const ResultsFilter& filter) const {
@@ -91,23 +93,21 @@ std::vector<ConfigurationRow> ResultsReader::Configurations(const ResultsFilter&
       kFilter + " GROUP BY c.id ORDER BY c.key";
   Query query(db_.connection(), sql.c_str());
   BindFilter(query, filter);
-  std::vector<ConfigurationRow> rows;
-  while (query.Step()) {
+  return AllRows<ConfigurationRow>(query, [](const Query& q) {
     ConfigurationRow c;
-    c.id = query.Int64(0);
-    c.key = query.Text(1);
-    c.explicit_threads = query.Int(2);
-    c.implicit_threads = query.Int(3);
-    c.backend = query.Text(4);
-    c.gpus = query.Int(5);
-    c.gpu_interface = query.Text(6);
-    c.runs = query.Int(7);
-    c.best_seconds = query.Double(8);
-    c.mean_seconds = query.Double(9);
-    c.worst_seconds = query.Double(10);
-    rows.push_back(std::move(c));
-  }
-  return rows;
+    c.id = q.Int64(0);
+    c.key = q.Text(1);
+    c.explicit_threads = q.Int(2);
+    c.implicit_threads = q.Int(3);
+    c.backend = q.Text(4);
+    c.gpus = q.Int(5);
+    c.gpu_interface = q.Text(6);
+    c.runs = q.Int(7);
+    c.best_seconds = q.Double(8);
+    c.mean_seconds = q.Double(9);
+    c.worst_seconds = q.Double(10);
+    return c;
+  });
 }
 
 std::vector<GroupTimingRow> ResultsReader::GroupTimings(int64_t run_id) const {
@@ -115,19 +115,17 @@ std::vector<GroupTimingRow> ResultsReader::GroupTimings(int64_t run_id) const {
               "SELECT group_name, size, sparsity, backend, routine, calls, seconds "
               "FROM group_timings WHERE run_id = ?1 ORDER BY group_name, routine");
   query.Bind(1, run_id);
-  std::vector<GroupTimingRow> rows;
-  while (query.Step()) {
+  return AllRows<GroupTimingRow>(query, [](const Query& q) {
     GroupTimingRow g;
-    g.group = query.Text(0);
-    g.size = query.Int(1);
-    g.sparsity = query.Int(2);
-    g.backend = query.Text(3);
-    g.routine = query.Text(4);
-    g.calls = static_cast<long>(query.Int64(5));
-    g.seconds = query.Double(6);
-    rows.push_back(std::move(g));
-  }
-  return rows;
+    g.group = q.Text(0);
+    g.size = q.Int(1);
+    g.sparsity = q.Int(2);
+    g.backend = q.Text(3);
+    g.routine = q.Text(4);
+    g.calls = static_cast<long>(q.Int64(5));
+    g.seconds = q.Double(6);
+    return g;
+  });
 }
 
 std::vector<TrainingSampleRow> ResultsReader::TrainingSamples() const {
@@ -136,24 +134,22 @@ std::vector<TrainingSampleRow> ResultsReader::TrainingSamples() const {
               "s.backend, s.implicit_threads, s.concurrent, s.calls, s.seconds "
               "FROM training_samples s JOIN training_jobs j ON j.id = s.job_id "
               "JOIN machines m ON m.id = j.machine_id ORDER BY s.id");
-  std::vector<TrainingSampleRow> rows;
-  while (query.Step()) {
+  return AllRows<TrainingSampleRow>(query, [](const Query& q) {
     TrainingSampleRow t;
-    t.machine = query.Text(0);
-    t.job = query.Text(1);
+    t.machine = q.Text(0);
+    t.job = q.Text(1);
     TrainingSample& s = t.sample;
-    s.routine = query.Text(2);
-    s.size = query.Int(3);
-    s.sparsity = query.Int(4);
-    s.pattern = query.Text(5);
-    s.backend = query.Text(6);
-    s.implicit_threads = query.Int(7);
-    s.concurrent = query.Int(8);
-    s.calls = query.Int(9);
-    s.seconds = query.Double(10);
-    rows.push_back(std::move(t));
-  }
-  return rows;
+    s.routine = q.Text(2);
+    s.size = q.Int(3);
+    s.sparsity = q.Int(4);
+    s.pattern = q.Text(5);
+    s.backend = q.Text(6);
+    s.implicit_threads = q.Int(7);
+    s.concurrent = q.Int(8);
+    s.calls = q.Int(9);
+    s.seconds = q.Double(10);
+    return t;
+  });
 }
 
 }  // namespace gesim::store
