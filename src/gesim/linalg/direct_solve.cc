@@ -35,9 +35,11 @@ void GesimDirectDtrsv(const char* uplo, const char* trans, const char* diag, con
 
 namespace gesim::linalg {
 
-namespace {
+// Each library's direct form and its factory, in the build only when the library is.
 
 #ifdef GESIM_HAVE_KLU
+namespace {
+
 class KluDirect : public DirectSolve {
  public:
   KluDirect(const SparsityPattern& pattern, std::span<const double> values)
@@ -73,9 +75,18 @@ class KluDirect : public DirectSolve {
   klu_symbolic* symbolic_ = nullptr;
   klu_numeric* numeric_ = nullptr;
 };
+
+}  // namespace
+
+std::unique_ptr<DirectSolve> MakeKluDirect(const SparsityPattern& pattern,
+                                           std::span<const double> values) {
+  return std::make_unique<KluDirect>(pattern, values);
+}
 #endif
 
 #ifdef GESIM_HAVE_UMFPACK
+namespace {
+
 // A fresh numeric factorisation per call, on the symbolic analysis made once (as the backend).
 class UmfpackDirect : public DirectSolve {
  public:
@@ -108,9 +119,18 @@ class UmfpackDirect : public DirectSolve {
   std::vector<double> values_, b_;
   void* symbolic_ = nullptr;
 };
+
+}  // namespace
+
+std::unique_ptr<DirectSolve> MakeUmfpackDirect(const SparsityPattern& pattern,
+                                               std::span<const double> values) {
+  return std::make_unique<UmfpackDirect>(pattern, values);
+}
 #endif
 
 #ifdef GESIM_HAVE_MUMPS
+namespace {
+
 // MUMPS set up as mumps_solver.cc does (1-based indices, structural analysis once, null-pivot
 // detection, determinant), so that both run the same factorisation.
 class MumpsDirect : public DirectSolve {
@@ -174,9 +194,18 @@ class MumpsDirect : public DirectSolve {
   DMUMPS_STRUC_C id_;
   bool ended_ = false;
 };
+
+}  // namespace
+
+std::unique_ptr<DirectSolve> MakeMumpsDirect(const SparsityPattern& pattern,
+                                             std::span<const double> values) {
+  return std::make_unique<MumpsDirect>(pattern, values);
+}
 #endif
 
 #ifdef GESIM_HAVE_LAPACK
+namespace {
+
 // The calls dense-lapack makes for this n and one right-hand side (lapack_lu.h).
 class LapackDirect : public DirectSolve {
  public:
@@ -214,29 +243,9 @@ class LapackDirect : public DirectSolve {
   std::vector<double> values_, a_;
   std::vector<int> ipiv_;
 };
-#endif
 
 }  // namespace
 
-#ifdef GESIM_HAVE_KLU
-std::unique_ptr<DirectSolve> MakeKluDirect(const SparsityPattern& pattern,
-                                           std::span<const double> values) {
-  return std::make_unique<KluDirect>(pattern, values);
-}
-#endif
-#ifdef GESIM_HAVE_UMFPACK
-std::unique_ptr<DirectSolve> MakeUmfpackDirect(const SparsityPattern& pattern,
-                                               std::span<const double> values) {
-  return std::make_unique<UmfpackDirect>(pattern, values);
-}
-#endif
-#ifdef GESIM_HAVE_MUMPS
-std::unique_ptr<DirectSolve> MakeMumpsDirect(const SparsityPattern& pattern,
-                                             std::span<const double> values) {
-  return std::make_unique<MumpsDirect>(pattern, values);
-}
-#endif
-#ifdef GESIM_HAVE_LAPACK
 std::unique_ptr<DirectSolve> MakeLapackDirect(const SparsityPattern& pattern,
                                               std::span<const double> values) {
   return std::make_unique<LapackDirect>(pattern, values);
