@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <fstream>
 #include <map>
 #include <ostream>
@@ -38,6 +39,30 @@ TEST(Registry, ListsTheFiveMechanismsWithDocumentedParameters) {
   }
   EXPECT_EQ(names, (std::vector<std::string>{"stewart", "four-bar", "n-four-bar", "slider-crank",
                                              "truck"}));
+}
+
+// The help texts are shown by every front end (the CLI, the studio, the Python module), so they
+// name a parameter as "drive = legs", never as one front end's flag ("--drive legs").
+TEST(Registry, HelpTextsNameParametersWithoutCliFlags) {
+  auto flag = [](const std::string& text) {
+    for (size_t at = text.find("--"); at != std::string::npos; at = text.find("--", at + 1)) {
+      if (at + 2 < text.size() && std::isalpha(static_cast<unsigned char>(text[at + 2]))) {
+        return true;
+      }
+    }
+    return false;
+  };
+  for (const MechanismInfo& info : BuiltInMechanisms()) {
+    EXPECT_FALSE(flag(info.description)) << info.name << ": " << info.description;
+    for (const ParameterSpec& spec : info.parameters) {
+      EXPECT_FALSE(flag(spec.description))
+          << info.name << " " << spec.name << ": " << spec.description;
+    }
+  }
+  const MechanismInfo stewart = BuiltInMechanisms().front();
+  ASSERT_EQ(stewart.name, "stewart");
+  EXPECT_NE(stewart.description.find("(drive = legs, forward kinematics)"), std::string::npos)
+      << stewart.description;
 }
 
 // docs/mechanisms.md documents every parameter of every mechanism with its default, in the

@@ -24,7 +24,7 @@ MechanismInfo SliderCrankInfo() {
   MechanismInfo info;
   info.name = "slider-crank";
   info.description =
-      "slider-crank, planar or spatial (--spatial true); groups crank -> rod; output the piston "
+      "slider-crank, planar or spatial (spatial = true); groups crank -> rod; output the piston "
       "position";
   info.parameters = {
       {"spatial", "false", "false: planar; true: crank about a tilted axis in 3D"},

@@ -60,7 +60,7 @@ MechanismInfo StewartInfo() {
   info.name = "stewart";
   info.description =
       "Stewart platform: platform pose prescribed (inverse kinematics) or leg lengths prescribed "
-      "(--drive legs, forward kinematics); terminal group + six leg groups";
+      "(drive = legs, forward kinematics); terminal group + six leg groups";
   info.parameters = {
       {"base-radius", "1", "radius of the base anchor circle (m)"},
       {"platform-radius", "0.6", "radius of the platform anchor circle (m)"},
@@ -72,14 +72,14 @@ MechanismInfo StewartInfo() {
       {"leg-max", "1.5", "longest allowed leg A-B (m)"},
       {"drive", "pose", "what is prescribed: pose (platform pose) or legs (leg lengths)"},
       {"frequency", "1", "frequency of every harmonic motion law (Hz)"},
-      {"surge", "0.03", "amplitude of x = surge sin(wt) (m; --drive pose)"},
-      {"sway", "0.03", "amplitude of y = sway cos(wt) (m; --drive pose)"},
-      {"heave", "0.05", "amplitude of z = height + heave sin(wt) (m; --drive pose)"},
-      {"roll", "5", "amplitude of roll = roll sin(wt) (deg; --drive pose)"},
-      {"pitch", "5", "amplitude of pitch = pitch cos(wt) (deg; --drive pose)"},
-      {"yaw", "5", "amplitude of yaw = yaw sin(wt) (deg; --drive pose)"},
+      {"surge", "0.03", "amplitude of x = surge sin(wt) (m; drive = pose)"},
+      {"sway", "0.03", "amplitude of y = sway cos(wt) (m; drive = pose)"},
+      {"heave", "0.05", "amplitude of z = height + heave sin(wt) (m; drive = pose)"},
+      {"roll", "5", "amplitude of roll = roll sin(wt) (deg; drive = pose)"},
+      {"pitch", "5", "amplitude of pitch = pitch cos(wt) (deg; drive = pose)"},
+      {"yaw", "5", "amplitude of yaw = yaw sin(wt) (deg; drive = pose)"},
       {"leg-amplitude", "0.02",
-       "amplitude of leg i = home + amplitude sin((1 + (i-1)/5) wt) (m; --drive legs)"},
+       "amplitude of leg i = home + amplitude sin((1 + (i-1)/5) wt) (m; drive = legs)"},
   };
   for (const ParameterSpec& spec : TimeParameterSpecs()) info.parameters.push_back(spec);
   return info;
