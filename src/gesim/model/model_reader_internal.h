@@ -9,10 +9,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
 #include <map>
 #include <optional>
 #include <set>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -31,6 +33,18 @@ std::string Describe(const YAML::Node& node);
 // A number written plainly (YAML int or float, .inf, .nan); nullopt for anything else, which is
 // then read as an expression.
 std::optional<double> PlainNumber(std::string s);
+
+// A scalar that is a whole number of type T written in full ("12"; not "12.0", "+12", " 12" or
+// one out of T's range), or nullopt.
+template <typename T>
+std::optional<T> WholeNumber(const YAML::Node& n) {
+  if (!n.IsScalar()) return std::nullopt;
+  const std::string& s = n.Scalar();
+  T v{};
+  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
+  return v;
+}
 
 // A kind of element: its spelling in the file, its enum value and the keys it takes besides
 // `name` and `kind`.

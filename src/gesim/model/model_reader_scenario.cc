@@ -1,7 +1,6 @@
 // A synthetic model's scenario section: the workload of generated matrices (numSG, dimT, dimSG,
 // sparsity, pattern, routines, seed). Its groups are read with the mechanism's
 // (model_reader_shared.cc).
-#include <charconv>
 #include <limits>
 #include <string>
 #include <utility>
@@ -47,12 +46,8 @@ void Reader::ReadScenario(const YAML::Node& n) {
     sc.routines = *r;
   }
   if (const YAML::Node* v = Key(*e, "seed", at)) {
-    unsigned long long seed = 0;
-    const std::string text = v->IsScalar() ? v->Scalar() : std::string();
-    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), seed);
-    if (!text.empty() && ec == std::errc() && end == text.data() + text.size() &&
-        seed <= std::numeric_limits<unsigned>::max()) {
-      sc.seed = static_cast<unsigned>(seed);
+    if (std::optional<unsigned> seed = WholeNumber<unsigned>(*v)) {
+      sc.seed = *seed;
     } else {
       Error(*v, "scenario",
             "'seed' must be a whole number from 0 to " +

@@ -11,6 +11,7 @@ namespace gesim::model {
 namespace {
 
 using fixture::Dump;
+using fixture::Edit;
 using fixture::FirstError;
 
 // A synthetic model in block style, so that every key has its own line.
@@ -101,11 +102,7 @@ TEST(ModelReaderTest, ReadsScenarioScriptsAndConfigWithTheLineOfEveryKey) {
 
 TEST(ModelReaderTest, ScenarioKeysAreCheckedWithTheirLines) {
   auto read = [](const std::string& from, const std::string& to) {
-    std::string text = kScenario;
-    const size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    return FirstError(ReadModelText(text));
+    return FirstError(ReadModelText(Edit(kScenario, from, to)));
   };
   Diagnostic d = read("  dimT: 40", "  dimt: 40");
   EXPECT_EQ(d.line, 5);
@@ -125,6 +122,13 @@ TEST(ModelReaderTest, ScenarioKeysAreCheckedWithTheirLines) {
   EXPECT_EQ(d.line, 13);
   EXPECT_NE(d.message.find("'seed' must be a whole number from 0 to 4294967295"), std::string::npos)
       << d.message;
+  // One past the largest unsigned, and a number written with a sign, are refused alike.
+  for (const char* seed : {"seed: 4294967296", "seed: +1"}) {
+    d = read("seed: 4000000000", seed);
+    EXPECT_EQ(d.line, 13) << seed;
+    EXPECT_NE(d.message.find("'seed' must be a whole number"), std::string::npos) << d.message;
+  }
+  ASSERT_TRUE(ReadModelText(Edit(kScenario, "seed: 4000000000", "seed: 4294967295")).ok());
   d = read("    - solve\n", "    - [solve]\n");
   EXPECT_EQ(d.line, 12);
   EXPECT_NE(d.message.find("an entry of 'routines' must be a routine name, not a list"),

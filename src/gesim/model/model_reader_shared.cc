@@ -217,11 +217,8 @@ void Reader::ReadScripts(const YAML::Node& n) {
   if (e->Find("gpus") != nullptr) {
     sc.gpus.clear();
     for (const YAML::Node& item : ListKey(*e, "scripts", "gpus", "[0, 1]", at)) {
-      int x = 0;
-      const std::string text = item.IsScalar() ? item.Scalar() : std::string();
-      auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
-      if (!text.empty() && ec == std::errc() && end == text.data() + text.size()) {
-        sc.gpus.push_back(x);
+      if (std::optional<int> x = WholeNumber<int>(item)) {
+        sc.gpus.push_back(*x);
       } else {
         Error(item, "scripts", "an entry of 'gpus' must be a whole number, not " + Describe(item),
               "write gpus: [0, 1] (the GPU counts to try)");

@@ -185,12 +185,7 @@ std::optional<Scalar> Reader::Number(const YAML::Node& n, const std::string& key
 
 std::optional<int> Reader::Integer(const YAML::Node& n, const std::string& key,
                                    const std::string& element, const std::string& example) {
-  int v = 0;
-  if (n.IsScalar()) {
-    const std::string& s = n.Scalar();
-    auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec == std::errc() && end == s.data() + s.size() && !s.empty()) return v;
-  }
+  if (std::optional<int> v = WholeNumber<int>(n)) return v;
   Error(n, element, "'" + key + "' must be a whole number, not " + Describe(n),
         example.empty() ? "write an integer such as 3" : "write " + key + ": " + example);
   return std::nullopt;
