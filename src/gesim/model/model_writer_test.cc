@@ -9,15 +9,12 @@
 
 #include "gesim/core/atomic_file.h"
 #include "gesim/model/model_reader.h"
+#include "gesim/model/model_testing.h"
 
 namespace gesim::model {
 namespace {
 
-std::string Dump(const Diagnostics& diagnostics) {
-  std::string out;
-  for (const Diagnostic& d : diagnostics) out += d.Format("t.yaml") + "\n";
-  return out;
-}
+using fixture::Dump;
 
 Model Read(const std::string& text) {
   ReadResult r = ReadModelText(text);
