@@ -1,16 +1,21 @@
 # The model document: file I/O (YAML, format v1), expressions, the structural coherence check.
-# yaml-cpp stays private: no header of this module names a yaml-cpp type.
+# yaml-cpp stays private: no installed header of this module names a yaml-cpp type (the
+# reader's model_reader_internal.h does, and is not installed).
 gesim_add_library(model
-  SOURCES model.cc expression.cc model_reader.cc model_writer.cc model_check.cc
-          model_check_run_sections.cc structure_report.cc
-          group_resolution.cc utf8.cc edit.cc
+  SOURCES model.cc expression.cc model_reader.cc model_reader_values.cc
+          model_reader_mechanism.cc model_reader_scenario.cc model_reader_shared.cc
+          model_writer.cc model_check.cc model_check_mechanism.cc model_check_groups.cc
+          model_check_run_sections.cc structure_report.cc group_resolution.cc utf8.cc edit.cc
   DEPS gesim::core
   PRIVATE_DEPS yaml-cpp)
 
 gesim_add_test(model_test
-  SOURCES model_test.cc expression_test.cc model_reader_test.cc model_writer_test.cc
-          model_check_test.cc group_resolution_test.cc model_format_doc_test.cc utf8_test.cc
-          edit_test.cc model_check_run_sections_test.cc structure_report_test.cc
+  SOURCES model_test.cc expression_test.cc model_reader_test.cc model_reader_values_test.cc
+          model_reader_mechanism_test.cc model_reader_scenario_test.cc
+          model_reader_shared_test.cc model_writer_test.cc model_check_test.cc
+          model_check_mechanism_test.cc model_check_groups_test.cc group_resolution_test.cc
+          model_format_doc_test.cc utf8_test.cc edit_test.cc model_check_run_sections_test.cc
+          structure_report_test.cc
   DEPS gesim::model)
 
 # The JSON Schema against the documented examples, with Debian's python3-jsonschema and
