@@ -7,9 +7,12 @@
 #include "args.h"
 #include "commands.h"
 #include "exit_codes.h"
+#include "gesim/core/argument_error.h"
 #include "gesim/core/atomic_file.h"
 #include "gesim/core/error.h"
 #include "gesim/output/cairo_plot.h"
+#include "gesim/output/study_plot.h"
+#include "gesim/output/study_table.h"
 #include "gesim/output/svg_plot.h"
 #include "gesim/output/trajectory_csv.h"
 #include "usage_error.h"
@@ -60,6 +63,31 @@ RunInfo ReadRunInfo(const std::filesystem::path& dir) {
   return info;
 }
 
+// DIR/study.csv of 'gesim sweep': one column (--y, default the first output's max) against the
+// varied quantities, a line or a heat map with the failed variants marked.
+int PlotStudy(const std::filesystem::path& csv, const std::vector<std::string>& ys,
+              const std::string& out, bool png, output::PlotOptions options) {
+  const output::StudyTable table = output::ReadStudyCsv(csv.string());
+  if (ys.size() > 1) throw UsageError("gesim plot: a study's chart draws one --y column");
+  const std::string column =
+      !ys.empty() ? ys.front()
+                  : (table.outputs.empty() ? "max_residual" : table.outputs.front() + ":max");
+  output::Chart chart;
+  try {
+    chart = output::LayOutStudyChart(table, column, options);
+  } catch (const ArgumentError& e) {
+    throw UsageError("gesim plot: " + csv.string() + ": " + e.what());
+  }
+  if (png) {
+    WriteFileAtomically(out, output::RenderPng(chart));
+  } else {
+    WriteFileAtomically(out, output::RenderSvg(chart));
+  }
+  std::fprintf(stderr, "gesim plot: wrote %s (%s of %zu variants)\n", out.c_str(), column.c_str(),
+               table.rows.size());
+  return kExitOk;
+}
+
 }  // namespace
 
 int CommandPlot(const Arguments& arguments) {
@@ -69,7 +97,10 @@ int CommandPlot(const Arguments& arguments) {
       "or PNG chart. NAME is a column (q:B.x, v:leg1_length, a:B.x) or a bare name, meaning "
       "q:NAME. "
       "Without --y: the positions of every output of the model. DIR may also be the CSV file "
-      "itself.");
+      "itself. A folder of 'gesim sweep' (DIR/study.csv) gives the study's chart instead: --y "
+      "names one of its columns (OUTPUT:min, OUTPUT:max, OUTPUT:final, max_residual; default: "
+      "the first output's max), drawn against the varied quantity (a line) or the two (a heat "
+      "map), failed variants marked.");
   parser.Option("y", 0, "NAME", "a column to draw", true)
       .Option("output", 'o', "FILE.svg|FILE.png",
               "the chart to write, SVG or PNG by the extension (default: DIR/plot.svg)")
@@ -96,6 +127,12 @@ int CommandPlot(const Arguments& arguments) {
     throw UsageError("gesim plot: -o " + out + ": name the chart FILE.svg or FILE.png");
   }
   RequireWritableFilePath(out);  // a device or FIFO is refused before the chart is drawn
+  if (!is_file && !std::filesystem::exists(csv, ec) &&
+      std::filesystem::is_regular_file(dir / "study.csv", ec)) {
+    output::PlotOptions options;
+    options.title = args.Value("title");
+    return PlotStudy(dir / "study.csv", args.Values("y"), out, png, options);
+  }
   if (!std::filesystem::is_regular_file(csv, ec)) {
     throw InputError(csv.string() + ": no trajectory here; run 'gesim run MODEL --out " +
                      dir.string() + "' first");

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli_messages.h"
+#include "command_sweep.h"
 #include "commands.h"
 #include "exit_codes.h"
 #include "gesim/core/argument_error.h"
@@ -30,6 +31,8 @@ constexpr const char* kHelp =
     "      [--backend NAME|CLASS=NAME|GROUP=NAME]  DIR/summary.json\n"
     "      [--mode simple|normal|training|autotuning] [--db FILE]\n"
     "                                              sweeps, training and the autotuner\n"
+    "  sweep FILE --vary NAME=FROM:TO:COUNT ... --out DIR\n"
+    "                                              a design study: every variant, one table\n"
     "  plot DIR [--y NAME ...] -o FILE.svg|png     chart trajectory columns against time\n"
     "  bench model FILE [--format md|json|csv]     time the time-step loop\n"
     "  bench solvers|tuning [--format md|json|csv] best backends; the autotuner's quality\n"
@@ -67,13 +70,15 @@ int Dispatch(const std::vector<std::string>& argv) {
   if (command == "check") return CommandCheck(rest);
   if (command == "decompose") return CommandDecompose(rest);
   if (command == "run") return CommandRun(rest);
+  if (command == "sweep") return CommandSweep(rest);
   if (command == "plot") return CommandPlot(rest);
   if (command == "bench") return CommandBench(rest);
   if (command == "backends") return CommandBackends(rest);
   if (command == "report") return CommandReport(rest);
-  throw UsageError("unknown command '" + command +
-                   "'; commands: new, check, decompose, run, plot, bench, backends, report; see "
-                   "'gesim --help'");
+  throw UsageError(
+      "unknown command '" + command +
+      "'; commands: new, check, decompose, run, sweep, plot, bench, backends, report; see "
+      "'gesim --help'");
 }
 
 }  // namespace

@@ -1,34 +1,17 @@
 #include "settings_override.h"
 
-#include <algorithm>
-
 #include "args.h"
 #include "gesim/core/error.h"
+#include "gesim/run/settings_override.h"
 #include "usage_error.h"
 
 namespace gesim::cli {
 
-namespace {
+// The keys and numeric settings are the library's (gesim/run/settings_override.h), which a
+// design study varies by the same names; the parsing and its messages are the CLI's.
+const std::vector<std::string>& SettingKeys() { return run::SettingKeys(); }
 
-// Keeps where the setting was written, so that a diagnostic about it still names the line.
-void Set(model::Scalar& scalar, double value) {
-  scalar.value = value;
-  scalar.text.clear();
-}
-
-}  // namespace
-
-const std::vector<std::string>& SettingKeys() {
-  static const std::vector<std::string> keys = {
-      "tEnd",          "tIncr",     "absoluteTolerance", "relativeTolerance", "residualTolerance",
-      "maxIterations", "onFailure", "trajectory"};
-  return keys;
-}
-
-bool IsSettingKey(const std::string& key) {
-  const auto& keys = SettingKeys();
-  return std::find(keys.begin(), keys.end(), key) != keys.end();
-}
+bool IsSettingKey(const std::string& key) { return run::IsSettingKey(key); }
 
 std::pair<std::string, std::string> SplitAssignment(const std::string& text) {
   const std::size_t eq = text.find('=');
@@ -40,18 +23,10 @@ std::pair<std::string, std::string> SplitAssignment(const std::string& text) {
 
 void ApplySetting(model::Settings& settings, const std::string& key, const std::string& value) {
   const std::string option = "--set " + key;
-  if (key == "tEnd") {
-    Set(settings.t_end, ParseDouble(option, value));
-  } else if (key == "tIncr") {
-    Set(settings.t_incr, ParseDouble(option, value));
-  } else if (key == "absoluteTolerance") {
-    Set(settings.absolute_tolerance, ParseDouble(option, value));
-  } else if (key == "relativeTolerance") {
-    Set(settings.relative_tolerance, ParseDouble(option, value));
-  } else if (key == "residualTolerance") {
-    Set(settings.residual_tolerance, ParseDouble(option, value));
-  } else if (key == "maxIterations") {
+  if (key == "maxIterations") {
     settings.max_iterations = ParseInt(option, value, 1);
+  } else if (run::IsNumericSetting(key)) {
+    run::SetNumericSetting(settings, key, ParseDouble(option, value));
   } else if (key == "onFailure") {
     if (value != "stop" && value != "continue") {
       throw UsageError(option + " must be stop or continue, not '" + value + "'");

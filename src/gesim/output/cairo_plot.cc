@@ -75,6 +75,11 @@ void DrawChart(cairo_t* cr, const Chart& chart) {
   for (const auto& s : chart.grid) {
     StrokeSegment(cr, {{Snap(s.a.x), Snap(s.a.y)}, {Snap(s.b.x), Snap(s.b.y)}});
   }
+  for (const auto& c : chart.cells) {
+    SetColour(cr, c.fill);
+    cairo_rectangle(cr, c.x, c.y, c.width, c.height);
+    cairo_fill(cr);
+  }
   SetColour(cr, chart.axes_colour);
   const double l = Snap(chart.left), t = Snap(chart.top);
   cairo_rectangle(cr, l, t, Snap(chart.right) - l, Snap(chart.bottom) - t);

@@ -82,6 +82,10 @@ Chart LayOutChart(const TrajectoryTable& table, const std::vector<std::string>& 
   chart.right = options.width - 24.0 - (36.0 + legend_text);
   chart.top = options.title.empty() ? 20.0 : 44.0;
   chart.bottom = options.height - 52.0;
+  chart.x_min = xt.min;
+  chart.x_max = xt.max;
+  chart.y_min = yt.min;
+  chart.y_max = yt.max;
   const double left = chart.left, right = chart.right, top = chart.top, bottom = chart.bottom;
   const auto px = [&](double x) {
     return left + (x - xt.min) / (xt.max - xt.min) * (right - left);

@@ -53,10 +53,20 @@ struct ChartSeries {
   Segment legend_swatch;
 };
 
+// A filled rectangle (a heat map's cell, a colour bar's step), drawn under the series.
+struct Cell {
+  double x = 0.0, y = 0.0, width = 0.0, height = 0.0;  // the top-left corner, in pixels
+  Colour fill;
+};
+
 struct Chart {
   int width = 0;
   int height = 0;
   double left = 0.0, top = 0.0, right = 0.0, bottom = 0.0;  // the plot area
+  // The data at the plot area's edges (the first and last ticks): x_min at `left`, y_min at
+  // `bottom`, so that a caller can place more marks in data coordinates.
+  double x_min = 0.0, x_max = 1.0, y_min = 0.0, y_max = 1.0;
+  std::vector<Cell> cells;
   std::vector<Segment> grid;
   std::vector<Label> labels;
   std::vector<ChartSeries> series;

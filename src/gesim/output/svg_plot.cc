@@ -80,6 +80,14 @@ std::string RenderSvg(const Chart& chart) {
   svg += "<g class=\"grid\" stroke=\"" + chart.grid_colour.Hex() + "\" stroke-width=\"1\">\n";
   for (const auto& s : chart.grid) svg += Line(s) + "/>\n";
   svg += "</g>\n";
+  if (!chart.cells.empty()) {
+    svg += "<g class=\"cells\">\n";
+    for (const auto& c : chart.cells) {
+      svg += "<rect x=\"" + Fixed(c.x) + "\" y=\"" + Fixed(c.y) + "\" width=\"" + Fixed(c.width) +
+             "\" height=\"" + Fixed(c.height) + "\" fill=\"" + c.fill.Hex() + "\"/>\n";
+    }
+    svg += "</g>\n";
+  }
   const std::string area = "x=\"" + Fixed(chart.left) + "\" y=\"" + Fixed(chart.top) +
                            "\" width=\"" + Fixed(chart.right - chart.left) + "\" height=\"" +
                            Fixed(chart.bottom - chart.top) + "\"";

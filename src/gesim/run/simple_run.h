@@ -16,6 +16,8 @@
 
 #include "gesim/exec/configuration.h"
 #include "gesim/exec/executor.h"
+#include "gesim/output/run_statistics.h"
+#include "gesim/output/trajectory_recorder.h"
 #include "gesim/tuning/runnable_model.h"
 
 namespace gesim::run {
@@ -51,6 +53,10 @@ struct SimpleRunOptions {
   std::function<void(int step, double time)> on_step;
   // Every failed step (the one that stops the run too).
   std::function<void(const SimpleRunFailure&)> on_failure;
+  // A mechanism's run, once it ended and before its files are written: the rows recorded (all
+  // of them when it finished, up to the failure when it stopped) and its statistics. A design
+  // study (design_study.h) takes its extremes and residual from here.
+  std::function<void(const output::TrajectoryRecorder&, const output::RunStatistics&)> on_end;
 };
 
 struct SimpleRunOutcome {

@@ -1,0 +1,330 @@
+#include "gesim/run/design_study.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <new>
+#include <nlohmann/json.hpp>
+#include <system_error>
+#include <thread>
+
+#include "gesim/core/argument_error.h"
+#include "gesim/core/atomic_file.h"
+#include "gesim/core/error.h"
+#include "gesim/core/version.h"
+#include "gesim/run/run.h"
+#include "gesim/run/settings_override.h"
+#include "gesim/run/simple_run.h"
+#include "gesim/tuning/runnable_model.h"
+
+namespace gesim::run {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string FirstError(const Diagnostics& diagnostics, const std::string& file,
+                       std::string* element) {
+  for (const Diagnostic& d : diagnostics) {
+    if (d.severity != Diagnostic::Severity::kError) continue;
+    *element = d.element;
+    return d.Format(file);
+  }
+  return "incoherent model";
+}
+
+void RemoveFolder(const std::string& dir) {
+  std::error_code ec;
+  fs::remove_all(dir, ec);  // best effort: a leftover folder costs space, not correctness
+}
+
+void MakeFolder(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    throw InputError(dir + ": cannot create the study's folder: " +
+                     (ec ? ec.message() : std::string("a file of that name exists")) +
+                     "; choose another results folder");
+  }
+}
+
+nlohmann::ordered_json NumberOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+}  // namespace
+
+DesignStudy DesignStudy::Prepare(const std::string& file, const std::string& text,
+                                 const StudySpec& spec) {
+  DesignStudy study;
+  study.file_ = file;
+  study.text_ = text;
+  study.spec_ = spec;
+  study.base_ = CheckModelText(text, file);
+  const model::Model& m = study.base_.model;
+  study.name_ = ModelName(m, file);
+  if (!study.base_.coherent()) return study;
+  if (m.is_synthetic()) {
+    throw ArgumentError(file + " is a synthetic scenario: a design study varies a mechanism",
+                        "variation");
+  }
+  if (spec.variations.empty()) {
+    throw ArgumentError("a design study needs at least one varied quantity", "variation");
+  }
+  for (const Variation& v : spec.variations) {
+    if (IsSettingKey(v.name)) {
+      if (!IsNumericSetting(v.name)) {
+        throw ArgumentError("variation '" + v.name + "': the setting " + v.name +
+                                " takes a word, not a range of numbers",
+                            "variation");
+      }
+      study.is_setting_.push_back(true);
+      continue;
+    }
+    const bool found = std::any_of(m.parameters.begin(), m.parameters.end(),
+                                   [&](const model::Parameter& p) { return p.name == v.name; });
+    if (!found) {
+      std::string known;
+      for (const auto& p : m.parameters) known += (known.empty() ? "" : ", ") + p.name;
+      std::string settings;
+      for (const auto& k : SettingKeys()) {
+        if (IsNumericSetting(k)) settings += (settings.empty() ? "" : ", ") + k;
+      }
+      throw ArgumentError("variation '" + v.name + "': '" + v.name +
+                              "' is neither a numeric setting (" + settings +
+                              ") nor a parameter of " + file +
+                              (known.empty() ? " (it has none)" : " (" + known + ")"),
+                          "variation");
+    }
+    study.is_setting_.push_back(false);
+  }
+  for (const auto& o : m.outputs) study.outputs_.push_back(o.name);
+  const std::vector<std::vector<double>> points =
+      spec.design == Design::kGrid ? GridPoints(spec.variations)
+                                   : LatinHypercubePoints(spec.variations, spec.samples, spec.seed);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    study.variants_.push_back({static_cast<int>(k), points[k]});
+  }
+  return study;
+}
+
+VariantOutcome DesignStudy::RunVariant(int k, const VariantRunOptions& options) const {
+  const StudyVariant& variant = variants_.at(static_cast<std::size_t>(k));
+  VariantOutcome out;
+  output::StudyRow& row = out.row;
+  row.variant = variant.index;
+  row.values = variant.values;
+  const auto fail = [&](const std::string& kind, const std::string& group,
+                        const std::string& reason) {
+    row.assembled = false;
+    row.kind = kind;
+    row.group = group;
+    row.reason = reason;
+    row.outputs.clear();
+  };
+
+  CheckOptions check;
+  for (std::size_t i = 0; i < spec_.variations.size(); ++i) {
+    if (!is_setting_[i]) check.parameters[spec_.variations[i].name] = variant.values[i];
+  }
+  check.adjust = [&](model::Model& m) {
+    for (std::size_t i = 0; i < spec_.variations.size(); ++i) {
+      if (is_setting_[i])
+        SetNumericSetting(m.settings, spec_.variations[i].name, variant.values[i]);
+    }
+  };
+  try {
+    const CheckedModel checked = CheckModelText(text_, file_, check);
+    if (!checked.coherent()) {
+      std::string element;
+      const std::string reason = FirstError(checked.diagnostics, file_, &element);
+      fail("incoherent", element, reason);
+      return out;
+    }
+    const tuning::RunnableModel runnable = tuning::RunnableModel::Compile(checked.model, file_);
+    SimpleRunOptions run;
+    SimpleChoices choices;
+    choices.threads = std::make_pair(1, 1);  // one variant per thread
+    run.configuration = SimpleConfiguration(runnable, choices);
+    run.out_dir = options.out_dir;
+    run.cancel = options.cancel;
+    bool failed = false;
+    run.on_failure = [&](const SimpleRunFailure& f) {
+      if (failed) return;
+      failed = true;
+      row.group = f.group;
+      row.time = f.time;
+      row.step = f.step;
+      row.kind = f.kind;
+      row.reason = f.message;
+    };
+    // The extremes of each output's position over the rows recorded: the same numbers the
+    // variant's trajectory.csv holds.
+    run.on_end = [&](const output::TrajectoryRecorder& recorder,
+                     const output::RunStatistics& statistics) {
+      row.max_residual = statistics.max_constraint_residual();
+      const auto& names = recorder.column_names();
+      row.outputs.assign(outputs_.size(), {});
+      for (std::size_t o = 0; o < outputs_.size(); ++o) {
+        const auto it = std::find(names.begin(), names.end(), "q:" + outputs_[o]);
+        if (it == names.end() || recorder.rows() == 0) continue;
+        const auto c = static_cast<std::size_t>(it - names.begin());
+        output::OutputExtremes& e = row.outputs[o];
+        e.min = e.max = recorder.row(0)[c];
+        for (int r = 0; r < recorder.rows(); ++r) {
+          const double v = recorder.row(r)[c];
+          e.min = std::min(e.min, v);
+          e.max = std::max(e.max, v);
+        }
+        e.final = recorder.row(recorder.rows() - 1)[c];
+      }
+    };
+    const SimpleRunOutcome outcome = RunSimple(runnable, run);
+    out.cancelled = outcome.cancelled;
+    row.assembled = !failed && outcome.status == "ok";
+    if (!row.assembled) {
+      row.outputs.clear();
+      if (!failed) fail("error", "", outcome.failure);
+    }
+  } catch (const std::bad_alloc&) {
+    if (!options.keep_files) RemoveFolder(options.out_dir);
+    throw;
+  } catch (const std::exception& e) {
+    fail("error", row.group, e.what());
+  }
+  if (!options.keep_files) RemoveFolder(options.out_dir);
+  return out;
+}
+
+output::StudyTable MakeStudyTable(const DesignStudy& study, std::vector<output::StudyRow> rows) {
+  output::StudyTable table;
+  for (const auto& v : study.spec().variations) table.quantities.push_back(v.name);
+  table.outputs = study.outputs();
+  std::sort(rows.begin(), rows.end(), [](const output::StudyRow& a, const output::StudyRow& b) {
+    return a.variant < b.variant;
+  });
+  table.rows = std::move(rows);
+  return table;
+}
+
+std::string StudyJson(const DesignStudy& study, const output::StudyTable& table) {
+  using nlohmann::ordered_json;
+  ordered_json variations = ordered_json::array();
+  for (const auto& v : study.spec().variations) {
+    ordered_json j = {{"name", v.name}, {"from", v.from}, {"to", v.to}};
+    if (study.spec().design == Design::kGrid) j["count"] = v.count;
+    variations.push_back(j);
+  }
+  ordered_json design = {{"kind", ToString(study.spec().design)}, {"variations", variations}};
+  if (study.spec().design == Design::kLatinHypercube) {
+    design["samples"] = study.spec().samples;
+    design["seed"] = study.spec().seed;
+  }
+  ordered_json rows = ordered_json::array();
+  for (const output::StudyRow& r : table.rows) {
+    ordered_json values = ordered_json::object();
+    for (std::size_t i = 0; i < table.quantities.size() && i < r.values.size(); ++i) {
+      values[table.quantities[i]] = r.values[i];
+    }
+    ordered_json outputs = ordered_json::object();
+    for (std::size_t i = 0; i < table.outputs.size() && i < r.outputs.size(); ++i) {
+      outputs[table.outputs[i]] = {{"min", NumberOrNull(r.outputs[i].min)},
+                                   {"max", NumberOrNull(r.outputs[i].max)},
+                                   {"final", NumberOrNull(r.outputs[i].final)}};
+    }
+    ordered_json failure = nullptr;
+    if (!r.assembled) {
+      failure = {{"group", r.group},
+                 {"time", NumberOrNull(r.time)},
+                 {"step", r.step >= 0 ? ordered_json(r.step) : ordered_json(nullptr)},
+                 {"kind", r.kind},
+                 {"reason", r.reason}};
+    }
+    rows.push_back({{"variant", r.variant},
+                    {"values", values},
+                    {"status", r.assembled ? "assembled" : "failed"},
+                    {"failure", failure},
+                    {"max_residual", NumberOrNull(r.max_residual)},
+                    {"outputs", r.assembled ? outputs : ordered_json(nullptr)}});
+  }
+  ordered_json outputs = ordered_json::array();
+  for (const auto& o : table.outputs) outputs.push_back(o);
+  const ordered_json out = {{"gesim", {{"version", kVersion}}},
+                            {"model", {{"name", study.name()}, {"file", study.file()}}},
+                            {"design", design},
+                            {"outputs", outputs},
+                            {"variants", rows}};
+  return out.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
+}
+
+void WriteStudyTable(const DesignStudy& study, const output::StudyTable& table,
+                     const std::string& dir) {
+  WriteFileAtomically((fs::path(dir) / "study.csv").string(), output::FormatStudyCsv(table));
+  WriteFileAtomically((fs::path(dir) / "study.json").string(), StudyJson(study, table));
+}
+
+StudyOutcome RunStudy(const DesignStudy& study, const StudyOptions& options) {
+  StudyOutcome outcome;
+  const fs::path dir = options.out_dir;
+  outcome.csv_path = (dir / "study.csv").string();
+  outcome.json_path = (dir / "study.json").string();
+  MakeFolder(options.out_dir);
+  RemoveEarlierResult(outcome.csv_path);
+  RemoveEarlierResult(outcome.json_path);
+  RemoveFolder((dir / "variants").string());
+  // Without --trajectories each variant's folder lives here while it runs.
+  const fs::path work = dir / (options.trajectories ? "variants" : ".running");
+
+  const int total = static_cast<int>(study.variants().size());
+  std::vector<output::StudyRow> rows(static_cast<std::size_t>(total));
+  std::atomic<int> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex mutex;  // the callback, the count and the first exception
+  int done = 0;
+  std::exception_ptr error;
+  const auto cancelled = [&] {
+    return stop.load() || (options.cancel != nullptr && options.cancel->load());
+  };
+  const auto worker = [&] {
+    while (!cancelled()) {
+      const int k = next.fetch_add(1);
+      if (k >= total) return;
+      VariantRunOptions run;
+      run.out_dir = (work / std::to_string(k)).string();
+      run.keep_files = options.trajectories;
+      run.cancel = options.cancel;
+      try {
+        VariantOutcome v = study.RunVariant(k, run);
+        if (v.cancelled) return;
+        std::lock_guard<std::mutex> lock(mutex);
+        rows[static_cast<std::size_t>(k)] = std::move(v.row);
+        ++done;
+        if (options.on_variant) options.on_variant(done, total, rows[static_cast<std::size_t>(k)]);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
+        stop = true;
+        return;
+      }
+    }
+  };
+  const int threads = std::clamp(options.threads, 1, std::max(1, total));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (!options.trajectories) RemoveFolder(work.string());
+  if (error) std::rethrow_exception(error);
+  if (done < total) {
+    outcome.cancelled = true;
+    return outcome;
+  }
+  outcome.table = MakeStudyTable(study, std::move(rows));
+  for (const auto& r : outcome.table.rows) (r.assembled ? outcome.assembled : outcome.failed)++;
+  WriteStudyTable(study, outcome.table, options.out_dir);
+  return outcome;
+}
+
+}  // namespace gesim::run

@@ -1,0 +1,121 @@
+// A design study (docs/design-studies.md): every variant of one mechanism model over a design of
+// experiments (design_of_experiments.h) of its parameters and numeric settings, each variant
+// read, checked, compiled and run in simple mode (simple_run.h) with no database, independently
+// of the others: the same table whatever the number of threads. The table (study_table.h) goes
+// to DIR/study.csv and DIR/study.json, written atomically once every variant ran, and each
+// variant's results folder (summary.json, trajectory.csv) to DIR/variants/K when asked.
+//
+// The seam for distributing a study (over MPI ranks, say): variants() lists the variants and
+// RunVariant(k) runs one of them, touching nothing shared; RunStudy is one way to hand them out
+// (threads on this machine), MakeStudyTable and WriteStudyTable gather the rows.
+#ifndef GESIM_RUN_DESIGN_STUDY_H_
+#define GESIM_RUN_DESIGN_STUDY_H_
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gesim/output/study_table.h"
+#include "gesim/run/design_of_experiments.h"
+#include "gesim/run/model_check_sequence.h"
+
+namespace gesim::run {
+
+struct StudySpec {
+  std::vector<Variation> variations;
+  Design design = Design::kGrid;
+  int samples = 0;         // Latin hypercube
+  std::uint64_t seed = 1;  // Latin hypercube
+};
+
+struct StudyVariant {
+  int index = 0;
+  std::vector<double> values;  // one per variation
+};
+
+// Where one variant's results folder goes, and whether it stays.
+struct VariantRunOptions {
+  std::string out_dir;      // the variant's results folder (made, then removed unless kept)
+  bool keep_files = false;  // keep summary.json and trajectory.csv in out_dir
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+// The row of a variant, and whether it ran to its end (false: cancelled, the row means nothing).
+struct VariantOutcome {
+  output::StudyRow row;
+  bool cancelled = false;
+};
+
+class DesignStudy {
+ public:
+  // The study of the model `text` read from `file`: checks the base model (base().coherent()
+  // says whether it may be studied; the caller shows its diagnostics), the names (each a
+  // numeric setting or a parameter of the file) and makes the design's variants. Throws
+  // ArgumentError (reason "variation") for a name that is neither, a setting that takes a word,
+  // no variation, a synthetic scenario, and what the design's functions throw.
+  static DesignStudy Prepare(const std::string& file, const std::string& text,
+                             const StudySpec& spec);
+
+  const CheckedModel& base() const { return base_; }
+  const std::string& file() const { return file_; }
+  const std::string& name() const { return name_; }
+  const StudySpec& spec() const { return spec_; }
+  const std::vector<std::string>& outputs() const { return outputs_; }
+  const std::vector<StudyVariant>& variants() const { return variants_; }
+
+  // Runs variant `k` (its values over the base model's parameters and settings, one explicit and
+  // one implicit thread). A variant that is incoherent, fails to compile or fails a step is a
+  // failed row, not an exception; std::bad_alloc passes through. Safe to call from several
+  // threads at once for different k.
+  VariantOutcome RunVariant(int k, const VariantRunOptions& options) const;
+
+ private:
+  CheckedModel base_;
+  std::string file_;
+  std::string text_;
+  std::string name_;
+  StudySpec spec_;
+  std::vector<bool> is_setting_;  // per variation
+  std::vector<std::string> outputs_;
+  std::vector<StudyVariant> variants_;
+};
+
+struct StudyOptions {
+  int threads = 1;                            // variants run at once, one per thread
+  std::string out_dir;                        // DIR
+  bool trajectories = false;                  // keep each variant's folder as DIR/variants/K
+  const std::atomic<bool>* cancel = nullptr;  // checked between variants and between steps
+  // After each variant, in the order they finish (from the worker threads, one at a time).
+  std::function<void(int done, int total, const output::StudyRow&)> on_variant;
+};
+
+struct StudyOutcome {
+  output::StudyTable table;  // in the design's order
+  bool cancelled = false;    // then nothing was written
+  int assembled = 0;
+  int failed = 0;
+  std::string csv_path;  // DIR/study.csv
+  std::string json_path;
+};
+
+// Runs every variant over `options.threads` threads and writes the table. Removes an earlier
+// study's DIR/study.csv, DIR/study.json and DIR/variants first, so that nothing stale passes
+// for this study's; a cancelled study writes no table. Throws InputError when DIR cannot be made
+// or written.
+StudyOutcome RunStudy(const DesignStudy& study, const StudyOptions& options);
+
+// The table of rows gathered in any order (sorted by variant).
+output::StudyTable MakeStudyTable(const DesignStudy& study, std::vector<output::StudyRow> rows);
+
+// study.json: the model, the design (variations, design, samples, seed) and every row.
+std::string StudyJson(const DesignStudy& study, const output::StudyTable& table);
+
+// Writes DIR/study.csv and DIR/study.json, each atomically. Throws InputError.
+void WriteStudyTable(const DesignStudy& study, const output::StudyTable& table,
+                     const std::string& dir);
+
+}  // namespace gesim::run
+
+#endif  // GESIM_RUN_DESIGN_STUDY_H_

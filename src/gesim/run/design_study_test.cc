@@ -1,0 +1,203 @@
+#include "gesim/run/design_study.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <string>
+
+#include "gesim/core/argument_error.h"
+#include "gesim/core/atomic_file.h"
+#include "gesim/output/trajectory_csv.h"
+#include "gesim/tuning/tuning_test_support.h"
+
+namespace gesim::run {
+namespace {
+
+using tuning::FreshTestFolder;
+
+// A centred slider-crank (offset 0): crank r turning at one revolution per second, rod l. It
+// turns all the way round only when l > r; for l < r the rod cannot reach the slider's line once
+// r sin(wt) > l, first at t* = asin(l / r) / (2 pi). Assembled, the piston x = r cos + sqrt(l^2 -
+// r^2 sin^2) spans [l - r, l + r] (at t = 0.5 and t = 0) and ends at l + r (t = 1).
+constexpr const char* kSliderCrank = R"(gesim: 1
+name: centred-slider-crank
+dimension: 2
+parameters:
+  - {name: r, value: 0.1}
+  - {name: l, value: 0.35}
+points:
+  - {name: A, fixed: [0, 0]}
+  - {name: O, fixed: [0, 0]}
+  - {name: B, at: [r, 0]}
+  - {name: C, at: ["r + l", 0]}
+vectors:
+  - {name: ex, fixed: [1, 0]}
+  - {name: ey, fixed: [0, 1]}
+constraints:
+  - {name: crank, kind: distance, points: [A, B], length: r}
+  - {name: rod, kind: distance, points: [B, C], length: l}
+  - {name: slider, kind: dot, a: ey, b: [O, C], value: 0}
+drivers:
+  - {name: crank_angle, kind: angle, a: ex, b: [A, B], law: {type: linear, value: 0, rate: "2*pi"}}
+groups:
+  - {name: crank, unknowns: [B], equations: [crank, crank_angle]}
+  - {name: rod, unknowns: [C], equations: [rod, slider]}
+connections:
+  - {from: crank, to: rod}
+outputs:
+  - {name: piston, kind: coordinate, point: C, axis: x}
+settings: {tEnd: 1, tIncr: 0.005}
+)";
+
+constexpr double kR = 0.1;
+constexpr double kStep = 0.005;
+
+StudySpec RodLengths() {
+  StudySpec spec;
+  spec.variations = {{"l", 0.055, 0.205, 16}};  // l = 0.055 + 0.01 k: r = 0.1 falls between
+  return spec;
+}
+
+TEST(DesignStudy, TheRodStopsAssemblingWhereTheTriangleInequalitySays) {
+  const DesignStudy study = DesignStudy::Prepare("centred.yaml", kSliderCrank, RodLengths());
+  ASSERT_TRUE(study.base().coherent());
+  ASSERT_EQ(study.variants().size(), 16u);
+  StudyOptions options;
+  options.out_dir = FreshTestFolder();
+  const StudyOutcome outcome = RunStudy(study, options);
+  ASSERT_FALSE(outcome.cancelled);
+  ASSERT_EQ(outcome.table.rows.size(), 16u);
+  for (const output::StudyRow& row : outcome.table.rows) {
+    const double l = row.values[0];
+    if (l < kR) {
+      EXPECT_FALSE(row.assembled) << "l = " << l;
+      EXPECT_EQ(row.group, "rod") << "l = " << l;
+      const double t_star = std::asin(l / kR) / (2 * std::numbers::pi);
+      // The first step past t* fails; Newton may give up a step or two early near the
+      // singular position.
+      EXPECT_GE(row.time, t_star - 2 * kStep) << "l = " << l;
+      EXPECT_LE(row.time, t_star + kStep + 1e-12) << "l = " << l;
+      EXPECT_TRUE(row.outputs.empty());
+      EXPECT_FALSE(row.reason.empty());
+    } else {
+      EXPECT_TRUE(row.assembled) << "l = " << l << ": " << row.reason;
+      ASSERT_EQ(row.outputs.size(), 1u);
+      EXPECT_NEAR(row.outputs[0].max, l + kR, 1e-12);
+      EXPECT_NEAR(row.outputs[0].min, l - kR, 1e-12);
+      EXPECT_NEAR(row.outputs[0].final, l + kR, 1e-12);
+      EXPECT_LT(row.max_residual, 1e-12);
+    }
+  }
+  EXPECT_EQ(outcome.assembled, 11);
+  EXPECT_EQ(outcome.failed, 5);
+  EXPECT_TRUE(std::filesystem::is_regular_file(outcome.csv_path));
+  EXPECT_TRUE(std::filesystem::is_regular_file(outcome.json_path));
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(options.out_dir) / ".running"));
+}
+
+TEST(DesignStudy, TheTableIsTheSameWhateverTheThreads) {
+  const DesignStudy study = DesignStudy::Prepare("centred.yaml", kSliderCrank, RodLengths());
+  const std::string dir = FreshTestFolder();
+  StudyOptions one;
+  one.out_dir = dir + "/one";
+  StudyOptions three = one;
+  three.out_dir = dir + "/three";
+  three.threads = 3;
+  RunStudy(study, one);
+  RunStudy(study, three);
+  EXPECT_EQ(ReadFile(one.out_dir + "/study.csv"), ReadFile(three.out_dir + "/study.csv"));
+  EXPECT_EQ(ReadFile(one.out_dir + "/study.json"), ReadFile(three.out_dir + "/study.json"));
+}
+
+TEST(DesignStudy, AVariantsExtremesAreThoseOfItsTrajectory) {
+  StudySpec spec;
+  spec.variations = {{"l", 0.3, 0.4, 2}, {"tIncr", 0.01, 0.02, 2}};
+  const DesignStudy study = DesignStudy::Prepare("centred.yaml", kSliderCrank, spec);
+  StudyOptions options;
+  options.out_dir = FreshTestFolder();
+  options.trajectories = true;
+  const StudyOutcome outcome = RunStudy(study, options);
+  ASSERT_EQ(outcome.table.rows.size(), 4u);
+  for (const auto& row : outcome.table.rows) {
+    ASSERT_TRUE(row.assembled);
+    const auto table = output::ReadTrajectoryCsv(options.out_dir + "/variants/" +
+                                                 std::to_string(row.variant) + "/trajectory.csv");
+    const auto& piston = table.columns[static_cast<std::size_t>(table.Find("q:piston"))];
+    // tIncr, the second quantity, sets the rows: 1 / tIncr steps and the initial row.
+    EXPECT_EQ(piston.size(), static_cast<std::size_t>(std::lround(1.0 / row.values[1])) + 1);
+    EXPECT_EQ(row.outputs[0].min, *std::min_element(piston.begin(), piston.end()));
+    EXPECT_EQ(row.outputs[0].max, *std::max_element(piston.begin(), piston.end()));
+    EXPECT_EQ(row.outputs[0].final, piston.back());
+  }
+}
+
+TEST(DesignStudy, AnIncoherentVariantIsAFailedRow) {
+  StudySpec spec;
+  spec.variations = {{"tIncr", -0.01, 0.01, 2}};
+  const DesignStudy study = DesignStudy::Prepare("centred.yaml", kSliderCrank, spec);
+  const VariantOutcome bad = study.RunVariant(0, {FreshTestFolder() + "/0", false, nullptr});
+  EXPECT_FALSE(bad.row.assembled);
+  EXPECT_EQ(bad.row.kind, "incoherent");
+  EXPECT_NE(bad.row.reason.find("centred.yaml"), std::string::npos) << bad.row.reason;
+  const VariantOutcome good = study.RunVariant(1, {FreshTestFolder() + "/1", false, nullptr});
+  EXPECT_TRUE(good.row.assembled) << good.row.reason;
+  EXPECT_FALSE(std::filesystem::exists(FreshTestFolder() + "/1"));  // not kept
+}
+
+TEST(DesignStudy, ACancelledStudyWritesNoTableAndLeavesNoStaleOne) {
+  const DesignStudy study = DesignStudy::Prepare("centred.yaml", kSliderCrank, RodLengths());
+  const std::string dir = FreshTestFolder();
+  WriteFileAtomically(dir + "/study.csv", "stale");
+  std::atomic<bool> cancel{true};
+  StudyOptions options;
+  options.out_dir = dir;
+  options.cancel = &cancel;
+  const StudyOutcome outcome = RunStudy(study, options);
+  EXPECT_TRUE(outcome.cancelled);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/study.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/study.json"));
+}
+
+TEST(DesignStudy, RefusesNamesThatAreNeitherParametersNorNumericSettings) {
+  StudySpec spec;
+  spec.variations = {{"q", 0, 1, 2}};
+  try {
+    DesignStudy::Prepare("centred.yaml", kSliderCrank, spec);
+    FAIL() << "q was accepted";
+  } catch (const ArgumentError& e) {
+    EXPECT_NE(std::string(e.what()).find("(r, l)"), std::string::npos) << e.what();
+  }
+  spec.variations = {{"onFailure", 0, 1, 2}};
+  EXPECT_THROW(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec), ArgumentError);
+  spec.variations = {};
+  EXPECT_THROW(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec), ArgumentError);
+}
+
+TEST(DesignStudy, AnIncoherentBaseModelIsReportedNotStudied) {
+  const std::string broken = std::string(kSliderCrank) + "bogus: [\n";
+  const DesignStudy study = DesignStudy::Prepare("broken.yaml", broken, RodLengths());
+  EXPECT_FALSE(study.base().coherent());
+  EXPECT_TRUE(study.variants().empty());
+}
+
+TEST(DesignStudy, JsonRecordsTheDesignAndEachRow) {
+  StudySpec spec;
+  spec.variations = {{"l", 0.05, 0.3, 0}};
+  spec.design = Design::kLatinHypercube;
+  spec.samples = 4;
+  spec.seed = 9;
+  const DesignStudy study = DesignStudy::Prepare("centred.yaml", kSliderCrank, spec);
+  StudyOptions options;
+  options.out_dir = FreshTestFolder();
+  const StudyOutcome outcome = RunStudy(study, options);
+  const std::string json = ReadFile(outcome.json_path);
+  EXPECT_NE(json.find("\"kind\": \"lhs\""), std::string::npos);
+  EXPECT_NE(json.find("\"seed\": 9"), std::string::npos);
+  EXPECT_EQ(outcome.assembled + outcome.failed, 4);
+}
+
+}  // namespace
+}  // namespace gesim::run
