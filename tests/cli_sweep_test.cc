@@ -234,6 +234,10 @@ TEST_F(CliSweepTest, BadArgumentsAreUsageErrorsNamingThem) {
       {{"--vary", "l=0.1:0.2:2"}, "--out DIR"},
       {{"--out", "st"}, "at least one --vary"},
       {{"--vary", "l=0.1:0.2:2", "--threads", "0", "--out", "st"}, "--threads"},
+      {{"--vary", "l=0.1:0.2:2", "--limit", "valve=0:1", "--out", "st"},
+       "--limit valve=0:1: crank.yaml has no output 'valve' (piston)"},
+      {{"--vary", "l=0.1:0.2:2", "--limit", "piston=0:x", "--out", "st"},
+       "--limit piston=0:x: MAX 'x' is not a number"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = {"sweep", "crank.yaml"};

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "args.h"
@@ -20,21 +21,27 @@ namespace gesim::cli {
 
 namespace {
 
-// The library names a variation by its text or its name ("variation 'l': ..."); the user
-// typed --vary and the whole argument, which the message names instead.
-std::string VaryInCliTerms(const std::string& text, const std::vector<std::string>& varies) {
-  const std::string prefix = "variation '";
-  if (text.compare(0, prefix.size(), prefix) != 0) return "gesim sweep: " + text;
-  const std::size_t end = text.find("': ", prefix.size());
-  if (end == std::string::npos) return "gesim sweep: " + text;
-  std::string named = text.substr(prefix.size(), end - prefix.size());
-  for (const auto& v : varies) {
-    if (v.compare(0, named.size() + 1, named + "=") == 0) {
-      named = v;
-      break;
+// The library names a variation or a limit by its text or its name ("variation 'l': ...",
+// "limit 'x': ..."); the user typed --vary or --limit and the whole argument, which the message
+// names instead.
+std::string InSweepTerms(const std::string& text, const std::vector<std::string>& varies,
+                         const std::vector<std::string>& limits) {
+  for (const auto& [prefix, option, given] :
+       {std::tuple{std::string("variation '"), std::string("--vary "), &varies},
+        std::tuple{std::string("limit '"), std::string("--limit "), &limits}}) {
+    if (text.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::size_t end = text.find("': ", prefix.size());
+    if (end == std::string::npos) break;
+    std::string named = text.substr(prefix.size(), end - prefix.size());
+    for (const auto& v : *given) {
+      if (v.compare(0, named.size() + 1, named + "=") == 0) {
+        named = v;
+        break;
+      }
     }
+    return "gesim sweep: " + option + named + ": " + text.substr(end + 3);
   }
-  return "gesim sweep: --vary " + named + ": " + text.substr(end + 3);
+  return "gesim sweep: " + text;
 }
 
 std::string Values(const run::DesignStudy& study, const output::StudyRow& row) {
@@ -66,6 +73,10 @@ int CommandSweep(const Arguments& arguments) {
               "a model parameter or a numeric setting (tEnd, tIncr, absoluteTolerance, "
               "relativeTolerance, residualTolerance, maxIterations) over FROM..TO; a grid takes "
               "COUNT evenly spaced values, --design lhs takes FROM:TO (COUNT ignored)",
+              true)
+      .Option("limit", 0, "OUTPUT=MIN:MAX",
+              "a range the output must stay in: a variant that leaves it is failed (kind "
+              "limit, at the first time it does), its extremes kept",
               true)
       .Option("design", 0, "grid|lhs",
               "grid: every combination of the values (default); lhs: a Latin hypercube of "
@@ -109,11 +120,19 @@ int CommandSweep(const Arguments& arguments) {
     try {
       spec.variations.push_back(run::ParseVariation(text));
     } catch (const ArgumentError& e) {
-      throw UsageError(VaryInCliTerms(e.what(), varies));
+      throw UsageError(InSweepTerms(e.what(), varies, {}));
     }
     if (spec.design == run::Design::kGrid && spec.variations.back().count == 0) {
       throw UsageError("gesim sweep: --vary " + text +
                        ": a grid needs a COUNT (NAME=FROM:TO:COUNT), or use --design lhs");
+    }
+  }
+  const std::vector<std::string> limit_texts = args.Values("limit");
+  for (const auto& text : limit_texts) {
+    try {
+      spec.limits.push_back(run::ParseOutputLimit(text));
+    } catch (const ArgumentError& e) {
+      throw UsageError(InSweepTerms(e.what(), varies, limit_texts));
     }
   }
   if (spec.design == run::Design::kLatinHypercube) {
@@ -133,7 +152,7 @@ int CommandSweep(const Arguments& arguments) {
   try {
     study = run::DesignStudy::Prepare(file, text, spec);
   } catch (const ArgumentError& e) {
-    throw UsageError(VaryInCliTerms(e.what(), varies));
+    throw UsageError(InSweepTerms(e.what(), varies, limit_texts));
   }
   PrintDiagnostics(study.base().diagnostics, file);
   if (!study.base().coherent()) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <mutex>
@@ -54,7 +56,41 @@ nlohmann::ordered_json NumberOrNull(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 
+bool ParseNumber(const std::string& text, double* out) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || !std::isfinite(v)) return false;
+  *out = v;
+  return true;
+}
+
+std::string Number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.6g", v);
+  return buffer;
+}
+
 }  // namespace
+
+OutputLimit ParseOutputLimit(const std::string& text) {
+  const auto refuse = [&](const std::string& why) {
+    throw ArgumentError("limit '" + text + "': " + why, "limit");
+  };
+  const std::size_t eq = text.find('=');
+  const std::size_t colon = text.find(':', eq == std::string::npos ? 0 : eq);
+  if (eq == std::string::npos || colon == std::string::npos) {
+    refuse("needs OUTPUT=MIN:MAX (e.g. leg1_length=0.8:1.5)");
+  }
+  OutputLimit limit;
+  limit.output = text.substr(0, eq);
+  if (limit.output.empty()) refuse("names no output before '='");
+  const std::string lo = text.substr(eq + 1, colon - eq - 1), hi = text.substr(colon + 1);
+  if (!ParseNumber(lo, &limit.min)) refuse("MIN '" + lo + "' is not a number");
+  if (!ParseNumber(hi, &limit.max)) refuse("MAX '" + hi + "' is not a number");
+  if (limit.min > limit.max) refuse("MIN is above MAX");
+  return limit;
+}
 
 DesignStudy DesignStudy::Prepare(const std::string& file, const std::string& text,
                                  const StudySpec& spec) {
@@ -101,6 +137,18 @@ DesignStudy DesignStudy::Prepare(const std::string& file, const std::string& tex
     study.is_setting_.push_back(false);
   }
   for (const auto& o : m.outputs) study.outputs_.push_back(o.name);
+  for (const OutputLimit& limit : spec.limits) {
+    if (std::find(study.outputs_.begin(), study.outputs_.end(), limit.output) !=
+        study.outputs_.end()) {
+      continue;
+    }
+    std::string known;
+    for (const auto& o : study.outputs_) known += (known.empty() ? "" : ", ") + o;
+    throw ArgumentError("limit '" + limit.output + "': " + file + " has no output '" +
+                            limit.output + "'" +
+                            (known.empty() ? " (it has none)" : " (" + known + ")"),
+                        "limit");
+  }
   const std::vector<std::vector<double>> points =
       spec.design == Design::kGrid ? GridPoints(spec.variations)
                                    : LatinHypercubePoints(spec.variations, spec.samples, spec.seed);
@@ -151,6 +199,7 @@ VariantOutcome DesignStudy::RunVariant(int k, const VariantRunOptions& options) 
     run.out_dir = options.out_dir;
     run.cancel = options.cancel;
     bool failed = false;
+    bool out_of_limits = false;
     run.on_failure = [&](const SimpleRunFailure& f) {
       if (failed) return;
       failed = true;
@@ -180,6 +229,26 @@ VariantOutcome DesignStudy::RunVariant(int k, const VariantRunOptions& options) 
         }
         e.final = recorder.row(recorder.rows() - 1)[c];
       }
+      // The first row where an output leaves its limits (rows in time order, column 0 is t).
+      for (const OutputLimit& limit : spec_.limits) {
+        if (failed) break;  // a failed step is the variant's first failure
+        const auto it = std::find(names.begin(), names.end(), "q:" + limit.output);
+        if (it == names.end()) continue;
+        const auto c = static_cast<std::size_t>(it - names.begin());
+        for (int r = 0; r < recorder.rows(); ++r) {
+          const double v = recorder.row(r)[c];
+          if (v >= limit.min && v <= limit.max) continue;
+          const double t = recorder.row(r)[0];
+          if (!out_of_limits || t < row.time) {
+            out_of_limits = true;
+            row.time = t;
+            row.step = r;
+            row.reason = limit.output + " = " + Number(v) + " at t = " + Number(t) +
+                         " is outside " + Number(limit.min) + ".." + Number(limit.max);
+          }
+          break;
+        }
+      }
     };
     const SimpleRunOutcome outcome = RunSimple(runnable, run);
     out.cancelled = outcome.cancelled;
@@ -187,6 +256,9 @@ VariantOutcome DesignStudy::RunVariant(int k, const VariantRunOptions& options) 
     if (!row.assembled) {
       row.outputs.clear();
       if (!failed) fail("error", "", outcome.failure);
+    } else if (out_of_limits) {
+      row.assembled = false;  // it ran, but outside the limits: the extremes stay
+      row.kind = "limit";
     }
   } catch (const std::bad_alloc&) {
     if (!options.keep_files) RemoveFolder(options.out_dir);
@@ -218,6 +290,13 @@ std::string StudyJson(const DesignStudy& study, const output::StudyTable& table)
     variations.push_back(j);
   }
   ordered_json design = {{"kind", ToString(study.spec().design)}, {"variations", variations}};
+  if (!study.spec().limits.empty()) {
+    ordered_json limits = ordered_json::array();
+    for (const auto& l : study.spec().limits) {
+      limits.push_back({{"output", l.output}, {"min", l.min}, {"max", l.max}});
+    }
+    design["limits"] = limits;
+  }
   if (study.spec().design == Design::kLatinHypercube) {
     design["samples"] = study.spec().samples;
     design["seed"] = study.spec().seed;
@@ -247,7 +326,7 @@ std::string StudyJson(const DesignStudy& study, const output::StudyTable& table)
                     {"status", r.assembled ? "assembled" : "failed"},
                     {"failure", failure},
                     {"max_residual", NumberOrNull(r.max_residual)},
-                    {"outputs", r.assembled ? outputs : ordered_json(nullptr)}});
+                    {"outputs", r.outputs.empty() ? ordered_json(nullptr) : outputs}});
   }
   ordered_json outputs = ordered_json::array();
   for (const auto& o : table.outputs) outputs.push_back(o);

@@ -23,8 +23,22 @@
 
 namespace gesim::run {
 
+// A range an output must stay in for the variant to count as assembled (a Stewart platform's leg
+// limits, say): a variant that leaves it fails with kind "limit" at the first time it does, and
+// keeps its outputs' extremes in the table.
+struct OutputLimit {
+  std::string output;
+  double min = 0.0;
+  double max = 0.0;
+};
+
+// "OUTPUT=MIN:MAX". Throws ArgumentError whose message starts with "limit 'TEXT': " (reason
+// "limit"): no name, not two numbers, MIN above MAX.
+OutputLimit ParseOutputLimit(const std::string& text);
+
 struct StudySpec {
   std::vector<Variation> variations;
+  std::vector<OutputLimit> limits;
   Design design = Design::kGrid;
   int samples = 0;         // Latin hypercube
   std::uint64_t seed = 1;  // Latin hypercube
@@ -54,7 +68,8 @@ class DesignStudy {
   // says whether it may be studied; the caller shows its diagnostics), the names (each a
   // numeric setting or a parameter of the file) and makes the design's variants. Throws
   // ArgumentError (reason "variation") for a name that is neither, a setting that takes a word,
-  // no variation, a synthetic scenario, and what the design's functions throw.
+  // no variation, a synthetic scenario, and what the design's functions throw; (reason "limit")
+  // for a limit on an output the model lacks.
   static DesignStudy Prepare(const std::string& file, const std::string& text,
                              const StudySpec& spec);
 

@@ -134,6 +134,42 @@ TEST(DesignStudy, AVariantsExtremesAreThoseOfItsTrajectory) {
   }
 }
 
+TEST(DesignStudy, AVariantOutsideAnOutputsLimitsFailsWhenItFirstLeavesThem) {
+  // With l = 0.3 the piston x(t) = r cos + sqrt(l^2 - r^2 sin^2) falls from 0.4 at t = 0 to 0.2
+  // at t = 0.5, so the limit piston >= 0.25 is first left where x(t) = 0.25.
+  StudySpec spec;
+  spec.variations = {{"l", 0.3, 0.3, 1}};
+  spec.limits = {ParseOutputLimit("piston=0.25:1")};
+  const DesignStudy study = DesignStudy::Prepare("centred.yaml", kSliderCrank, spec);
+  const VariantOutcome v = study.RunVariant(0, {FreshTestFolder() + "/0", false, nullptr});
+  EXPECT_FALSE(v.row.assembled);
+  EXPECT_EQ(v.row.kind, "limit");
+  EXPECT_EQ(v.row.group, "");
+  ASSERT_EQ(v.row.outputs.size(), 1u);  // the extremes stay
+  EXPECT_NEAR(v.row.outputs[0].min, 0.2, 1e-12);
+  // The closed-form crossing, by bisection on x(t) - 0.25 over [0, 0.5] (x falls there).
+  const auto x = [](double t) {
+    const double a = 2 * std::numbers::pi * t;
+    return kR * std::cos(a) + std::sqrt(0.09 - kR * kR * std::sin(a) * std::sin(a));
+  };
+  double lo = 0.0, hi = 0.5;
+  for (int i = 0; i < 60; ++i) (x((lo + hi) / 2) > 0.25 ? lo : hi) = (lo + hi) / 2;
+  EXPECT_GE(v.row.time, lo);  // the first recorded time past the crossing
+  EXPECT_LT(v.row.time, lo + kStep + 1e-12);
+  EXPECT_NE(v.row.reason.find("piston"), std::string::npos) << v.row.reason;
+
+  spec.limits = {ParseOutputLimit("piston=0.1:0.5")};  // always inside: assembled
+  const VariantOutcome inside = DesignStudy::Prepare("centred.yaml", kSliderCrank, spec)
+                                    .RunVariant(0, {FreshTestFolder() + "/1", false, nullptr});
+  EXPECT_TRUE(inside.row.assembled) << inside.row.reason;
+
+  spec.limits = {{"valve", 0, 1}};
+  EXPECT_THROW(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec), ArgumentError);
+  EXPECT_THROW(ParseOutputLimit("piston=1"), ArgumentError);
+  EXPECT_THROW(ParseOutputLimit("piston=2:1"), ArgumentError);
+  EXPECT_THROW(ParseOutputLimit("=0:1"), ArgumentError);
+}
+
 TEST(DesignStudy, AnIncoherentVariantIsAFailedRow) {
   StudySpec spec;
   spec.variations = {{"tIncr", -0.01, 0.01, 2}};
