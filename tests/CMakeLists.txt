@@ -50,5 +50,6 @@ set_tests_properties(install_test PROPERTIES LABELS install TIMEOUT 300)
 # gesim sweep (docs/design-studies.md): closed forms, a direct run, the designs and threads.
 gesim_add_test(cli_sweep_test SOURCES cli_sweep_test.cc)
 target_compile_definitions(cli_sweep_test PRIVATE GESIM_CLI="$<TARGET_FILE:gesim>"
-                           GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli_sweep_test_tmp")
+                           GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli_sweep_test_tmp"
+                           GESIM_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 add_dependencies(cli_sweep_test gesim)

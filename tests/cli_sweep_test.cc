@@ -260,5 +260,52 @@ TEST_F(CliSweepTest, AnIncoherentOrMissingModelIsRefusedBeforeAnyVariant) {
   EXPECT_NE(r.err.find("absent.yaml"), std::string::npos) << r.err;
 }
 
+TEST_F(CliSweepTest, HelpDescribesTheCommandAndTheToolListsIt) {
+  CliResult r = Gesim({"sweep", "--help"});
+  EXPECT_EQ(r.rc, 0);
+  EXPECT_NE(r.out.find("usage: gesim sweep"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--vary"), std::string::npos);
+  EXPECT_NE(r.out.find("--limit"), std::string::npos);
+  r = Gesim({"--help"});
+  EXPECT_NE(r.out.find("  sweep FILE --vary"), std::string::npos) << r.out;
+  r = Gesim({"swep"});
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("run, sweep, plot"), std::string::npos) << r.err;
+}
+
+// The Stewart workspace example of docs/design-studies.md, run line by line as a user would, so
+// that the page cannot rot; its numbers are checked against the page's.
+TEST_F(CliSweepTest, TheDocumentedStewartWorkspaceExampleRuns) {
+  const std::string page = Slurp(GESIM_DOCS_DIR "/design-studies.md");
+  const std::size_t marker = page.find("<!-- design-studies-doc-test:");
+  ASSERT_NE(marker, std::string::npos) << "docs/design-studies.md lost its example";
+  const std::size_t open = page.find("```sh\n", marker);
+  const std::size_t close = page.find("\n```", open + 6);
+  ASSERT_NE(close, std::string::npos);
+  std::istringstream block(page.substr(open + 6, close - open - 6));
+  int commands = 0;
+  for (std::string line; std::getline(block, line);) {
+    if (line.rfind("$ ", 0) != 0) continue;
+    std::string command = line.substr(2);
+    if (command.rfind("gesim ", 0) == 0) command = Quote(GESIM_CLI) + command.substr(5);
+    const std::string shell =
+        "cd " + Quote(dir_.string()) + " && " + command + " >doc-out.txt 2>doc-err.txt";
+    const int status = std::system(shell.c_str());
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << line << "\n"
+                                                               << Slurp(Path("doc-err.txt"));
+    ++commands;
+  }
+  EXPECT_EQ(commands, 5);
+  EXPECT_NE(Slurp(Path("doc-err.txt")).find("wrote workspace.png"), std::string::npos);
+  const auto rows = Csv(Slurp(Path("workspace/study.csv")));
+  ASSERT_EQ(rows.size(), 64u);  // the header and 9 x 7 variants
+  int failed = 0;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    failed += rows[k][Column(rows[0], "status")] == "failed";
+  }
+  EXPECT_EQ(failed, 28);                                  // as the page says
+  EXPECT_EQ(rows[21][Column(rows[0], "kind")], "limit");  // variant 20: heave 0.1, roll 30
+}
+
 }  // namespace
 }  // namespace gesim::testing
