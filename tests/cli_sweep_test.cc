@@ -211,6 +211,9 @@ TEST_F(CliSweepTest, PlotDrawsALineOrAHeatMapWithTheFailuresMarked) {
   r = Gesim({"plot", "two", "--y", "piston:min", "-o", "map.png"});
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(Slurp(Path("map.png")).substr(1, 3), "PNG");
+  r = Gesim({"plot", "two", "--size", "640x400", "-o", "small.svg"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(Slurp(Path("small.svg")).find("width=\"640\" height=\"400\""), std::string::npos);
   r = Gesim({"plot", "two", "--y", "piston:mean", "-o", "map.svg"});
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.err.find("piston:max"), std::string::npos) << r.err;  // the available columns

@@ -63,6 +63,21 @@ RunInfo ReadRunInfo(const std::filesystem::path& dir) {
   return info;
 }
 
+// --size WxH into `options` (unchanged without it).
+void SetSize(const Args& args, output::PlotOptions* options) {
+  if (!args.Has("size")) return;
+  const std::string size = args.Value("size");
+  const std::size_t x = size.find('x');
+  if (x == std::string::npos) {
+    throw UsageError("gesim plot: --size needs WIDTHxHEIGHT (e.g. 1280x720), not '" + size + "'");
+  }
+  options->width = ParseInt("--size width", size.substr(0, x), 200);
+  options->height = ParseInt("--size height", size.substr(x + 1), 150);
+  if (options->width > 10000 || options->height > 10000) {
+    throw UsageError("gesim plot: --size " + size + " is too large (at most 10000x10000)");
+  }
+}
+
 // DIR/study.csv of 'gesim sweep': one column (--y, default the first output's max) against the
 // varied quantities, a line or a heat map with the failed variants marked.
 int PlotStudy(const std::filesystem::path& csv, const std::vector<std::string>& ys,
@@ -130,6 +145,7 @@ int CommandPlot(const Arguments& arguments) {
   if (!is_file && !std::filesystem::exists(csv, ec) &&
       std::filesystem::is_regular_file(dir / "study.csv", ec)) {
     output::PlotOptions options;
+    SetSize(args, &options);
     options.title = args.Value("title");
     return PlotStudy(dir / "study.csv", args.Values("y"), out, png, options);
   }
@@ -173,18 +189,7 @@ int CommandPlot(const Arguments& arguments) {
   }
 
   output::PlotOptions options;
-  if (args.Has("size")) {
-    const std::string size = args.Value("size");
-    const std::size_t x = size.find('x');
-    if (x == std::string::npos) {
-      throw UsageError("gesim plot: --size needs WIDTHxHEIGHT (e.g. 1280x720), not '" + size + "'");
-    }
-    options.width = ParseInt("--size width", size.substr(0, x), 200);
-    options.height = ParseInt("--size height", size.substr(x + 1), 150);
-    if (options.width > 10000 || options.height > 10000) {
-      throw UsageError("gesim plot: --size " + size + " is too large (at most 10000x10000)");
-    }
-  }
+  SetSize(args, &options);
   options.title = args.Value("title", info.model.empty() ? dir.filename().string() : info.model);
   if (png) {
     output::PlotPng(table, ys, out, options);
