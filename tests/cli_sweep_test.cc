@@ -263,6 +263,29 @@ TEST_F(CliSweepTest, AnIncoherentOrMissingModelIsRefusedBeforeAnyVariant) {
   EXPECT_NE(r.err.find("absent.yaml"), std::string::npos) << r.err;
 }
 
+TEST_F(CliSweepTest, CtrlCStopsBetweenVariantsAndWritesNoTable) {
+  // Long variants (tEnd 50: 10000 steps each) after a few short failed ones, whose lines tell
+  // the script that the study is under way.
+  std::string model = kModel;
+  model.replace(model.find("tEnd: 1"), 7, "tEnd: 50");
+  Write("long.yaml", model);
+  std::filesystem::create_directories(Path("st"));
+  Write("st/study.csv", "an earlier study's table\n");
+  ASSERT_TRUE(std::filesystem::exists(Path("st/study.csv")));
+  const std::string script =
+      "cd " + Quote(dir_.string()) + " && (" + Quote(GESIM_CLI) +
+      " sweep long.yaml --vary l=0.05:0.35:200 --threads 2 --out st 2>err.txt & pid=$!; "
+      "for i in $(seq 600); do grep -q 'variant 0 ' err.txt 2>/dev/null && break; sleep 0.05; "
+      "done; kill -INT $pid; wait $pid; echo $? >rc.txt)";
+  ASSERT_EQ(std::system(script.c_str()), 0);
+  EXPECT_EQ(Slurp(Path("rc.txt")), "1\n") << Slurp(Path("err.txt"));
+  EXPECT_NE(Slurp(Path("err.txt")).find("interrupted"), std::string::npos)
+      << Slurp(Path("err.txt"));
+  EXPECT_FALSE(std::filesystem::exists(Path("st/study.csv")));
+  EXPECT_FALSE(std::filesystem::exists(Path("st/study.json")));
+  EXPECT_FALSE(std::filesystem::exists(Path("st/.running")));
+}
+
 TEST_F(CliSweepTest, HelpDescribesTheCommandAndTheToolListsIt) {
   CliResult r = Gesim({"sweep", "--help"});
   EXPECT_EQ(r.rc, 0);

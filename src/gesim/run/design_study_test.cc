@@ -197,6 +197,24 @@ TEST(DesignStudy, ACancelledStudyWritesNoTableAndLeavesNoStaleOne) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/study.json"));
 }
 
+TEST(DesignStudy, ACancelDuringTheStudyStopsItBetweenVariants) {
+  const DesignStudy study = DesignStudy::Prepare("centred.yaml", kSliderCrank, RodLengths());
+  std::atomic<bool> cancel{false};
+  StudyOptions options;
+  options.out_dir = FreshTestFolder();
+  options.cancel = &cancel;
+  int seen = 0;
+  options.on_variant = [&](int done, int, const output::StudyRow&) {
+    seen = done;
+    if (done == 3) cancel = true;
+  };
+  const StudyOutcome outcome = RunStudy(study, options);
+  EXPECT_TRUE(outcome.cancelled);
+  EXPECT_EQ(seen, 3);  // one thread: nothing ran after the cancel
+  EXPECT_FALSE(std::filesystem::exists(outcome.csv_path));
+  EXPECT_FALSE(std::filesystem::exists(options.out_dir + "/.running"));
+}
+
 TEST(DesignStudy, RefusesNamesThatAreNeitherParametersNorNumericSettings) {
   StudySpec spec;
   spec.variations = {{"q", 0, 1, 2}};
