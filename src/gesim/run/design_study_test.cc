@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
 
@@ -247,10 +248,29 @@ TEST(DesignStudy, JsonRecordsTheDesignAndEachRow) {
   StudyOptions options;
   options.out_dir = FreshTestFolder();
   const StudyOutcome outcome = RunStudy(study, options);
-  const std::string json = ReadFile(outcome.json_path);
-  EXPECT_NE(json.find("\"kind\": \"lhs\""), std::string::npos);
-  EXPECT_NE(json.find("\"seed\": 9"), std::string::npos);
+  const auto json = nlohmann::json::parse(ReadFile(outcome.json_path));
+  EXPECT_EQ(json["design"]["kind"], "lhs");
+  EXPECT_EQ(json["design"]["seed"], 9);
+  EXPECT_EQ(json["design"]["samples"], 4);
+  EXPECT_EQ(json["outputs"], nlohmann::json::array({"piston"}));
+  ASSERT_EQ(json["variants"].size(), 4u);
   EXPECT_EQ(outcome.assembled + outcome.failed, 4);
+  // The same rows as the CSV's table, number for number.
+  for (std::size_t k = 0; k < 4; ++k) {
+    const auto& v = json["variants"][k];
+    const output::StudyRow& row = outcome.table.rows[k];
+    EXPECT_EQ(v["variant"], row.variant);
+    EXPECT_EQ(v["values"]["l"].get<double>(), row.values[0]);
+    EXPECT_EQ(v["status"], row.assembled ? "assembled" : "failed");
+    if (row.assembled) {
+      EXPECT_TRUE(v["failure"].is_null());
+      EXPECT_EQ(v["outputs"]["piston"]["max"].get<double>(), row.outputs[0].max);
+    } else {
+      EXPECT_EQ(v["failure"]["group"], row.group);
+      EXPECT_EQ(v["failure"]["time"].get<double>(), row.time);
+      EXPECT_TRUE(v["outputs"].is_null());
+    }
+  }
 }
 
 }  // namespace
