@@ -91,7 +91,7 @@ int CommandSweep(const Arguments& arguments) {
       .Epilog(
           "examples:\n"
           "  gesim sweep slider-crank.yaml --vary l=0.05:0.3:26 --out study\n"
-          "  gesim sweep stewart.yaml --vary heave=0:0.2:9 --vary roll=0:20:9 --threads 2 "
+          "  gesim sweep stewart.yaml --vary heave_amp=0:0.4:9 --vary roll_amp=0:30:7 --threads 2 "
           "--out workspace\n"
           "  gesim sweep four-bar.yaml --vary L1=0.5:1.5 --vary L3=2:3 --design lhs --samples "
           "50 --seed 7 --out lhs\n"
