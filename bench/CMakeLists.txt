@@ -12,3 +12,6 @@ gesim_add_benchmark(dag_layout_benchmark
 if(TARGET dag_layout_benchmark)
   target_include_directories(dag_layout_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/apps/studio)
 endif()
+# A design study over 1 and 2 threads, and one variant alone (docs/design-studies.md).
+gesim_add_benchmark(design_study_benchmark SOURCES design_study_benchmark.cc
+                    DEPS gesim::run gesim::mechanisms gesim::model)

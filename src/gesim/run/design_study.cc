@@ -194,7 +194,9 @@ VariantOutcome DesignStudy::RunVariant(int k, const VariantRunOptions& options) 
     const tuning::RunnableModel runnable = tuning::RunnableModel::Compile(checked.model, file_);
     SimpleRunOptions run;
     SimpleChoices choices;
-    choices.threads = std::make_pair(1, 1);  // one variant per thread
+    // One variant per thread, and one thread per variant: then the executor's OpenMP nesting
+    // level, a process-wide setting each run sets and restores, cannot change a variant's run.
+    choices.threads = std::make_pair(1, 1);
     run.configuration = SimpleConfiguration(runnable, choices);
     run.out_dir = options.out_dir;
     run.cancel = options.cancel;
