@@ -179,8 +179,9 @@ VariantOutcome DesignStudy::RunVariant(int k, const VariantRunOptions& options) 
   }
   check.adjust = [&](model::Model& m) {
     for (std::size_t i = 0; i < spec_.variations.size(); ++i) {
-      if (is_setting_[i])
+      if (is_setting_[i]) {
         SetNumericSetting(m.settings, spec_.variations[i].name, variant.values[i]);
+      }
     }
   };
   try {
