@@ -353,6 +353,9 @@ StudyOutcome RunStudy(const DesignStudy& study, const StudyOptions& options) {
   outcome.csv_path = (dir / "study.csv").string();
   outcome.json_path = (dir / "study.json").string();
   MakeFolder(options.out_dir);
+  // A folder, device or FIFO where the table goes is refused before any variant runs.
+  RequireWritableFilePath(outcome.csv_path);
+  RequireWritableFilePath(outcome.json_path);
   RemoveEarlierResult(outcome.csv_path);
   RemoveEarlierResult(outcome.json_path);
   RemoveFolder((dir / "variants").string());

@@ -11,6 +11,7 @@
 
 #include "gesim/core/argument_error.h"
 #include "gesim/core/atomic_file.h"
+#include "gesim/core/error.h"
 #include "gesim/output/trajectory_csv.h"
 #include "gesim/tuning/tuning_test_support.h"
 
@@ -214,6 +215,18 @@ TEST(DesignStudy, ACancelDuringTheStudyStopsItBetweenVariants) {
   EXPECT_EQ(seen, 3);  // one thread: nothing ran after the cancel
   EXPECT_FALSE(std::filesystem::exists(outcome.csv_path));
   EXPECT_FALSE(std::filesystem::exists(options.out_dir + "/.running"));
+}
+
+TEST(DesignStudy, AFolderWhereTheTableGoesIsRefusedBeforeAnyVariantRuns) {
+  const DesignStudy study = DesignStudy::Prepare("centred.yaml", kSliderCrank, RodLengths());
+  StudyOptions options;
+  options.out_dir = FreshTestFolder();
+  std::filesystem::create_directories(options.out_dir + "/study.json");
+  int ran = 0;
+  options.on_variant = [&](int, int, const output::StudyRow&) { ++ran; };
+  EXPECT_THROW(RunStudy(study, options), InputError);
+  EXPECT_EQ(ran, 0);
+  EXPECT_TRUE(std::filesystem::is_directory(options.out_dir + "/study.json"));  // the user's
 }
 
 TEST(DesignStudy, RefusesNamesThatAreNeitherParametersNorNumericSettings) {
