@@ -204,6 +204,11 @@ TEST_F(CliSweepTest, PlotDrawsALineOrAHeatMapWithTheFailuresMarked) {
   std::string svg = Slurp(Path("line.svg"));
   EXPECT_NE(svg.find("data-name=\"piston:max\""), std::string::npos);
   EXPECT_NE(svg.find("data-name=\"failed (5)\""), std::string::npos);
+  r = Gesim({"plot", "one", "--y", "piston:min", "--y", "piston:max", "-o", "both.svg"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  svg = Slurp(Path("both.svg"));
+  EXPECT_NE(svg.find("data-name=\"piston:min\""), std::string::npos);
+  EXPECT_NE(svg.find("data-name=\"piston:max\""), std::string::npos);
   ASSERT_EQ(Gesim({"sweep", "crank.yaml", "--vary", "l=0.055:0.205:4", "--vary", "r=0.08:0.12:3",
                    "--out", "two"})
                 .rc,

@@ -78,18 +78,18 @@ void SetSize(const Args& args, output::PlotOptions* options) {
   }
 }
 
-// DIR/study.csv of 'gesim sweep': one column (--y, default the first output's max) against the
-// varied quantities, a line or a heat map with the failed variants marked.
+// DIR/study.csv of 'gesim sweep': columns (--y, default the first output's max) against the
+// varied quantity as lines, or one column over two as a heat map, the failed variants marked.
 int PlotStudy(const std::filesystem::path& csv, const std::vector<std::string>& ys,
               const std::string& out, bool png, output::PlotOptions options) {
   const output::StudyTable table = output::ReadStudyCsv(csv.string());
-  if (ys.size() > 1) throw UsageError("gesim plot: a study's chart draws one --y column");
-  const std::string column =
-      !ys.empty() ? ys.front()
-                  : (table.outputs.empty() ? "max_residual" : table.outputs.front() + ":max");
+  const std::vector<std::string> columns =
+      !ys.empty() ? ys
+                  : std::vector<std::string>{
+                        table.outputs.empty() ? "max_residual" : table.outputs.front() + ":max"};
   output::Chart chart;
   try {
-    chart = output::LayOutStudyChart(table, column, options);
+    chart = output::LayOutStudyChart(table, columns, options);
   } catch (const ArgumentError& e) {
     throw UsageError("gesim plot: " + csv.string() + ": " + e.what());
   }
@@ -98,7 +98,9 @@ int PlotStudy(const std::filesystem::path& csv, const std::vector<std::string>& 
   } else {
     WriteFileAtomically(out, output::RenderSvg(chart));
   }
-  std::fprintf(stderr, "gesim plot: wrote %s (%s of %zu variants)\n", out.c_str(), column.c_str(),
+  std::string names;
+  for (const auto& c : columns) names += (names.empty() ? "" : ", ") + c;
+  std::fprintf(stderr, "gesim plot: wrote %s (%s of %zu variants)\n", out.c_str(), names.c_str(),
                table.rows.size());
   return kExitOk;
 }
@@ -113,9 +115,9 @@ int CommandPlot(const Arguments& arguments) {
       "q:NAME. "
       "Without --y: the positions of every output of the model. DIR may also be the CSV file "
       "itself. A folder of 'gesim sweep' (DIR/study.csv) gives the study's chart instead: --y "
-      "names one of its columns (OUTPUT:min, OUTPUT:max, OUTPUT:final, max_residual; default: "
-      "the first output's max), drawn against the varied quantity (a line) or the two (a heat "
-      "map), failed variants marked.");
+      "names its columns (OUTPUT:min, OUTPUT:max, OUTPUT:final, max_residual; default: the "
+      "first output's max), drawn against the varied quantity (a line each) or, one of them, "
+      "over the two (a heat map), failed variants marked.");
   parser.Option("y", 0, "NAME", "a column to draw", true)
       .Option("output", 'o', "FILE.svg|FILE.png",
               "the chart to write, SVG or PNG by the extension (default: DIR/plot.svg)")

@@ -90,7 +90,7 @@ void AddLegendLabel(Chart& chart, const ChartSeries& s) {
                           false});
 }
 
-Chart LineChart(const StudyTable& table, const std::vector<double>& ys, const std::string& column,
+Chart LineChart(const StudyTable& table, const std::vector<std::string>& columns,
                 PlotOptions options) {
   const std::string& x_name = table.quantities[0];
   std::vector<std::size_t> order(table.rows.size());
@@ -99,15 +99,18 @@ Chart LineChart(const StudyTable& table, const std::vector<double>& ys, const st
     return table.rows[a].values[0] < table.rows[b].values[0];
   });
   TrajectoryTable data;
-  data.names = {x_name, column};
-  data.columns.resize(2);
-  for (std::size_t i : order) {
-    data.columns[0].push_back(table.rows[i].values[0]);
-    data.columns[1].push_back(ys[i]);
+  data.names = {x_name};
+  data.columns.resize(1);
+  for (std::size_t i : order) data.columns[0].push_back(table.rows[i].values[0]);
+  for (const std::string& column : columns) {
+    const std::vector<double> ys = StudyColumn(table, column);
+    data.names.push_back(column);
+    data.columns.emplace_back();
+    for (std::size_t i : order) data.columns.back().push_back(ys[i]);
   }
   options.x_column = x_name;
   options.x_label = x_name;
-  Chart chart = LayOutChart(data, {column}, options);
+  Chart chart = LayOutChart(data, columns, options);
   const auto px = [&](double x) {
     return chart.left +
            (x - chart.x_min) / (chart.x_max - chart.x_min) * (chart.right - chart.left);
@@ -241,7 +244,7 @@ std::vector<double> StudyColumn(const StudyTable& table, const std::string& colu
   return out;
 }
 
-Chart LayOutStudyChart(const StudyTable& table, const std::string& column,
+Chart LayOutStudyChart(const StudyTable& table, const std::vector<std::string>& columns,
                        const PlotOptions& options) {
   if (table.rows.empty()) throw ArgumentError("the study has no variants to plot", "study-plot");
   if (table.quantities.empty() || table.quantities.size() > 2) {
@@ -249,11 +252,24 @@ Chart LayOutStudyChart(const StudyTable& table, const std::string& column,
                             " quantities; a chart shows one (a line) or two (a heat map)",
                         "study-plot");
   }
-  const std::vector<double> values = StudyColumn(table, column);
+  if (columns.empty()) throw ArgumentError("nothing to plot: name a column", "study-plot");
+  if (table.quantities.size() == 2 && columns.size() > 1) {
+    throw ArgumentError("a heat map shows one column, not " + std::to_string(columns.size()),
+                        "study-plot");
+  }
+  for (const auto& column : columns) StudyColumn(table, column);  // names an unknown one
   PlotOptions o = options;
-  if (o.title.empty()) o.title = column;
-  return table.quantities.size() == 1 ? LineChart(table, values, column, o)
-                                      : HeatMap(table, values, column, o);
+  if (o.title.empty()) {
+    for (const auto& column : columns) o.title += (o.title.empty() ? "" : ", ") + column;
+  }
+  return table.quantities.size() == 1
+             ? LineChart(table, columns, o)
+             : HeatMap(table, StudyColumn(table, columns.front()), columns.front(), o);
+}
+
+Chart LayOutStudyChart(const StudyTable& table, const std::string& column,
+                       const PlotOptions& options) {
+  return LayOutStudyChart(table, std::vector<std::string>{column}, options);
 }
 
 }  // namespace gesim::output

@@ -21,9 +21,12 @@ std::vector<std::string> StudyColumns(const StudyTable& table);
 // Throws ArgumentError naming the column and the available ones.
 std::vector<double> StudyColumn(const StudyTable& table, const std::string& column);
 
-// The chart: options.x_column and x_column are ignored (the quantities are the axes); an empty
-// title becomes "COLUMN". Throws ArgumentError when the table has no rows, when it varies
-// neither one nor two quantities, and for an unknown column.
+// The chart of `columns` (a line each against one quantity; exactly one for a heat map):
+// options.x_column and x_label are ignored (the quantities are the axes); an empty title becomes
+// the columns' names. Throws ArgumentError when the table has no rows, when it varies neither
+// one nor two quantities, for no column or more than one on a heat map, and for an unknown one.
+Chart LayOutStudyChart(const StudyTable& table, const std::vector<std::string>& columns,
+                       const PlotOptions& options = {});
 Chart LayOutStudyChart(const StudyTable& table, const std::string& column,
                        const PlotOptions& options = {});
 

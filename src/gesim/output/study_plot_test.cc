@@ -113,6 +113,15 @@ TEST(StudyPlot, AHeatMapCellPerVariantColouredByValueFailedOnesGreyAndCrossed) {
   EXPECT_NE(svg.find("fill=\"#fde725\""), std::string::npos);
 }
 
+TEST(StudyPlot, SeveralColumnsAreSeveralLinesOnOneQuantityButNotOnAHeatMap) {
+  const Chart chart = LayOutStudyChart(Line(), std::vector<std::string>{"y:min", "y:max"});
+  ASSERT_EQ(chart.series.size(), 3u);  // two lines and the failures
+  EXPECT_EQ(chart.series[0].name, "y:min");
+  EXPECT_EQ(chart.series[1].name, "y:max");
+  EXPECT_THROW(LayOutStudyChart(Grid(), std::vector<std::string>{"z:min", "z:max"}), ArgumentError);
+  EXPECT_THROW(LayOutStudyChart(Line(), std::vector<std::string>{}), ArgumentError);
+}
+
 TEST(StudyPlot, RefusesThreeQuantitiesAndAnEmptyStudy) {
   StudyTable t = Grid();
   t.quantities.push_back("c");
