@@ -114,6 +114,25 @@ TEST(DesignStudy, TheTableIsTheSameWhateverTheThreads) {
   EXPECT_EQ(ReadFile(one.out_dir + "/study.json"), ReadFile(three.out_dir + "/study.json"));
 }
 
+TEST(DesignStudy, TheSeamGivesTheThreadedTable) {
+  // What a distributed study does: run each variant by its index, anywhere, in any order, and
+  // gather the rows; the table is RunStudy's.
+  const DesignStudy study = DesignStudy::Prepare("centred.yaml", kSliderCrank, RodLengths());
+  const std::string dir = FreshTestFolder();
+  std::vector<output::StudyRow> rows;
+  for (int k = static_cast<int>(study.variants().size()); k-- > 0;) {
+    rows.push_back(study.RunVariant(k, {dir + "/v" + std::to_string(k), false, nullptr}).row);
+  }
+  StudyOptions options;
+  options.out_dir = dir + "/threads";
+  options.threads = 2;
+  const StudyOutcome threaded = RunStudy(study, options);
+  EXPECT_EQ(output::FormatStudyCsv(MakeStudyTable(study, rows)),
+            output::FormatStudyCsv(threaded.table));
+  WriteStudyTable(study, MakeStudyTable(study, rows), dir);
+  EXPECT_EQ(ReadFile(dir + "/study.json"), ReadFile(threaded.json_path));
+}
+
 TEST(DesignStudy, AVariantsExtremesAreThoseOfItsTrajectory) {
   StudySpec spec;
   spec.variations = {{"l", 0.3, 0.4, 2}, {"tIncr", 0.01, 0.02, 2}};
