@@ -7,9 +7,12 @@
 #include "args.h"
 #include "commands.h"
 #include "exit_codes.h"
+#include "gesim/core/argument_error.h"
 #include "gesim/core/atomic_file.h"
 #include "gesim/core/error.h"
 #include "gesim/output/cairo_plot.h"
+#include "gesim/output/study_plot.h"
+#include "gesim/output/study_table.h"
 #include "gesim/output/svg_plot.h"
 #include "gesim/output/trajectory_csv.h"
 #include "usage_error.h"
@@ -60,6 +63,48 @@ RunInfo ReadRunInfo(const std::filesystem::path& dir) {
   return info;
 }
 
+// --size WxH into `options` (unchanged without it).
+void SetSize(const Args& args, output::PlotOptions* options) {
+  if (!args.Has("size")) return;
+  const std::string size = args.Value("size");
+  const std::size_t x = size.find('x');
+  if (x == std::string::npos) {
+    throw UsageError("gesim plot: --size needs WIDTHxHEIGHT (e.g. 1280x720), not '" + size + "'");
+  }
+  options->width = ParseInt("--size width", size.substr(0, x), 200);
+  options->height = ParseInt("--size height", size.substr(x + 1), 150);
+  if (options->width > 10000 || options->height > 10000) {
+    throw UsageError("gesim plot: --size " + size + " is too large (at most 10000x10000)");
+  }
+}
+
+// DIR/study.csv of 'gesim sweep': columns (--y, default the first output's max) against the
+// varied quantity as lines, or one column over two as a heat map, the failed variants marked.
+int PlotStudy(const std::filesystem::path& csv, const std::vector<std::string>& ys,
+              const std::string& out, bool png, output::PlotOptions options) {
+  const output::StudyTable table = output::ReadStudyCsv(csv.string());
+  const std::vector<std::string> columns =
+      !ys.empty() ? ys
+                  : std::vector<std::string>{
+                        table.outputs.empty() ? "max_residual" : table.outputs.front() + ":max"};
+  output::Chart chart;
+  try {
+    chart = output::LayOutStudyChart(table, columns, options);
+  } catch (const ArgumentError& e) {
+    throw UsageError("gesim plot: " + csv.string() + ": " + e.what());
+  }
+  if (png) {
+    WriteFileAtomically(out, output::RenderPng(chart));
+  } else {
+    WriteFileAtomically(out, output::RenderSvg(chart));
+  }
+  std::string names;
+  for (const auto& c : columns) names += (names.empty() ? "" : ", ") + c;
+  std::fprintf(stderr, "gesim plot: wrote %s (%s of %zu variants)\n", out.c_str(), names.c_str(),
+               table.rows.size());
+  return kExitOk;
+}
+
 }  // namespace
 
 int CommandPlot(const Arguments& arguments) {
@@ -69,7 +114,10 @@ int CommandPlot(const Arguments& arguments) {
       "or PNG chart. NAME is a column (q:B.x, v:leg1_length, a:B.x) or a bare name, meaning "
       "q:NAME. "
       "Without --y: the positions of every output of the model. DIR may also be the CSV file "
-      "itself.");
+      "itself. A folder of 'gesim sweep' (DIR/study.csv) gives the study's chart instead: --y "
+      "names its columns (OUTPUT:min, OUTPUT:max, OUTPUT:final, max_residual; default: the "
+      "first output's max), drawn against the varied quantity (a line each) or, one of them, "
+      "over the two (a heat map), failed variants marked.");
   parser.Option("y", 0, "NAME", "a column to draw", true)
       .Option("output", 'o', "FILE.svg|FILE.png",
               "the chart to write, SVG or PNG by the extension (default: DIR/plot.svg)")
@@ -96,6 +144,13 @@ int CommandPlot(const Arguments& arguments) {
     throw UsageError("gesim plot: -o " + out + ": name the chart FILE.svg or FILE.png");
   }
   RequireWritableFilePath(out);  // a device or FIFO is refused before the chart is drawn
+  if (!is_file && !std::filesystem::exists(csv, ec) &&
+      std::filesystem::is_regular_file(dir / "study.csv", ec)) {
+    output::PlotOptions options;
+    SetSize(args, &options);
+    options.title = args.Value("title");
+    return PlotStudy(dir / "study.csv", args.Values("y"), out, png, options);
+  }
   if (!std::filesystem::is_regular_file(csv, ec)) {
     throw InputError(csv.string() + ": no trajectory here; run 'gesim run MODEL --out " +
                      dir.string() + "' first");
@@ -136,18 +191,7 @@ int CommandPlot(const Arguments& arguments) {
   }
 
   output::PlotOptions options;
-  if (args.Has("size")) {
-    const std::string size = args.Value("size");
-    const std::size_t x = size.find('x');
-    if (x == std::string::npos) {
-      throw UsageError("gesim plot: --size needs WIDTHxHEIGHT (e.g. 1280x720), not '" + size + "'");
-    }
-    options.width = ParseInt("--size width", size.substr(0, x), 200);
-    options.height = ParseInt("--size height", size.substr(x + 1), 150);
-    if (options.width > 10000 || options.height > 10000) {
-      throw UsageError("gesim plot: --size " + size + " is too large (at most 10000x10000)");
-    }
-  }
+  SetSize(args, &options);
   options.title = args.Value("title", info.model.empty() ? dir.filename().string() : info.model);
   if (png) {
     output::PlotPng(table, ys, out, options);
