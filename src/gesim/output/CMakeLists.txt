@@ -6,6 +6,7 @@ gesim_add_library(output
                   SOURCES trajectory_table.cc trajectory_csv.cc trajectory_recorder.cc
                           run_statistics.cc run_summary.cc progress.cc nice_ticks.cc chart.cc
                           svg_plot.cc plot_font.cc cairo_plot.cc trajectory_positions.cc
+                          assembled_positions.cc
                   DEPS gesim::kinematics gesim::core nlohmann_json::nlohmann_json
                   PRIVATE_DEPS PkgConfig::CAIRO)
 target_compile_definitions(gesim_output PRIVATE GESIM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
@@ -15,6 +16,7 @@ gesim_add_test(output_test
                        run_statistics_test.cc run_summary_test.cc nice_ticks_test.cc
                        chart_test.cc svg_plot_test.cc plot_font_test.cc cairo_plot_test.cc
                        progress_test.cc trajectory_positions_test.cc
+                       assembled_positions_test.cc
                DEPS gesim::output nlohmann_json::nlohmann_json PkgConfig::CAIRO)
 # Its own binary: gesim_allocation_counter replaces the global operator new.
 gesim_add_test(output_allocation_test SOURCES output_allocation_test.cc
