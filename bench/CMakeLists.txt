@@ -12,3 +12,9 @@ gesim_add_benchmark(dag_layout_benchmark
 if(TARGET dag_layout_benchmark)
   target_include_directories(dag_layout_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/apps/studio)
 endif()
+# One frame of the studio's mechanism view with 10 000 points and links (QPainter into an
+# offscreen QImage); only when the studio is built (Qt 6).
+if(TARGET gesim_studio_widgets)
+  gesim_add_benchmark(mechanism_view_benchmark SOURCES mechanism_view_benchmark.cc
+                      DEPS gesim_studio_widgets)
+endif()

@@ -24,6 +24,13 @@ target_link_libraries(gesim_studio_widgets PUBLIC Qt6::Charts gesim::store gesim
 # Editing actions, element selection and the view-state file (docs/studio.md, "Editing actions").
 target_sources(gesim_studio_widgets PRIVATE model_actions.cc element_text.cc element_dialog.cc
                                             view_state.cc)
+# The mechanism view and its animation (docs/studio.md, "Mechanism view"): QPainter through our
+# own camera, so it renders under the offscreen platform; charts export as SVG through Qt Svg.
+find_package(Qt6 REQUIRED COMPONENTS Svg)
+target_sources(gesim_studio_widgets PRIVATE camera.cc mechanism_scene.cc mechanism_painter.cc
+                                            mechanism_view.cc animation_controller.cc
+                                            mechanism_panel.cc chart_export.cc)
+target_link_libraries(gesim_studio_widgets PUBLIC Qt6::Svg)
 # Execution: runs on a worker thread through the run facade (docs/studio.md, "Execution").
 target_sources(gesim_studio_widgets PRIVATE run_worker.cc execution_panel.cc)
 target_link_libraries(gesim_studio_widgets PUBLIC gesim::run gesim::tuning)
@@ -48,8 +55,15 @@ gesim_add_test(studio_test
                        model_actions_test.cc element_text_test.cc edit_actions_test.cc
                        view_state_test.cc element_selection_test.cc
                        execution_panel_test.cc
+                       mechanism_view_test.cc animation_test.cc chart_export_test.cc
                DEPS gesim_studio_widgets
                LABELS display)
+# The camera is plain C++: its test needs neither Qt nor a display.
+gesim_add_test(studio_camera_test SOURCES camera_test.cc camera.cc)
+if(TARGET studio_camera_test)
+  target_include_directories(studio_camera_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
+
 if(TARGET studio_test)
   # The results browser's tests fill a real database by running the tuning module.
   target_link_libraries(studio_test PRIVATE gesim::tuning)

@@ -16,10 +16,13 @@
 #include <QVBoxLayout>
 #include <exception>
 
+#include "animation_controller.h"
 #include "element_dialog.h"
 #include "execution_panel.h"
 #include "graph_view.h"
 #include "group_tree.h"
+#include "mechanism_panel.h"
+#include "mechanism_view.h"
 #include "messages_panel.h"
 #include "new_model.h"
 #include "results_browser.h"
@@ -34,6 +37,7 @@ MainWindow::MainWindow(QWidget* parent)
       group_tree_(new GroupTree),
       scripts_form_(new ScriptsForm(&document_)),
       graph_view_(new GraphView),
+      mechanism_(new MechanismPanel),
       messages_(new MessagesPanel),
       work_area_(new QTabWidget),
       results_browser_(new ResultsBrowser),
@@ -49,7 +53,14 @@ MainWindow::MainWindow(QWidget* parent)
   auto* top = new QSplitter(Qt::Horizontal);
   top->setObjectName("topSplitter");  // named: the view-state file keeps its sizes
   top->addWidget(work_area_);
-  top->addWidget(graph_view_);
+  // The DAG and the mechanism side by side (one splitter, so the top one keeps its two sizes).
+  auto* views = new QSplitter(Qt::Horizontal);
+  views->setObjectName("viewSplitter");
+  views->addWidget(graph_view_);
+  views->addWidget(mechanism_);
+  views->setStretchFactor(0, 2);
+  views->setStretchFactor(1, 3);
+  top->addWidget(views);
   top->setStretchFactor(0, 2);
   top->setStretchFactor(1, 3);
   auto* main = new QSplitter(Qt::Vertical);
@@ -103,6 +114,23 @@ MainWindow::MainWindow(QWidget* parent)
     work_area_->setCurrentWidget(group_tree_);
     group_tree_->SelectElement(element);
   });
+  // The mechanism view selects like a message does: the element itself, then its group.
+  connect(mechanism_->view(), &MechanismView::ElementSelected, this,
+          [this](const QString& element) {
+            work_area_->setCurrentWidget(group_tree_);
+            group_tree_->SelectElement(element);
+          });
+  connect(group_tree_, &QTreeWidget::itemSelectionChanged, this, [this] {
+    const std::optional<ElementRef> element = group_tree_->SelectedElement();
+    mechanism_->view()->Highlight(element ? QString::fromStdString(element->name) : QString());
+  });
+  connect(mechanism_, &MechanismPanel::Message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 10000); });
+  // The animation's time is the trajectory chart's cursor, and a click on the chart sets it.
+  connect(mechanism_, &MechanismPanel::TimeChanged, results_browser_,
+          &ResultsBrowser::SetTrajectoryCursor);
+  connect(results_browser_, &ResultsBrowser::TrajectoryTimeClicked, this,
+          [this](double t) { mechanism_->animation()->SetTime(t); });
   connect(scripts_form_, &ScriptsForm::Problem, this,
           [this](const QString& m) { statusBar()->showMessage(m, 8000); });
   connect(&document_, &Document::changed, this, &MainWindow::DocumentChanged);
@@ -175,7 +203,7 @@ void MainWindow::BuildActions() {
     const QString path = save_path_question_();
     if (!path.isEmpty()) SaveAs(path);
   });
-  connect(check_, &QAction::triggered, this, &MainWindow::Check);
+  connect(check_, &QAction::triggered, this, &MainWindow::CheckAndAssemble);
   connect(execute_, &QAction::triggered, this, &MainWindow::Execute);
 }
 
@@ -194,6 +222,7 @@ bool MainWindow::NewModel(const QString& choice) {
   try {
     document_.Reset(MakeNewModel(choice), choice != kEmptyChoice);
     graph_view_->SetNodePositions({});
+    mechanism_->ShowModel(document_.model(), true);
   } catch (const std::exception& e) {
     ShowError(QString::fromStdString(e.what()));
     return false;
@@ -212,6 +241,7 @@ bool MainWindow::OpenFile(const QString& path) {
   ViewState view;
   if (!LoadViewState(path, &view, &error)) statusBar()->showMessage(error, 15000);
   ApplyViewState(view, this, graph_view_);
+  mechanism_->ShowModel(document_.model(), true);
   return true;
 }
 
@@ -262,12 +292,20 @@ void MainWindow::Check() {
                                  : tr("incoherent: %1 error(s)").arg(errors));
 }
 
+void MainWindow::CheckAndAssemble() {
+  Check();
+  if (!last_check_.coherent() || document_.model().is_synthetic()) return;
+  QString error;
+  if (!mechanism_->ShowAssembled(&error)) statusBar()->showMessage(error, 15000);
+}
+
 void MainWindow::DocumentChanged() {
   setWindowTitle(document_.DisplayName() + QStringLiteral("[*] \u2014 gesim-studio"));
   setWindowModified(document_.modified());
   save_->setEnabled(true);
   group_tree_->ShowModel(document_.model());
   graph_view_->ShowModel(document_.model());
+  mechanism_->ShowModel(document_.model());
   Check();
 }
 
@@ -286,8 +324,11 @@ void MainWindow::ShowResults(const QString& database_path, const QString& out_di
   const QString trajectory = QDir(out_dir).filePath(QStringLiteral("trajectory.csv"));
   if (!out_dir.isEmpty() && QFileInfo::exists(trajectory)) {
     if (!results_browser_->ShowTrajectory(trajectory, &error)) ShowError(error);
+    // The mechanism view animates the same file (a synthetic scenario writes none).
+    if (!mechanism_->LoadTrajectory(trajectory, &error)) ShowError(error);
   } else if (!out_dir.isEmpty()) {
     results_browser_->ClearTrajectory();  // an earlier run's trajectory is not this run's
+    mechanism_->ClearTrajectory();
   }
   work_area_->setCurrentWidget(results_browser_);
 }
@@ -328,6 +369,7 @@ bool MainWindow::DeleteModel() {
   QFile::remove(ViewStatePath(path));
   document_.Reset(MakeNewModel(kEmptyChoice), false);
   graph_view_->SetNodePositions({});
+  mechanism_->ShowModel(document_.model(), true);
   statusBar()->showMessage(tr("Deleted %1").arg(path), 8000);
   return true;
 }

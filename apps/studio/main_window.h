@@ -1,9 +1,10 @@
 // The main window of gesim-studio: the toolbar (New, Open, Save, Save As, Undo, Redo, Check,
 // Execute, Add, Remove, Delete model), the work area (groups with their elements; scripts and
-// config; scenario; results), the graph view, the Messages panel and the Execution dock, all
-// showing one Document. The coherence check runs after every change; Execute is enabled only while
-// the model is coherent and nothing runs: it runs a copy of the model on a worker thread in the
-// Execution dock (execution_panel.h), whose finished runs open in the Results tab.
+// config; scenario; results), the graph view with the mechanism view beside it, the Messages
+// panel and the Execution dock, all showing one Document. The coherence check runs after every
+// change; Execute is enabled only while the model is coherent and nothing runs: it runs a copy of
+// the model on a worker thread in the Execution dock (execution_panel.h), whose finished runs open
+// in the Results tab.
 #ifndef GESIM_APPS_STUDIO_MAIN_WINDOW_H_
 #define GESIM_APPS_STUDIO_MAIN_WINDOW_H_
 
@@ -25,6 +26,7 @@ namespace gesim::studio {
 class ExecutionPanel;
 class GraphView;
 class GroupTree;
+class MechanismPanel;
 class MessagesPanel;
 class ResultsBrowser;
 class ScriptsForm;
@@ -47,6 +49,7 @@ class MainWindow : public QMainWindow {
   Document* document() { return &document_; }
   GroupTree* group_tree() { return group_tree_; }
   GraphView* graph_view() { return graph_view_; }
+  MechanismPanel* mechanism() { return mechanism_; }
   MessagesPanel* messages() { return messages_; }
   ScriptsForm* scripts_form() { return scripts_form_; }
   ResultsBrowser* results_browser() { return results_browser_; }
@@ -66,6 +69,9 @@ class MainWindow : public QMainWindow {
   bool SaveAs(const QString& path);
   bool MaybeDiscard();  // true when the document may go (clean, saved, or discarded)
   void Check();         // runs the coherence check now and shows it
+  // The Check action: the coherence check, then, when coherent, the mechanism view shows the
+  // assembled configuration at t = 0.
+  void CheckAndAssemble();
   // Runs the model in the Execution panel's mode on a worker thread (a copy of the model); a
   // never-saved model is saved first (the save path question). False when nothing started.
   bool Execute();
@@ -96,6 +102,7 @@ class MainWindow : public QMainWindow {
   GroupTree* group_tree_;
   ScriptsForm* scripts_form_;
   GraphView* graph_view_;
+  MechanismPanel* mechanism_;
   MessagesPanel* messages_;
   QTabWidget* work_area_;
   ExecutionPanel* execution_ = nullptr;

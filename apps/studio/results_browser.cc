@@ -6,11 +6,13 @@
 #include <QComboBox>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QGraphicsLineItem>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QLabel>
 #include <QListWidget>
+#include <QMouseEvent>
 #include <QPushButton>
 #include <QSortFilterProxyModel>
 #include <QSplitter>
@@ -19,6 +21,7 @@
 #include <QVBoxLayout>
 #include <exception>
 
+#include "chart_export.h"
 #include "csv_export.h"
 #include "gesim/output/trajectory_csv.h"
 #include "results_table_model.h"
@@ -108,6 +111,11 @@ ResultsBrowser::ResultsBrowser(QWidget* parent)
   filters->addWidget(scenario_filter_, 2);
   filters->addWidget(refresh);
   filters->addWidget(export_button);
+  auto* chart_button = new QPushButton(tr("Save chart\u2026"));
+  chart_button->setObjectName("saveChart");
+  chart_button->setToolTip(
+      tr("Save the timing or trajectory chart shown as PNG or SVG (by the file name's suffix)"));
+  filters->addWidget(chart_button);
 
   auto* runs = new QSplitter(Qt::Vertical);
   runs->addWidget(MakeView(Table::kRuns, "runsTable"));
@@ -146,6 +154,17 @@ ResultsBrowser::ResultsBrowser(QWidget* parent)
                                         tr("CSV files (*.csv)"));
   };
   connect(refresh, &QPushButton::clicked, this, &ResultsBrowser::Refresh);
+  connect(chart_button, &QPushButton::clicked, this, [this] {
+    QChart* chart = tabs_->currentWidget() == timing_view_ ? timing_chart() : trajectory_chart();
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Save chart"), QString(), tr("PNG images (*.png);;SVG drawings (*.svg)"));
+    if (path.isEmpty()) return;
+    QString error;
+    const QSize size =
+        (tabs_->currentWidget() == timing_view_ ? timing_view_ : trajectory_view_)->size();
+    if (!SaveChartAs(chart, path, size * 2, &error)) emit Message(error);
+  });
+  trajectory_view_->viewport()->installEventFilter(this);
   connect(export_button, &QPushButton::clicked, this, [this] { ExportTableAsked(CurrentTable()); });
   auto filter_changed = [this] { Reload(); };
   connect(model_filter_, &QComboBox::currentIndexChanged, this, filter_changed);
@@ -448,6 +467,62 @@ void ResultsBrowser::UpdateTrajectoryChart() {
                             ? tr("no trajectory")
                             : file.dir().dirName() + QStringLiteral("/") + file.fileName();
   ReplaceChart(trajectory_view_, BuildTrajectoryChart(trajectory_, trajectory_columns(), title));
+  cursor_item_ = nullptr;  // deleted with the old chart
+  DrawCursor();
+}
+
+void ResultsBrowser::SetTrajectoryCursor(double t) {
+  cursor_ = t;
+  DrawCursor();
+}
+
+void ResultsBrowser::DrawCursor() {
+  QChart* chart = trajectory_view_->chart();
+  // A line item over the plot, not a series: the chart's series stay the trajectory's columns.
+  if (cursor_item_ == nullptr) {
+    cursor_item_ = new QGraphicsLineItem(chart);
+    cursor_item_->setPen(QPen(QColor(255, 140, 0), 1.5));
+    cursor_item_->setZValue(10);
+    connect(chart, &QChart::plotAreaChanged, this, [this] { DrawCursor(); });
+  }
+  const auto x_axes = chart->axes(Qt::Horizontal);
+  if (!cursor_ || trajectory_.rows() == 0 || x_axes.isEmpty()) {
+    cursor_item_->hide();
+    return;
+  }
+  const QRectF plot = chart->plotArea();
+  const double x = chart->mapToPosition(QPointF(*cursor_, 0.0)).x();
+  cursor_item_->setLine(x, plot.top(), x, plot.bottom());
+  cursor_item_->setVisible(plot.left() <= x && x <= plot.right());
+}
+
+std::optional<double> ResultsBrowser::CursorX() const {
+  if (cursor_item_ == nullptr || !cursor_item_->isVisible()) return std::nullopt;
+  return cursor_item_->line().x1();
+}
+
+bool ResultsBrowser::ClickTrajectoryChart(QPointF pixel) {
+  QChart* chart = trajectory_view_->chart();
+  if (trajectory_.rows() == 0) return false;
+  const QPointF in_chart = chart->mapFromScene(trajectory_view_->mapToScene(pixel.toPoint()));
+  if (!chart->plotArea().contains(in_chart)) return false;
+  const QPointF value = chart->mapToValue(in_chart);
+  emit TrajectoryTimeClicked(value.x());
+  return true;
+}
+
+bool ResultsBrowser::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == trajectory_view_->viewport() && event->type() == QEvent::MouseButtonPress) {
+    const auto* mouse = static_cast<QMouseEvent*>(event);
+    if (mouse->button() == Qt::LeftButton && ClickTrajectoryChart(mouse->position())) return true;
+  }
+  return QWidget::eventFilter(watched, event);
+}
+
+bool ResultsBrowser::SaveChartAs(QChart* chart, const QString& path, QSize size, QString* error) {
+  if (!SaveChart(chart, path, size, error)) return false;
+  emit Message(tr("Saved %1 (%2 x %3)").arg(path).arg(size.width()).arg(size.height()));
+  return true;
 }
 
 void ResultsBrowser::ReplaceChart(QChartView* view, QChart* chart) {

@@ -7,6 +7,8 @@
 #ifndef GESIM_APPS_STUDIO_RESULTS_BROWSER_H_
 #define GESIM_APPS_STUDIO_RESULTS_BROWSER_H_
 
+#include <QPointF>
+#include <QSize>
 #include <QString>
 #include <QStringList>
 #include <QWidget>
@@ -24,6 +26,7 @@ class QChart;
 class QChartView;
 class QComboBox;
 class QLabel;
+class QGraphicsLineItem;
 class QListWidget;
 class QSortFilterProxyModel;
 class QTabWidget;
@@ -75,6 +78,19 @@ class ResultsBrowser : public QWidget {
   QChart* trajectory_chart() const;
   QTabWidget* tabs() const { return tabs_; }
 
+  // The animation's time as a vertical line on the trajectory chart (kept through redraws);
+  // nullopt when none is drawn. Clicking the chart emits TrajectoryTimeClicked with its time.
+  void SetTrajectoryCursor(double t);
+  std::optional<double> trajectory_cursor() const { return cursor_; }
+  // The cursor's x in the chart's coordinates when drawn (tests); nullopt when hidden.
+  std::optional<double> CursorX() const;
+  // What a click at `pixel` of the trajectory chart's view does (tests); false off the plot.
+  bool ClickTrajectoryChart(QPointF pixel);
+  QChartView* trajectory_view() const { return trajectory_view_; }
+
+  // Saves the timing or trajectory chart as PNG or SVG (chart_export.h) of `size` pixels.
+  bool SaveChartAs(QChart* chart, const QString& path, QSize size, QString* error);
+
   void set_export_path_question(ExportPathQuestion ask) { export_path_question_ = std::move(ask); }
   // Writes the table as shown to `path` (csv_export.h). False with `error` set on failure.
   bool ExportTable(Table which, const QString& path, QString* error);
@@ -84,6 +100,10 @@ class ResultsBrowser : public QWidget {
  signals:
   // A line for the status bar: what was opened or exported, or what went wrong.
   void Message(const QString& text);
+  void TrajectoryTimeClicked(double t);
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   struct TableParts {
@@ -97,6 +117,7 @@ class ResultsBrowser : public QWidget {
   void ShowGroupTimings();
   void UpdateTimingChart();
   void UpdateTrajectoryChart();
+  void DrawCursor();
   Table CurrentTable() const;
   const RunRow* CurrentRunRow() const;
   static void ReplaceChart(QChartView* view, QChart* chart);
@@ -116,6 +137,8 @@ class ResultsBrowser : public QWidget {
   QChartView* trajectory_view_;
   QListWidget* trajectory_columns_;
   ExportPathQuestion export_path_question_;
+  std::optional<double> cursor_;
+  QGraphicsLineItem* cursor_item_ = nullptr;  // owned by the trajectory chart
 };
 
 }  // namespace gesim::studio
