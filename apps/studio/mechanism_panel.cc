@@ -7,10 +7,11 @@
 #include <QHBoxLayout>
 #include <QInputDialog>
 #include <QLabel>
-#include <QPushButton>
 #include <QRegularExpression>
 #include <QSignalBlocker>
 #include <QSlider>
+#include <QToolBar>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <exception>
 
@@ -22,11 +23,12 @@
 namespace gesim::studio {
 namespace {
 
-QPushButton* Button(const QString& text, const char* name, const QString& tip) {
-  auto* b = new QPushButton(text);
+// Tool buttons, narrow: the dock shares the window's width with the work area and the graph.
+QToolButton* Button(const QString& text, const char* name, const QString& tip) {
+  auto* b = new QToolButton;
+  b->setText(text);
   b->setObjectName(name);
   b->setToolTip(tip);
-  b->setAutoDefault(false);
   return b;
 }
 
@@ -61,9 +63,11 @@ MechanismPanel::MechanismPanel(QWidget* parent)
       speed_(new QComboBox),
       trace_(new QCheckBox(tr("Trace"))) {
   setObjectName("mechanismPanel");
-  auto* tools = new QHBoxLayout;
+  // A tool bar: when the dock is narrow, the buttons that do not fit go to its extension menu.
+  auto* tools = new QToolBar;
+  tools->setObjectName("mechanismTools");
   auto* fit = Button(tr("Fit"), "fitButton", tr("Frame the whole mechanism"));
-  connect(fit, &QPushButton::clicked, view_, &MechanismView::FitView);
+  connect(fit, &QToolButton::clicked, view_, &MechanismView::FitView);
   tools->addWidget(fit);
   const std::pair<const char*, StandardView> views[] = {{"Front", StandardView::kFront},
                                                         {"Top", StandardView::kTop},
@@ -71,7 +75,7 @@ MechanismPanel::MechanismPanel(QWidget* parent)
                                                         {"Iso", StandardView::kIso}};
   for (const auto& [label, which] : views) {
     auto* b = Button(tr(label), label, tr("Look along the axes: %1 view").arg(tr(label)));
-    connect(b, &QPushButton::clicked, this, [this, which] { view_->SetView(which); });
+    connect(b, &QToolButton::clicked, this, [this, which] { view_->SetView(which); });
     tools->addWidget(b);
   }
   trace_->setObjectName("traceBox");
@@ -88,10 +92,12 @@ MechanismPanel::MechanismPanel(QWidget* parent)
     if (trace_->isChecked()) SetTraced(name, true);
   });
   tools->addWidget(trace_);
-  tools->addStretch(1);
+  auto* spacer = new QWidget;
+  spacer->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+  tools->addWidget(spacer);
   auto* open = Button(tr("Trajectory\u2026"), "openTrajectoryButton",
                       tr("Animate a trajectory.csv written by gesim run"));
-  connect(open, &QPushButton::clicked, this, [this] {
+  connect(open, &QToolButton::clicked, this, [this] {
     const QString path = path_question_(QStringLiteral("csv"));
     QString error;
     if (!path.isEmpty() && !LoadTrajectory(path, &error)) emit Message(error);
@@ -113,7 +119,7 @@ MechanismPanel::MechanismPanel(QWidget* parent)
     }
     return true;
   };
-  connect(png, &QPushButton::clicked, this, [this, ask_size] {
+  connect(png, &QToolButton::clicked, this, [this, ask_size] {
     const QString path = path_question_(QStringLiteral("png"));
     QSize size;
     QString error;
@@ -123,7 +129,7 @@ MechanismPanel::MechanismPanel(QWidget* parent)
   tools->addWidget(png);
   auto* frames = Button(tr("Frames\u2026"), "exportFramesButton",
                         tr("Save the animation as a PNG frame sequence in a folder"));
-  connect(frames, &QPushButton::clicked, this, [this, ask_size] {
+  connect(frames, &QToolButton::clicked, this, [this, ask_size] {
     const QString folder = path_question_(QStringLiteral("folder"));
     QSize size;
     QString error;
@@ -137,9 +143,9 @@ MechanismPanel::MechanismPanel(QWidget* parent)
   auto* bar = new QHBoxLayout;
   auto* back = Button(tr("\u25c0|"), "stepBackButton", tr("The previous recorded step"));
   auto* forward = Button(tr("|\u25b6"), "stepForwardButton", tr("The next recorded step"));
-  connect(back, &QPushButton::clicked, animation_, &AnimationController::StepBack);
-  connect(forward, &QPushButton::clicked, animation_, &AnimationController::StepForward);
-  connect(play_, &QPushButton::clicked, this, [this] {
+  connect(back, &QToolButton::clicked, animation_, &AnimationController::StepBack);
+  connect(forward, &QToolButton::clicked, animation_, &AnimationController::StepForward);
+  connect(play_, &QToolButton::clicked, this, [this] {
     if (animation_->playing()) {
       animation_->Pause();
     } else {
@@ -159,7 +165,7 @@ MechanismPanel::MechanismPanel(QWidget* parent)
   connect(slider_, &QSlider::valueChanged, animation_, &AnimationController::SetRow);
   connect(animation_, &AnimationController::TimeChanged, this, &MechanismPanel::ShowTime);
   time_label_->setObjectName("timeLabel");
-  time_label_->setMinimumWidth(90);
+  time_label_->setMinimumWidth(70);
   bar->addWidget(play_);
   bar->addWidget(back);
   bar->addWidget(forward);
@@ -169,7 +175,7 @@ MechanismPanel::MechanismPanel(QWidget* parent)
 
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
-  layout->addLayout(tools);
+  layout->addWidget(tools);
   layout->addWidget(view_, 1);
   layout->addLayout(bar);
 

@@ -21,7 +21,7 @@
 class QCheckBox;
 class QComboBox;
 class QLabel;
-class QPushButton;
+class QToolButton;
 class QSlider;
 
 namespace gesim::studio {
@@ -76,7 +76,7 @@ class MechanismPanel : public QWidget {
 
   MechanismView* view_;
   AnimationController* animation_;
-  QPushButton* play_;
+  QToolButton* play_;
   QSlider* slider_;
   QLabel* time_label_;
   QComboBox* speed_;
