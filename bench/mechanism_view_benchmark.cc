@@ -39,10 +39,7 @@ model::Model HelixChain(int n) {
   m.dimension = 3;
   for (int i = 0; i < n; ++i) {
     const double a = 0.01 * i;
-    m.points.push_back({"P" + std::to_string(i),
-                        {std::cos(a), std::sin(a), 1e-4 * i},
-                        false,
-                        {}});
+    m.points.push_back({"P" + std::to_string(i), {std::cos(a), std::sin(a), 1e-4 * i}, false, {}});
   }
   for (int i = 0; i < n; ++i) {
     model::Constraint c;

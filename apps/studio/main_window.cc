@@ -63,6 +63,9 @@ MainWindow::MainWindow(QWidget* parent)
   top->addWidget(views);
   top->setStretchFactor(0, 2);
   top->setStretchFactor(1, 3);
+  // The first layout (the view-state file keeps the user's): the mechanism gets the most room.
+  top->setSizes({440, 840});
+  views->setSizes({320, 520});
   auto* main = new QSplitter(Qt::Vertical);
   main->setObjectName("mainSplitter");
   main->addWidget(top);

@@ -1,5 +1,6 @@
 #include "mechanism_painter.h"
 
+#include <QImage>
 #include <QLineF>
 #include <QPainter>
 #include <QPainterPath>
@@ -131,7 +132,7 @@ void PaintMechanism(QPainter* painter, const MechanismScene& scene,
       const QColor colour = GroupColour(b - 1);
       switch (static_cast<Style>(k)) {
         case Style::kLink:
-          painter->setPen(QPen(colour, 3.0, Qt::SolidLine, Qt::RoundCap));
+          painter->setPen(QPen(colour, 3.0, Qt::SolidLine, Qt::SquareCap));
           break;
         case Style::kAttachment:
           painter->setPen(QPen(colour.lighter(130), 1.5));
@@ -193,16 +194,40 @@ void PaintMechanism(QPainter* painter, const MechanismScene& scene,
   std::vector<std::vector<int>> by_group(static_cast<std::size_t>(n_groups));
   const int n_drawn = std::min(n_points, static_cast<int>(scene.points.size()));
   for (int i = 0; i < n_drawn; ++i) by_group[bucket_of(scene.points[i].group)].push_back(i);
+  // Each group's disc and square drawn once into a sprite and copied to every point: a blit is
+  // far cheaper than an antialiased ellipse (10 000 points in a frame, bench/).
+  const qreal ratio = painter->device() != nullptr ? painter->device()->devicePixelRatioF() : 1.0;
+  const int half = kPointRadius + 1;  // sprite: (2 half + 1)^2 pixels, the point at its centre
+  auto sprite = [&](const QColor& colour, bool square) {
+    const int side = 2 * half + 1;
+    QImage image(QSize(side, side) * ratio, QImage::Format_ARGB32_Premultiplied);
+    image.setDevicePixelRatio(ratio);
+    image.fill(Qt::transparent);
+    QPainter p(&image);
+    p.setRenderHint(QPainter::Antialiasing, true);
+    p.setPen(QPen(colour.darker(150), 1.0));
+    p.setBrush(colour);
+    const QPointF c(half + 0.5, half + 0.5);
+    if (square) {
+      p.drawRect(QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r));
+    } else {
+      p.drawEllipse(c, r, r);
+    }
+    return image;
+  };
   for (int b = 0; b < n_groups; ++b) {
+    const std::vector<int>& members = by_group[static_cast<std::size_t>(b)];
+    if (members.empty()) continue;
     const QColor colour = GroupColour(b - 1);
-    painter->setPen(QPen(colour.darker(150), 1.0));
-    painter->setBrush(colour);
-    for (int i : by_group[static_cast<std::size_t>(b)]) {
-      if (scene.points[i].fixed) {
-        painter->drawRect(QRectF(px[i].x() - r, px[i].y() - r, 2 * r, 2 * r));
-      } else {
-        painter->drawEllipse(px[i], r, r);
-      }
+    QImage disc, square;
+    for (int i : members) {
+      const bool fixed = scene.points[i].fixed;
+      QImage& image = fixed ? square : disc;
+      if (image.isNull()) image = sprite(colour, fixed);
+      // Whole pixels: the point's pixel is the sprite's centre pixel.
+      const QPoint at(static_cast<int>(std::floor(px[i].x())) - half,
+                      static_cast<int>(std::floor(px[i].y())) - half);
+      painter->drawImage(at, image);
     }
   }
   for (int i = 0; i < n_points && i < static_cast<int>(scene.points.size()); ++i) {
