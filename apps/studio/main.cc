@@ -1,6 +1,6 @@
 // gesim-studio [FILE] [--screenshot FILE.png]: the desktop application (docs/studio.md).
-// With --screenshot it opens FILE, renders the main window (1280 x 800) to the PNG and exits,
-// which works without a display under QT_QPA_PLATFORM=offscreen.
+// With --screenshot it opens FILE, renders the main window (1280 x 800, the mechanism view
+// included) to the PNG and exits, which works without a display under QT_QPA_PLATFORM=offscreen.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <cstdio>
