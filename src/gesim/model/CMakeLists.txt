@@ -4,6 +4,7 @@ gesim_add_library(model
   SOURCES model.cc expression.cc model_reader.cc model_writer.cc model_check.cc
           model_check_run_sections.cc structure_report.cc
           group_resolution.cc utf8.cc edit.cc mechanism_positions.cc
+          replace_element.cc
   DEPS gesim::core
   PRIVATE_DEPS yaml-cpp)
 
@@ -11,7 +12,7 @@ gesim_add_test(model_test
   SOURCES model_test.cc expression_test.cc model_reader_test.cc model_writer_test.cc
           model_check_test.cc group_resolution_test.cc model_format_doc_test.cc utf8_test.cc
           edit_test.cc model_check_run_sections_test.cc structure_report_test.cc
-          mechanism_positions_test.cc
+          mechanism_positions_test.cc replace_element_test.cc
   DEPS gesim::model)
 
 # The JSON Schema against the documented examples, with Debian's python3-jsonschema and
