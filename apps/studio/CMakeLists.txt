@@ -56,6 +56,7 @@ gesim_add_test(studio_test
                        view_state_test.cc element_selection_test.cc
                        execution_panel_test.cc
                        mechanism_view_test.cc animation_test.cc chart_export_test.cc
+                       edit_in_place_test.cc
                DEPS gesim_studio_widgets
                LABELS display)
 # The camera is plain C++: its test needs neither Qt nor a display.

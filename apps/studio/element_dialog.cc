@@ -8,6 +8,7 @@
 #include <QVBoxLayout>
 
 #include "element_text.h"
+#include "gesim/model/replace_element.h"
 
 namespace gesim::studio {
 
@@ -68,12 +69,31 @@ void AddElementDialog::SetGroup(const QString& group) {
 
 void AddElementDialog::SetText(const QString& text) { text_->setPlainText(text); }
 
+bool AddElementDialog::SetEditing(const ElementRef& element) {
+  if (element.kind == ElementKind::kParameter || element.kind == ElementKind::kGroup ||
+      element.kind == ElementKind::kConnection) {
+    return false;
+  }
+  const std::string text = model::edit::ElementItemText(model_, element);
+  if (text.empty()) return false;
+  SetKind(element.kind);
+  editing_ = element;
+  kind_->setEnabled(false);
+  group_->setEnabled(false);  // the element keeps its group
+  SetText(QString::fromStdString(text));
+  setWindowTitle(
+      tr("Edit %1 %2")
+          .arg(QString::fromUtf8(ToString(element.kind)), QString::fromStdString(element.name)));
+  return true;
+}
+
 QString AddElementDialog::ErrorText() const { return error_->text(); }
 
 bool AddElementDialog::TryAccept() {
   const std::string group =
       group_->isEnabled() ? group_->currentData().toString().toStdString() : std::string();
-  result_ = AddElementText(model_, Kind(), text_->toPlainText().toStdString(), group);
+  result_ = editing_ ? EditElementText(model_, *editing_, text_->toPlainText().toStdString())
+                     : AddElementText(model_, Kind(), text_->toPlainText().toStdString(), group);
   error_->setText(QString::fromStdString(result_.error));
   return result_.ok();
 }

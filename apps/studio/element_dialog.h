@@ -1,10 +1,12 @@
-// The Add dialog: the kind of element, the group that will own it (points, vectors, constraints
-// and drivers) and the element as the model file writes it (element_text.h). OK runs the action
-// on the dialog's model; a refusal is shown in the dialog, which stays open to fix the text.
+// The Add dialog (and, SetEditing, the Edit dialog): the kind of element, the group that will own
+// it (points, vectors, constraints and drivers) and the element as the model file writes it
+// (element_text.h). OK runs the action on the dialog's model; a refusal is shown in the dialog,
+// which stays open to fix the text.
 #ifndef GESIM_APPS_STUDIO_ELEMENT_DIALOG_H_
 #define GESIM_APPS_STUDIO_ELEMENT_DIALOG_H_
 
 #include <QDialog>
+#include <optional>
 
 #include "gesim/model/model.h"
 #include "model_actions.h"
@@ -24,6 +26,10 @@ class AddElementDialog : public QDialog {
   void SetKind(ElementKind kind);       // and its template text
   void SetGroup(const QString& group);  // "" none
   void SetText(const QString& text);
+  // Turns the dialog into the Edit dialog of `element`: its kind and group fixed, its text as
+  // the file writes it; OK replaces it in place (EditElementText). False when the model lacks it
+  // or it cannot be edited in place (parameters, groups, connections).
+  bool SetEditing(const ElementRef& element);
   // Runs the action on the current entries; true when it was done (then result() holds it).
   bool TryAccept();
   const ActionResult& result() const { return result_; }
@@ -40,6 +46,7 @@ class AddElementDialog : public QDialog {
   QPlainTextEdit* text_;
   QLabel* error_;
   ActionResult result_;
+  std::optional<ElementRef> editing_;
 };
 
 }  // namespace gesim::studio

@@ -1,6 +1,7 @@
 #include "element_text.h"
 
 #include "gesim/model/model_reader.h"
+#include "gesim/model/replace_element.h"
 
 namespace gesim::studio {
 
@@ -91,6 +92,17 @@ ActionResult AddElementText(const model::Model& m, ElementKind kind, const std::
       return one(r.outputs.size()) ? AddOutput(m, r.outputs[0]) : refused;
   }
   return refused;
+}
+
+ActionResult EditElementText(const model::Model& m, const ElementRef& element,
+                             const std::string& text) {
+  const model::ReadResult read = model::ReadElementText(m, SectionOf(element.kind), text);
+  for (const Diagnostic& d : read.diagnostics) {
+    if (d.severity != Diagnostic::Severity::kError) continue;
+    return ActionResult::Refused(m, std::string(ToString(element.kind)) + ": " + d.message +
+                                        (d.hint.empty() ? std::string() : "; " + d.hint));
+  }
+  return model::edit::ReplaceElement(m, element, read.model);
 }
 
 }  // namespace gesim::studio

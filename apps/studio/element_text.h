@@ -25,6 +25,12 @@ std::string ElementTemplate(ElementKind kind, int dimension);
 ActionResult AddElementText(const model::Model& m, ElementKind kind, const std::string& text,
                             const std::string& group = "");
 
+// Reads `text` as one item of the element's section and puts it in the element's place
+// (model::edit::ReplaceElement: its list position and group kept, a new name renamed
+// everywhere): one undo step. Refused with the reader's message, or the action's.
+ActionResult EditElementText(const model::Model& m, const ElementRef& element,
+                             const std::string& text);
+
 }  // namespace gesim::studio
 
 #endif  // GESIM_APPS_STUDIO_ELEMENT_TEXT_H_

@@ -175,6 +175,9 @@ void MainWindow::BuildActions() {
   add_->setToolTip(
       tr("Add a parameter, point, vector, constraint, driver, group, connection or "
          "output"));
+  add(edit_, tr("Edit\u2026"), "actionEdit", QKeySequence::UnknownKey);
+  edit_->setToolTip(tr("Edit the element selected in the Groups tab in place (one undo step)"));
+  connect(edit_, &QAction::triggered, this, [this] { EditSelected(); });
   add(remove_, tr("Remove"), "actionRemove", QKeySequence::UnknownKey);
   remove_->setToolTip(tr("Remove the element selected in the Groups tab"));
   add(delete_model_, tr("Delete model"), "actionDeleteModel", QKeySequence::UnknownKey);
@@ -355,6 +358,25 @@ bool MainWindow::RemoveSelected() {
     return false;
   }
   return ApplyEdit(RemoveElement(document_.model(), *element));
+}
+
+bool MainWindow::EditSelected(const std::function<bool(AddElementDialog*)>& answer) {
+  const std::optional<ElementRef> element = group_tree_->SelectedElement();
+  if (!element) {
+    ShowError(
+        tr("Edit: select a point, vector, constraint, driver or output in the Groups tab "
+           "first"));
+    return false;
+  }
+  AddElementDialog dialog(document_.model(), this);
+  if (!dialog.SetEditing(*element)) {
+    ShowError(tr("Edit: %1 %2 cannot be edited in place; remove it and add it again")
+                  .arg(QString::fromUtf8(ToString(element->kind)),
+                       QString::fromStdString(element->name)));
+    return false;
+  }
+  const bool accepted = answer ? answer(&dialog) : dialog.exec() == QDialog::Accepted;
+  return accepted && dialog.result().ok() && ApplyEdit(dialog.result());
 }
 
 bool MainWindow::DeleteModel() {

@@ -23,6 +23,7 @@ class QTabWidget;
 
 namespace gesim::studio {
 
+class AddElementDialog;
 class ExecutionPanel;
 class GraphView;
 class GroupTree;
@@ -80,6 +81,9 @@ class MainWindow : public QMainWindow {
   // then removes the model file and its view-state file and leaves an empty document.
   bool ApplyEdit(const ActionResult& result);
   bool RemoveSelected();
+  // Edit…: the element selected in the Groups tab in its dialog (its text as the file writes
+  // it; `answer`, for tests, replaces asking); OK replaces it in place, one undo step.
+  bool EditSelected(const std::function<bool(AddElementDialog*)>& answer = {});
   bool DeleteModel();
 
   // Renders the window (at its current size) to a PNG file.
@@ -122,6 +126,7 @@ class MainWindow : public QMainWindow {
   DeleteQuestion delete_question_;
   QAction* add_ = nullptr;
   QAction* remove_ = nullptr;
+  QAction* edit_ = nullptr;
   QAction* decompose_ = nullptr;
   QAction* delete_model_ = nullptr;
 };
