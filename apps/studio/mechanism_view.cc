@@ -54,6 +54,7 @@ void MechanismView::SetTraces(std::vector<std::vector<model::Vec3>> traces) {
 }
 
 void MechanismView::SetCamera(const Camera& camera) {
+  framed_ = false;
   camera_ = camera;
   camera_.width = width();
   camera_.height = height();
@@ -72,6 +73,7 @@ void MechanismView::FitView() {
   }
   if (scene_.dimension == 2) lo[2] = hi[2] = 0.0;
   camera_.Fit(lo, hi, 24.0);
+  framed_ = true;
   update();
 }
 
@@ -146,6 +148,7 @@ void MechanismView::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
   camera_.width = width();
   camera_.height = height();
+  if (framed_) FitView();
 }
 
 void MechanismView::mousePressEvent(QMouseEvent* event) {
@@ -164,6 +167,7 @@ void MechanismView::mouseMoveEvent(QMouseEvent* event) {
     last_at_ = at;
     if ((at - press_at_).manhattanLength() > 3) moved_ = true;
     if (!moved_) return;
+    framed_ = false;
     if (dragging_ == Qt::LeftButton && scene_.dimension != 2) {
       camera_.Orbit(-0.01 * d.x(), 0.01 * d.y());
     } else {
@@ -194,6 +198,7 @@ void MechanismView::mouseReleaseEvent(QMouseEvent* event) {
 void MechanismView::wheelEvent(QWheelEvent* event) {
   const double steps = event->angleDelta().y() / 120.0;
   if (steps == 0.0) return;
+  framed_ = false;
   camera_.Zoom(std::pow(1.15, steps), event->position().x(), event->position().y());
   update();
 }

@@ -85,6 +85,9 @@ class MechanismView : public QWidget {
   QPoint last_at_;
   Qt::MouseButton dragging_ = Qt::NoButton;
   bool moved_ = false;
+  // Framed by Fit or a standard view and not turned since: a resize frames it again (the first
+  // layout of the window, a moved splitter).
+  bool framed_ = false;
 };
 
 }  // namespace gesim::studio

@@ -187,6 +187,32 @@ TEST(MechanismView, TheWindowScreenshotShowsTheMechanism) {
   EXPECT_EQ(shot.pixelColor(at).rgb(), GroupColour(GroupIndex(m, "leg1")).rgb());
 }
 
+TEST(MechanismView, AFramedViewStaysFramedWhenResizedUntilTheUserTurnsIt) {
+  EnsureApplication();
+  const model::Model m = mechanisms::MakeMechanism("stewart");
+  MechanismView view;
+  view.resize(200, 150);
+  view.show();
+  QApplication::processEvents();
+  view.ShowModel(m, true);
+  const double small = view.camera().scale;
+  view.resize(800, 600);
+  QApplication::processEvents();
+  EXPECT_GT(view.camera().scale, 3.0 * small);
+  for (const auto& p : m.points) {
+    const QPointF at = view.PixelOf(QString::fromStdString(p.name));
+    EXPECT_TRUE(QRectF(0, 0, 800, 600).contains(at)) << p.name;
+  }
+  // Once the user has moved the camera, a resize keeps it.
+  Camera turned = view.camera();
+  turned.Orbit(0.3, 0.1);
+  view.SetCamera(turned);
+  const double scale = view.camera().scale;
+  view.resize(400, 300);
+  QApplication::processEvents();
+  EXPECT_EQ(view.camera().scale, scale);
+}
+
 TEST(MechanismView, RendersAndExportsImagesOfTheRequestedSize) {
   EnsureApplication();
   MechanismPanel panel;
