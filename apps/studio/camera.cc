@@ -92,4 +92,29 @@ void Camera::Fit(const Vec3& lo, const Vec3& hi, double margin) {
   if (s > 0.0 && std::isfinite(s)) scale = s;
 }
 
+void Camera::FitPoints(const std::vector<Vec3>& points, double margin) {
+  if (points.empty()) return;
+  const Vec3 r = Right(), u = Up(), t = Toward();
+  double lo_r = Dot(points.front(), r), hi_r = lo_r;
+  double lo_u = Dot(points.front(), u), hi_u = lo_u;
+  double depth = 0.0;
+  for (const Vec3& p : points) {
+    lo_r = std::min(lo_r, Dot(p, r));
+    hi_r = std::max(hi_r, Dot(p, r));
+    lo_u = std::min(lo_u, Dot(p, u));
+    hi_u = std::max(hi_u, Dot(p, u));
+    depth += Dot(p, t) / static_cast<double>(points.size());
+  }
+  // The target: the middle of the points' extent on the screen (its depth does not matter).
+  const double mid_r = 0.5 * (lo_r + hi_r), mid_u = 0.5 * (lo_u + hi_u);
+  for (int k = 0; k < 3; ++k) target[k] = mid_r * r[k] + mid_u * u[k] + depth * t[k];
+  const double half_x = 0.5 * (hi_r - lo_r), half_y = 0.5 * (hi_u - lo_u);
+  const double room_x = std::max(1.0, 0.5 * width - margin);
+  const double room_y = std::max(1.0, 0.5 * height - margin);
+  double s = 0.0;
+  if (half_x > 0.0) s = room_x / half_x;
+  if (half_y > 0.0) s = s > 0.0 ? std::min(s, room_y / half_y) : room_y / half_y;
+  if (s > 0.0 && std::isfinite(s)) scale = s;
+}
+
 }  // namespace gesim::studio

@@ -6,6 +6,7 @@
 #define GESIM_APPS_STUDIO_CAMERA_H_
 
 #include <array>
+#include <vector>
 
 namespace gesim::studio {
 
@@ -51,6 +52,9 @@ struct Camera {
   // Centres the box [lo, hi] and scales it so that its projection fills the viewport less a
   // margin of `margin` pixels on every side (a point-sized box keeps the scale).
   void Fit(const Vec3& lo, const Vec3& hi, double margin = 20.0);
+  // The same for the points themselves (tighter than their box seen at an angle); no points
+  // leave the camera as it is.
+  void FitPoints(const std::vector<Vec3>& points, double margin = 20.0);
 };
 
 }  // namespace gesim::studio

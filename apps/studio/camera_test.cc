@@ -90,6 +90,34 @@ TEST(CameraTest, FitPutsTheBoundingBoxInsideTheViewport) {
   }
 }
 
+TEST(CameraTest, FitPointsFramesThePointsTightly) {
+  const std::vector<Vec3> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.3, 0.2, 0.9}};
+  Camera c;
+  c.width = 400;
+  c.height = 300;
+  c.SetView(StandardView::kIso);
+  c.FitPoints(points, 15.0);
+  double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
+  for (const Vec3& p : points) {
+    const Projected q = c.Project(p);
+    min_x = std::min(min_x, q.x);
+    max_x = std::max(max_x, q.x);
+    min_y = std::min(min_y, q.y);
+    max_y = std::max(max_y, q.y);
+  }
+  EXPECT_GE(min_x, 15.0 - 1e-9);
+  EXPECT_LE(max_x, 385.0 + 1e-9);
+  EXPECT_GE(min_y, 15.0 - 1e-9);
+  EXPECT_LE(max_y, 285.0 + 1e-9);
+  EXPECT_NEAR(min_x + max_x, 400.0, 1e-9);  // centred
+  EXPECT_NEAR(min_y + max_y, 300.0, 1e-9);
+  EXPECT_TRUE(std::abs(min_x - 15.0) < 1e-9 || std::abs(min_y - 15.0) < 1e-9);  // tight
+  // Tighter than the box of the same points at this angle.
+  Camera box = c;
+  box.Fit({0, 0, 0}, {1, 1, 1}, 15.0);
+  EXPECT_GT(c.scale, box.scale);
+}
+
 TEST(CameraTest, ZoomKeepsThePointUnderTheCursorAndPanMovesThePicture) {
   Camera c;
   c.SetView(StandardView::kIso);

@@ -64,15 +64,19 @@ void MechanismView::SetCamera(const Camera& camera) {
 void MechanismView::FitView() {
   camera_.width = width();
   camera_.height = height();
-  model::Vec3 lo, hi;
-  Bounds(positions_, &lo, &hi);
-  // Room for the arrows beyond the points.
-  for (int k = 0; k < 3; ++k) {
-    lo[k] -= arrow_length_;
-    hi[k] += arrow_length_;
+  // The points and the arrows' tips, as drawn.
+  std::vector<Vec3> drawn = positions_.points;
+  for (const auto& a : scene_.arrows) {
+    if (a.vector >= static_cast<int>(positions_.vectors.size())) continue;
+    const Vec3 base = a.anchor >= 0 && a.anchor < static_cast<int>(positions_.points.size())
+                          ? positions_.points[a.anchor]
+                          : Vec3{0.0, 0.0, 0.0};
+    const Vec3& v = positions_.vectors[a.vector];
+    drawn.push_back({base[0] + arrow_length_ * v[0], base[1] + arrow_length_ * v[1],
+                     base[2] + arrow_length_ * v[2]});
   }
-  if (scene_.dimension == 2) lo[2] = hi[2] = 0.0;
-  camera_.Fit(lo, hi, 24.0);
+  if (drawn.empty()) drawn = {{-1.0, -1.0, 0.0}, {1.0, 1.0, 0.0}};
+  camera_.FitPoints(drawn, 24.0);
   framed_ = true;
   update();
 }
