@@ -6,6 +6,7 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMetaObject>
 #include <QPlainTextEdit>
 #include <QProgressBar>
@@ -15,6 +16,9 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <exception>
+
+#include "gesim/exec/backend_choice.h"
+#include "scripts_form.h"
 
 namespace gesim::studio {
 
@@ -35,6 +39,9 @@ QString Duration(double seconds) {
 ExecutionPanel::ExecutionPanel(QWidget* parent)
     : QWidget(parent),
       mode_(new QComboBox),
+      threads_(new QLineEdit),
+      backend_(new QLineEdit),
+      on_failure_(new QComboBox),
       run_(new QToolButton),
       cancel_(new QPushButton(tr("Cancel"))),
       progress_(new QProgressBar),
@@ -65,9 +72,32 @@ ExecutionPanel::ExecutionPanel(QWidget* parent)
   log_->setReadOnly(true);
   log_->setLineWrapMode(QPlainTextEdit::NoWrap);
 
+  threads_->setObjectName("executionThreads");
+  threads_->setPlaceholderText(tr("config's"));
+  threads_->setToolTip(
+      tr("E x I threads (gesim run --threads): one pair for a simple run (2x1), the pairs to try "
+         "for a sweep (1x1, 2x1); empty: the model's config and scripts"));
+  threads_->setMaximumWidth(110);
+  backend_->setObjectName("executionBackend");
+  backend_->setPlaceholderText(tr("config's"));
+  backend_->setToolTip(
+      tr("Backends (gesim run --backend), separated by ';': dense-lapack; "
+         "terminal=dense-blis,structural=dense-small; empty: the model's"));
+  backend_->setMaximumWidth(220);
+  on_failure_->setObjectName("executionOnFailure");
+  on_failure_->addItem(tr("model's onFailure"), QString());
+  on_failure_->addItem(tr("stop"), QStringLiteral("stop"));
+  on_failure_->addItem(tr("continue"), QStringLiteral("continue"));
+  on_failure_->setToolTip(tr("When a step fails (gesim run --on-failure)"));
+
   auto* controls = new QHBoxLayout;
   controls->addWidget(new QLabel(tr("Mode:")));
   controls->addWidget(mode_);
+  controls->addWidget(new QLabel(tr("E x I:")));
+  controls->addWidget(threads_);
+  controls->addWidget(new QLabel(tr("Backend:")));
+  controls->addWidget(backend_);
+  controls->addWidget(on_failure_);
   controls->addWidget(run_);
   controls->addWidget(cancel_);
   controls->addWidget(progress_, 1);
@@ -89,6 +119,27 @@ ExecutionPanel::~ExecutionPanel() { timer_->stop(); }
 
 void ExecutionPanel::SetRunAction(QAction* action) { run_->setDefaultAction(action); }
 
+bool ExecutionPanel::Options(RunOptions* options, QString* error) const {
+  *options = {};
+  const QString threads = threads_->text().trimmed();
+  if (!threads.isEmpty()) {
+    const auto pairs = ParseThreadPairs(threads);
+    if (!pairs) {
+      if (error) {
+        *error = tr("threads: '%1' is not a list of E x I pairs (each at least 1), e.g. 2x1 or "
+                    "1x1, 2x1")
+                     .arg(threads);
+      }
+      return false;
+    }
+    options->threads = *pairs;
+  }
+  if (!backend_->text().trimmed().isEmpty()) options->backends = ParseBackends(backend_->text());
+  const QString on_failure = on_failure_->currentData().toString();
+  if (!on_failure.isEmpty()) options->stop_on_failure = on_failure == QLatin1String("stop");
+  return true;
+}
+
 QString ExecutionPanel::mode() const { return mode_->currentData().toString(); }
 
 void ExecutionPanel::set_mode(const QString& mode) {
@@ -101,9 +152,19 @@ bool ExecutionPanel::Start(const model::Model& model, const QString& file) {
     AppendLine(tr("a run is going already; cancel it first"));
     return false;
   }
+  RunOptions options;
+  QString error;
+  if (!Options(&options, &error)) {
+    AppendLine(tr("error: %1").arg(error));
+    return false;
+  }
+  model::Model run_model = model;
+  if (options.stop_on_failure) run_model.settings.stop_on_failure = *options.stop_on_failure;
   run::RunPlan plan;
   try {
-    plan = PlanRun(model, file.toStdString(), mode().toStdString());
+    // Backend texts are checked as gesim run checks them, before anything runs.
+    for (const std::string& text : options.backends) exec::BackendChoice::Parse({text});
+    plan = PlanRun(run_model, file.toStdString(), mode().toStdString(), options);
   } catch (const std::exception& e) {
     AppendLine(tr("error: %1").arg(QString::fromStdString(e.what())));
     return false;
@@ -113,7 +174,7 @@ bool ExecutionPanel::Start(const model::Model& model, const QString& file) {
   AppendLine(tr("--- %1: run started").arg(QDateTime::currentDateTime().toString(Qt::ISODate)));
   // The worker wakes the panel from its thread with a queued call: the panel outlives the
   // thread (its member worker_ joins it), and Qt drops calls queued to a deleted object.
-  if (!worker_.Start(model, file.toStdString(), plan, [this] {
+  if (!worker_.Start(run_model, file.toStdString(), plan, [this] {
         QMetaObject::invokeMethod(this, &ExecutionPanel::Poll, Qt::QueuedConnection);
       })) {
     return false;
@@ -125,6 +186,9 @@ bool ExecutionPanel::Start(const model::Model& model, const QString& file) {
   remaining_->setText(tr("remaining: -"));
   cancel_->setEnabled(true);
   mode_->setEnabled(false);
+  for (QWidget* w : std::initializer_list<QWidget*>{threads_, backend_, on_failure_}) {
+    w->setEnabled(false);
+  }
   timer_->start();
   emit RunningChanged(true);
   return true;
@@ -168,6 +232,9 @@ void ExecutionPanel::Poll() {
                          : tr("--- failed after %1").arg(Duration(elapsed)));
   cancel_->setEnabled(false);
   mode_->setEnabled(true);
+  for (QWidget* w : std::initializer_list<QWidget*>{threads_, backend_, on_failure_}) {
+    w->setEnabled(true);
+  }
   emit RunningChanged(false);
   // A run that failed before anything was stored leaves no database to open.
   emit RunFinished(QFileInfo::exists(plan_database_) ? plan_database_ : QString(), plan_out_dir_);

@@ -17,6 +17,7 @@
 class QAction;
 class QComboBox;
 class QLabel;
+class QLineEdit;
 class QPlainTextEdit;
 class QProgressBar;
 class QPushButton;
@@ -48,8 +49,16 @@ class ExecutionPanel : public QWidget {
   void Cancel();  // asks the running run to stop (the library checks between steps or runs)
   bool running() const { return worker_.running() || running_; }
 
+  // The run options (`gesim run`'s --threads, --backend, --on-failure): E x I pairs
+  // ("2x1"; several for a sweep), backends separated by ';', and stop / continue. Empty fields
+  // leave the model's. False with `error` for text that does not read.
+  bool Options(RunOptions* options, QString* error) const;
+
   // For tests and the window.
   QComboBox* mode_chooser() { return mode_; }
+  QLineEdit* threads_field() { return threads_; }
+  QLineEdit* backend_field() { return backend_; }
+  QComboBox* on_failure_chooser() { return on_failure_; }
   QPushButton* cancel_button() { return cancel_; }
   QProgressBar* progress_bar() { return progress_; }
   QPlainTextEdit* log() { return log_; }
@@ -74,6 +83,9 @@ class ExecutionPanel : public QWidget {
   RunWorker worker_;
   bool running_ = false;  // between Start and the Poll that sees the end
   QComboBox* mode_;
+  QLineEdit* threads_;
+  QLineEdit* backend_;
+  QComboBox* on_failure_;
   QToolButton* run_;
   QPushButton* cancel_;
   QProgressBar* progress_;

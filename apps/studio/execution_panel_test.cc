@@ -5,12 +5,14 @@
 
 #include <QAction>
 #include <QChart>
+#include <QComboBox>
 #include <QCoreApplication>
 #include <QDir>
 #include <QEventLoop>
 #include <QFile>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLineEdit>
 #include <QLineSeries>
 #include <QPlainTextEdit>
 #include <QProgressBar>
@@ -350,6 +352,61 @@ TEST(ExecutionPanel, PlanRunFollowsTheCliRules) {
   m.config.database = "/abs/x.db";
   EXPECT_EQ(PlanRun(m, "/models/tiny.yaml", "").database, "/abs/x.db");
   EXPECT_THROW(PlanRun(m, "/models/tiny.yaml", "fast"), ArgumentError);
+}
+
+TEST(ExecutionPanel, RunOptionsChooseTheConfigurationAsGesimRunsOptionsDo) {
+  EnsureApplication();
+  MainWindow window;
+  ASSERT_NO_FATAL_FAILURE(OpenSaved(&window, SmallScenario(5), "exec-options/small.yaml"));
+  ExecutionPanel* panel = window.execution();
+  panel->set_mode("simple");
+  panel->threads_field()->setText("2x1");
+  panel->backend_field()->setText("dense-lapack");
+  ASSERT_TRUE(window.Execute());
+  ASSERT_TRUE(WaitForFinished(panel, 60000));
+  EXPECT_TRUE(panel->last_ok()) << panel->LogText().toStdString();
+  EXPECT_TRUE(panel->LogText().contains("simple: E=2 I=1 dense-lapack"))
+      << panel->LogText().toStdString();
+  const auto runs = StoredRuns(panel->last_database());
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0].explicit_threads, 2);
+  EXPECT_EQ(runs[0].backend, "dense-lapack");
+
+  // Text that does not read is refused before anything runs.
+  panel->threads_field()->setText("two by one");
+  EXPECT_FALSE(window.Execute());
+  EXPECT_TRUE(panel->LogText().contains("threads: 'two by one'")) << panel->LogText().toStdString();
+  panel->threads_field()->clear();
+  panel->backend_field()->setText("no-such-backend");
+  EXPECT_FALSE(window.Execute());
+  EXPECT_TRUE(panel->LogText().contains("no-such-backend")) << panel->LogText().toStdString();
+  EXPECT_FALSE(panel->running());
+
+  // Two pairs in simple mode: the library refuses, as gesim run does.
+  panel->backend_field()->clear();
+  panel->threads_field()->setText("1x1, 2x1");
+  ASSERT_TRUE(window.Execute());
+  ASSERT_TRUE(WaitForFinished(panel, 60000));
+  EXPECT_FALSE(panel->last_ok());
+  EXPECT_TRUE(panel->LogText().contains("simple: error: ")) << panel->LogText().toStdString();
+}
+
+TEST(ExecutionPanel, OnFailureIsTheModelsUnlessChosen) {
+  EnsureApplication();
+  ExecutionPanel panel;
+  RunOptions options;
+  QString error;
+  ASSERT_TRUE(panel.Options(&options, &error));
+  EXPECT_FALSE(options.stop_on_failure.has_value());
+  EXPECT_TRUE(options.threads.empty());
+  EXPECT_TRUE(options.backends.empty());
+  panel.on_failure_chooser()->setCurrentIndex(panel.on_failure_chooser()->findData("continue"));
+  panel.backend_field()->setText("terminal=dense-blis,structural=dense-small; dense-lapack");
+  ASSERT_TRUE(panel.Options(&options, &error));
+  ASSERT_TRUE(options.stop_on_failure.has_value());
+  EXPECT_FALSE(*options.stop_on_failure);
+  EXPECT_EQ(options.backends, (std::vector<std::string>{
+                                  "terminal=dense-blis,structural=dense-small", "dense-lapack"}));
 }
 
 }  // namespace

@@ -23,9 +23,16 @@ std::string Format(const char* format, double value) {
 }  // namespace
 
 run::RunPlan PlanRun(const model::Model& model, const std::string& file, const std::string& mode) {
+  return PlanRun(model, file, mode, RunOptions{});
+}
+
+run::RunPlan PlanRun(const model::Model& model, const std::string& file, const std::string& mode,
+                     const RunOptions& options) {
   run::RunChoices choices;
   if (!mode.empty()) choices.mode = run::ParseMode(mode);
   choices.store_simple = true;
+  choices.threads = options.threads;
+  choices.backends = options.backends;
   return run::PlanRun(model, file, choices);
 }
 

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -25,6 +26,19 @@ namespace gesim::studio {
 // so that the results browser always has the run); the out folder: out/NAME beside the model.
 // Throws ArgumentError for an unknown mode (given or in the config section).
 run::RunPlan PlanRun(const model::Model& model, const std::string& file, const std::string& mode);
+
+// The options of `gesim run` the Execution panel offers: --threads (simple mode: its one E x I
+// pair; the sweeps: the pairs to try, replacing the scripts'), --backend (each one choice in the
+// exec::BackendChoice syntax; the sweeps try each) and --on-failure (unset: the model's
+// onFailure). PrepareRun checks them as it checks the CLI's (a backend naming a missing group,
+// more than one pair in simple mode).
+struct RunOptions {
+  std::vector<std::pair<int, int>> threads;
+  std::vector<std::string> backends;
+  std::optional<bool> stop_on_failure;
+};
+run::RunPlan PlanRun(const model::Model& model, const std::string& file, const std::string& mode,
+                     const RunOptions& options);
 
 class RunWorker {
  public:
