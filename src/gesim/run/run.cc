@@ -112,6 +112,7 @@ RunOutcome ExecuteRun(const tuning::RunnableModel& model, const PreparedRun& run
     options.on_start = observer.on_start;
     options.on_step = observer.on_step;
     options.on_failure = observer.on_failure;
+    options.on_trajectory = observer.on_trajectory;
     out.simple = RunSimple(model, options);
     out.cancelled = out.simple.cancelled;
     out.ok = out.simple.ok();

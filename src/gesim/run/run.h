@@ -97,6 +97,8 @@ struct RunObserver {
   std::function<void(int steps, double t_end, double t_incr)> on_start;
   std::function<void(int step, double time)> on_step;
   std::function<void(const SimpleRunFailure&)> on_failure;
+  // Simple mode, a mechanism: its recorded rows once after the steps (SimpleRunOptions).
+  std::function<void(const output::TrajectoryRecorder&)> on_trajectory;
   // Normal mode: after each run (or skipped stored one).
   std::function<void(const tuning::SweepProgress&)> on_run;
   // Training mode: after each job.

@@ -124,6 +124,8 @@ SimpleRunOutcome RunMechanism(const tuning::RunnableModel& model, const SimpleRu
     stop_status = status;
   }
 
+  if (options.on_trajectory) options.on_trajectory(recorder);
+
   output::RunSummary summary = output::SummarizeRun(system, workload.simulation(), statistics, file,
                                                     workload.solver_names());
   summary.timings.check_s = options.check_seconds;

@@ -16,6 +16,7 @@
 
 #include "gesim/exec/configuration.h"
 #include "gesim/exec/executor.h"
+#include "gesim/output/trajectory_recorder.h"
 #include "gesim/tuning/runnable_model.h"
 
 namespace gesim::run {
@@ -51,6 +52,9 @@ struct SimpleRunOptions {
   std::function<void(int step, double time)> on_step;
   // Every failed step (the one that stops the run too).
   std::function<void(const SimpleRunFailure&)> on_failure;
+  // A mechanism's recorded rows, once after the steps (whatever the run's status), before any
+  // file is written: for a front end that keeps the trajectory in memory (the Python module).
+  std::function<void(const output::TrajectoryRecorder&)> on_trajectory;
 };
 
 struct SimpleRunOutcome {

@@ -1,0 +1,49 @@
+// The library's exceptions as gesim.errors' Python classes (python/gesim/errors.py): the
+// translator builds the Python exception from the C++ one's fields, so that a ModelError carries
+// its diagnostic and an ArgumentError its reason.
+#include <pybind11/pybind11.h>
+
+#include <exception>
+
+#include "bindings.h"
+#include "gesim/core/argument_error.h"
+#include "gesim/core/error.h"
+
+namespace py = pybind11;
+
+namespace gesim::python {
+
+namespace {
+
+void Raise(const char* name, const py::object& exception) {
+  const py::object cls = py::module_::import("gesim.errors").attr(name);
+  PyErr_SetObject(cls.ptr(), exception.ptr());
+}
+
+py::object ErrorClass(const char* name) { return py::module_::import("gesim.errors").attr(name); }
+
+}  // namespace
+
+void RegisterErrors(py::module_& m) {
+  (void)m;
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const ModelError& e) {
+      Raise("ModelError",
+            ErrorClass("ModelError")
+                .attr("_from_library")(e.file(), e.line(), e.element(), std::string(e.what())));
+    } catch (const ArgumentError& e) {
+      Raise("ArgumentError", py::module_::import("gesim.errors")
+                                 .attr("_argument_error")(std::string(e.what()), e.reason()));
+    } catch (const InputError& e) {
+      Raise("InputError", ErrorClass("InputError")(std::string(e.what())));
+    } catch (const NumericalError& e) {
+      Raise("SolveError", ErrorClass("SolveError")(std::string(e.what())));
+    } catch (const Error& e) {
+      Raise("GesimError", ErrorClass("GesimError")(std::string(e.what())));
+    }
+  });
+}
+
+}  // namespace gesim::python
