@@ -20,8 +20,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import shutil
-import tempfile
 import threading
 from typing import Any, Callable, Dict, Iterable, List, Optional, Sequence, Tuple, Union
 
@@ -101,12 +99,16 @@ def new(name: str, **options: Any) -> "Model":
     texts = {key.replace("_", "-"): _option_text(value) for key, value in options.items()}
     try:
         return Model(_gesim.make_mechanism(name, texts), [])
-    except ArgumentError as e:
+    except (ArgumentError, ModelError) as e:
         # The library names options as `gesim new` spells them; Python spells them with "_".
+        specs = mechanisms().get(name, {}).get("options", {})
         message = str(e)
-        for key in options:
+        for key in sorted(set(specs) | set(options), key=len, reverse=True):
+            message = message.replace("--" + key.replace("_", "-"), key)
             message = message.replace(key.replace("_", "-"), key)
-        raise ArgumentError(message, e.reason, e.argument or "options") from None
+        if isinstance(e, ArgumentError):
+            raise ArgumentError(message, e.reason, e.argument or "options") from None
+        raise ModelError(message, e.diagnostics) from None
 
 
 def scenario(**options: Any) -> "Model":
@@ -292,8 +294,8 @@ class Model:
           "training" or "autotuning"; `db`: the results database (a simple run is stored only
           when `db` is given; the other modes default to gesim.db beside the model file);
           `repetitions`, `passes`: the sweeps' counts.
-        * `out`: keep a simple run's trajectory.csv and summary.json in this folder (else a
-          temporary folder is used and removed).
+        * `out`: write a simple run's trajectory.csv and summary.json in this folder, as
+          ``gesim run --out`` does (else no file is written: the results stay in memory).
 
         Returns a :class:`Result` (simple mode) or a :class:`SweepResult`. Raises
         :class:`ModelError` (incoherent model), :class:`SolveError` (a failed step stopped
@@ -318,30 +320,18 @@ class Model:
                 raise ArgumentError(f"{name} must be an integer >= "
                                     f"{0 if name == 'gpus' else 1}, not {value!r}",
                                     argument=name)
-        temporary = None
         out_dir = os.fspath(out) if out is not None else ""
-        if not out_dir and (mode in (None, "simple")):
-            temporary = tempfile.mkdtemp(prefix="gesim-run-")
-            out_dir = temporary
-        try:
-            raw = self._m.run(
-                values, mode, _threads(threads), _backends(backend), gpus, out_dir,
-                os.fspath(db) if db is not None else "", db is not None, repetitions, passes,
-                None if on_failure is None else on_failure == "stop", progress,
-                threading.current_thread() is threading.main_thread(), allow_oversubscription,
-                allow_foreign, allow_large)
-            if not raw["coherent"]:
-                raise ModelError._from_diagnostics(raw["diagnostics"])
-            if raw["mode"] != "simple":
-                return SweepResult(raw)
-            summary = {}
-            path = raw.get("summary_path", "")
-            if path and os.path.exists(path):
-                with open(path, encoding="utf-8") as f:
-                    summary = json.load(f)
-        finally:
-            if temporary is not None:
-                shutil.rmtree(temporary, ignore_errors=True)
+        raw = self._m.run(
+            values, mode, _threads(threads), _backends(backend), gpus, out_dir, out is not None,
+            os.fspath(db) if db is not None else "", db is not None, repetitions, passes,
+            None if on_failure is None else on_failure == "stop", progress,
+            threading.current_thread() is threading.main_thread(), allow_oversubscription,
+            allow_foreign, allow_large)
+        if not raw["coherent"]:
+            raise ModelError._from_diagnostics(raw["diagnostics"])
+        if raw["mode"] != "simple":
+            return SweepResult(raw)
+        summary = json.loads(raw["summary_json"]) if raw.get("summary_json") else {}
         result = Result(raw, summary)
         if raw["cancelled"]:
             raise KeyboardInterrupt("the run was cancelled")

@@ -151,6 +151,7 @@ struct RunArguments {
   std::vector<std::string> backends;
   std::optional<int> gpus;
   std::string out_dir;
+  bool write_files = true;
   std::string database;
   bool store = false;
   std::optional<int> repetitions;
@@ -184,6 +185,7 @@ py::dict Run(const PyModel& self, const RunArguments& a) {
   choices.database = a.database;
   choices.store_simple = a.store;
   choices.out_dir = a.out_dir;
+  choices.write_files = a.write_files;
   choices.repetitions = a.repetitions;
   choices.training_passes = a.passes;
   choices.threads = a.threads;
@@ -259,6 +261,7 @@ py::dict Run(const PyModel& self, const RunArguments& a) {
       out["steps_completed"] = s.steps_completed;
       out["failures"] = s.failures;
       out["summary_path"] = s.summary_path;
+      out["summary_json"] = s.summary_json;
       out["trajectory_path"] = s.trajectory_path;
       out["stored"] = s.stored;
       out["configuration"] = s.result.configuration.Key();
@@ -330,7 +333,7 @@ void RegisterRun(py::module_& m) {
       "run",
       [](const PyModel& self, const py::dict& set, std::optional<std::string> mode,
          std::vector<std::pair<int, int>> threads, std::vector<std::string> backends,
-         std::optional<int> gpus, std::string out_dir, std::string db, bool store,
+         std::optional<int> gpus, std::string out_dir, bool write_files, std::string db, bool store,
          std::optional<int> repetitions, std::optional<int> passes,
          std::optional<bool> stop_on_failure, py::object progress, bool check_signals,
          bool allow_oversubscription, bool allow_foreign, bool allow_large) {
@@ -341,6 +344,7 @@ void RegisterRun(py::module_& m) {
         a.backends = std::move(backends);
         a.gpus = gpus;
         a.out_dir = std::move(out_dir);
+        a.write_files = write_files;
         a.database = std::move(db);
         a.store = store;
         a.repetitions = repetitions;
@@ -354,10 +358,10 @@ void RegisterRun(py::module_& m) {
         return Run(self, a);
       },
       py::arg("set"), py::arg("mode"), py::arg("threads"), py::arg("backends"), py::arg("gpus"),
-      py::arg("out_dir"), py::arg("db"), py::arg("store"), py::arg("repetitions"),
-      py::arg("passes"), py::arg("stop_on_failure"), py::arg("progress"), py::arg("check_signals"),
-      py::arg("allow_oversubscription"), py::arg("allow_foreign"), py::arg("allow_large"),
-      "runs the model (gesim.Model.run is the documented interface)");
+      py::arg("out_dir"), py::arg("write_files"), py::arg("db"), py::arg("store"),
+      py::arg("repetitions"), py::arg("passes"), py::arg("stop_on_failure"), py::arg("progress"),
+      py::arg("check_signals"), py::arg("allow_oversubscription"), py::arg("allow_foreign"),
+      py::arg("allow_large"), "runs the model (gesim.Model.run is the documented interface)");
 }
 
 }  // namespace gesim::python

@@ -113,6 +113,7 @@ RunOutcome ExecuteRun(const tuning::RunnableModel& model, const PreparedRun& run
     options.on_step = observer.on_step;
     options.on_failure = observer.on_failure;
     options.on_trajectory = observer.on_trajectory;
+    options.write_files = plan.choices.write_files;
     out.simple = RunSimple(model, options);
     out.cancelled = out.simple.cancelled;
     out.ok = out.simple.ok();

@@ -36,6 +36,8 @@ struct RunChoices {
   // gesim.db beside the model, as the sweeps always do).
   bool store_simple = false;
   std::string out_dir;  // the simple mode's results folder; else out/NAME beside the model
+  // Simple mode: false writes no results folder (SimpleRunOptions::write_files).
+  bool write_files = true;
   std::optional<int> repetitions;  // normal and training modes; else config.repetitions (>= 1)
   std::optional<int> training_passes;
   // Simple mode: the configuration's parts; the sweeps: threads and backends replace the

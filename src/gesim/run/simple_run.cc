@@ -58,7 +58,8 @@ SimpleRunOutcome RunMechanism(const tuning::RunnableModel& model, const SimpleRu
   const std::string& dir = options.out_dir;
   const std::string csv_path = (std::filesystem::path(dir) / "trajectory.csv").string();
   const std::string summary_path = (std::filesystem::path(dir) / "summary.json").string();
-  CreateFolder(dir);
+  const bool write = options.write_files;
+  if (write) CreateFolder(dir);
 
   const bool stop = system.settings().stop_on_failure;
   RecordedMechanism workload(system, stop);
@@ -138,23 +139,25 @@ SimpleRunOutcome RunMechanism(const tuning::RunnableModel& model, const SimpleRu
   SimpleRunOutcome outcome;
   outcome.cancelled = result.cancelled;
   outcome.steps_planned = steps;
-  outcome.summary_path = summary_path;
+  if (write) outcome.summary_path = summary_path;
 
   if (stopped || result.cancelled) {
     summary.status = "stopped";
-    RemoveEarlierResult(csv_path);  // a stale trajectory must not pass for this run's
-    output::WriteSummaryJson(summary, summary_path);
+    if (write) RemoveEarlierResult(csv_path);  // a stale trajectory must not pass for this run's
     if (stopped && !result.cancelled) outcome.failure = stop_status.Describe(system);
   } else {
-    const auto write_start = SteadyClock::now();
-    recorder.WriteCsv(csv_path);
-    summary.timings.write_s = SecondsSince(write_start);
-    summary.trajectory = "trajectory.csv";
+    if (write) {
+      const auto write_start = SteadyClock::now();
+      recorder.WriteCsv(csv_path);
+      summary.timings.write_s = SecondsSince(write_start);
+      summary.trajectory = "trajectory.csv";
+      outcome.trajectory_path = csv_path;
+    }
     summary.status = summary.failures_total > 0 ? "failures" : "ok";
     if (summary.failures_total > 0) outcome.first_failure = summary.failures.front().message;
-    output::WriteSummaryJson(summary, summary_path);
-    outcome.trajectory_path = csv_path;
   }
+  outcome.summary_json = output::SummaryToJson(summary);
+  if (write) WriteFileAtomically(summary_path, outcome.summary_json);
   // Stored only once its files are written: a run whose results could not be written is not
   // in the database either (one transaction per run, docs/reliability.md).
   outcome.stored = Store(model, result, options);
@@ -250,7 +253,7 @@ std::string SyntheticSummary(const tuning::RunnableModel& model, const SimpleRun
 SimpleRunOutcome RunSynthetic(const tuning::RunnableModel& model, const SimpleRunOptions& options) {
   const std::string summary_path =
       (std::filesystem::path(options.out_dir) / "summary.json").string();
-  CreateFolder(options.out_dir);
+  if (options.write_files) CreateFolder(options.out_dir);
   const synthetic::SyntheticSystem& system = *model.synthetic_system();
   const int steps = model.step_count();
   const double t_incr = system.settings().t_incr.value;
@@ -274,16 +277,16 @@ SimpleRunOutcome RunSynthetic(const tuning::RunnableModel& model, const SimpleRu
     f.message = result.failure;
     options.on_failure(f);
   }
-  WriteFileAtomically(summary_path, SyntheticSummary(model, options, result, status));
-
   SimpleRunOutcome outcome;
+  outcome.summary_json = SyntheticSummary(model, options, result, status);
+  if (options.write_files) WriteFileAtomically(summary_path, outcome.summary_json);
   outcome.status = status;
   outcome.cancelled = result.cancelled;
   if (!result.ok) outcome.failure = result.failure;
   outcome.steps_planned = steps;
   outcome.steps_completed = result.steps;
   outcome.failures = result.ok ? 0 : 1;
-  outcome.summary_path = summary_path;
+  if (options.write_files) outcome.summary_path = summary_path;
   outcome.stored = Store(model, result, options);
   outcome.result = result;
   return outcome;

@@ -55,6 +55,9 @@ struct SimpleRunOptions {
   // A mechanism's recorded rows, once after the steps (whatever the run's status), before any
   // file is written: for a front end that keeps the trajectory in memory (the Python module).
   std::function<void(const output::TrajectoryRecorder&)> on_trajectory;
+  // false: no results folder and no files (out_dir is not used); summary.json's text comes back
+  // in the outcome, the rows through on_trajectory (a front end that keeps them in memory).
+  bool write_files = true;
 };
 
 struct SimpleRunOutcome {
@@ -71,6 +74,7 @@ struct SimpleRunOutcome {
   std::string summary_path;     // DIR/summary.json (always written)
   std::string trajectory_path;  // DIR/trajectory.csv; "" when none was written
   bool stored = false;          // in `database`
+  std::string summary_json;     // summary.json's text (also when write_files is false)
   bool ok() const { return status == "ok" || status == "failures"; }
 };
 

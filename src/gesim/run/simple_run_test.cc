@@ -5,7 +5,9 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
@@ -149,6 +151,56 @@ TEST(SimpleRun, TheConfigurationIsTheConfigSectionsUnlessTheCallerChooses) {
 
   choices.backends = {"nosuchgroup=dense-small"};
   EXPECT_THROW(SimpleConfiguration(model, choices), ArgumentError);
+}
+
+// A front end that keeps the results in memory: the rows it is given are the ones
+// trajectory.csv holds (read back here as the file's text), and without files nothing is written
+// while summary.json's text still comes back, equal apart from the files' own fields.
+TEST(SimpleRun, InMemoryRowsEqualTheWrittenTrajectoryAndWriteFilesFalseWritesNothing) {
+  const std::string folder = FreshTestFolder();
+  const RunnableModel model = RunnableModel::Compile(SmallMechanism(), folder + "/m.yaml");
+  SimpleRunOptions options;
+  options.out_dir = folder + "/out";
+  std::vector<double> rows;
+  int columns = 0;
+  options.on_trajectory = [&](const output::TrajectoryRecorder& r) {
+    columns = r.columns();
+    for (int i = 0; i < r.rows(); ++i) rows.insert(rows.end(), r.row(i).begin(), r.row(i).end());
+  };
+  const SimpleRunOutcome written = RunSimple(model, options);
+  ASSERT_EQ(written.status, "ok") << written.failure;
+  std::ifstream csv(written.trajectory_path);
+  std::string line;
+  std::getline(csv, line);  // the header
+  std::size_t k = 0;
+  while (std::getline(csv, line)) {
+    std::size_t start = 0;
+    while (start <= line.size()) {
+      const std::size_t comma = std::min(line.find(',', start), line.size());
+      ASSERT_LT(k, rows.size());
+      EXPECT_EQ(std::stod(line.substr(start, comma - start)), rows[k++]);  // %.17g round-trips
+      start = comma + 1;
+    }
+  }
+  EXPECT_EQ(k, rows.size());
+  EXPECT_EQ(static_cast<int>(rows.size()) % columns, 0);
+  std::ifstream summary(written.summary_path);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(summary), {}), written.summary_json);
+
+  options.out_dir = folder + "/never";
+  options.write_files = false;
+  std::vector<double> again;
+  options.on_trajectory = [&](const output::TrajectoryRecorder& r) {
+    for (int i = 0; i < r.rows(); ++i) again.insert(again.end(), r.row(i).begin(), r.row(i).end());
+  };
+  const SimpleRunOutcome memory = RunSimple(model, options);
+  EXPECT_EQ(memory.status, "ok");
+  EXPECT_EQ(again, rows);
+  EXPECT_FALSE(std::filesystem::exists(options.out_dir));
+  EXPECT_TRUE(memory.summary_path.empty());
+  EXPECT_TRUE(memory.trajectory_path.empty());
+  EXPECT_NE(memory.summary_json.find("\"status\": \"ok\""), std::string::npos);
+  EXPECT_NE(memory.summary_json.find("\"trajectory\": null"), std::string::npos);
 }
 
 }  // namespace
