@@ -34,3 +34,7 @@ if(GESIM_BUILD_TESTS)
                        ENVIRONMENT "PYTHONPATH=${GESIM_PYTHON_DIR};GESIM_CLI=$<TARGET_FILE:gesim>;GESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1"
                        TIMEOUT 900)
 endif()
+
+# The overhead of model.run() over the C++ run (python/bench/run_overhead.py).
+gesim_add_benchmark(run_overhead_benchmark SOURCES bench/run_overhead_benchmark.cc
+                    DEPS gesim::run gesim::mechanisms gesim::model)
