@@ -123,3 +123,16 @@ def test_check_with_parameters_sees_the_values():
     assert [d for d in found if d.is_error]
     with pytest.raises(gesim.ArgumentError, match="nope"):
         m.check(set={"nope": 1.0})
+
+
+def test_every_public_function_has_a_docstring_and_a_stub():
+    import pathlib
+    stub = (pathlib.Path(gesim.__file__).parent / "__init__.pyi").read_text()
+    for name in ["load", "loads", "new", "scenario", "mechanisms", "report"]:
+        assert getattr(gesim, name).__doc__, name
+        assert f"def {name}(" in stub, name
+    for name, member in vars(gesim.Model).items():
+        if callable(member) and not name.startswith("_"):
+            assert member.__doc__, name
+            assert f"def {name}(" in stub, name
+    assert gesim.Result.to_pandas.__doc__ and gesim.__doc__
