@@ -8,6 +8,8 @@
 #include "bindings.h"
 #include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
+#include "gesim/run/run_memory.h"
+#include "gesim/run/simple_run.h"
 
 namespace py = pybind11;
 
@@ -37,11 +39,29 @@ void RegisterErrors(py::module_& m) {
       Raise("ArgumentError", py::module_::import("gesim.errors")
                                  .attr("_argument_error")(std::string(e.what()), e.reason()));
     } catch (const InputError& e) {
-      Raise("InputError", ErrorClass("InputError")(std::string(e.what())));
+      std::string text = e.what();
+      const std::string advice = run::kOutFolderAdvice;
+      if (text.size() >= advice.size() &&
+          text.compare(text.size() - advice.size(), advice.size(), advice) == 0) {
+        text = text.substr(0, text.size() - advice.size()) + "choose another with out=";
+      }
+      Raise("InputError", ErrorClass("InputError")(text));
     } catch (const NumericalError& e) {
       Raise("SolveError", ErrorClass("SolveError")(std::string(e.what())));
+    } catch (const run::MemoryRefusalError& e) {
+      Raise("GesimError",
+            ErrorClass("GesimError")(std::string(e.what()) + " (allow_large=True runs it anyway)"));
     } catch (const Error& e) {
-      Raise("GesimError", ErrorClass("GesimError")(std::string(e.what())));
+      // The simple mode's advice in this module's arguments.
+      std::string text = e.what();
+      const std::string advice = run::kTrajectoryAdvice;
+      if (text.size() >= advice.size() &&
+          text.compare(text.size() - advice.size(), advice.size(), advice) == 0) {
+        text = text.substr(0, text.size() - advice.size()) +
+               "write only the outputs (set={\"trajectory\": \"outputs\"}), or fewer steps "
+               "(a larger t_incr)";
+      }
+      Raise("GesimError", ErrorClass("GesimError")(text));
     }
   });
 }

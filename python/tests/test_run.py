@@ -243,3 +243,11 @@ def test_no_leak_over_ten_thousand_runs():
     grown = sum(s.size_diff for s in after.compare_to(before, "filename")
                 if "tracemalloc" not in str(s.traceback))
     assert grown < 50_000, grown
+
+
+def test_an_unusable_out_folder_names_the_argument(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    with pytest.raises(gesim.InputError) as e:
+        gesim.new("four-bar", t_end=0.01).run(out=blocker / "sub")
+    assert "out=" in str(e.value) and "--out" not in str(e.value)
