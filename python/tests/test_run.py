@@ -174,13 +174,11 @@ def test_sigint_from_another_thread_interrupts_within_a_step(tmp_path):
         timer.cancel()
     assert time.monotonic() - start < 1.0  # the whole run takes seconds
     assert not (tmp_path / "o" / "trajectory.csv").exists()
-    # A cancelled run is not stored.
-    if db.exists():
-        import sqlite3
-        with sqlite3.connect(db) as c:
-            tables = {r[0] for r in c.execute("select name from sqlite_master")}
-            if "runs" in tables:
-                assert c.execute("select count(*) from runs").fetchone()[0] == 0
+    # A cancelled run is not stored: after one finished run the database holds that one.
+    m.run(t_end=0.01, db=db)
+    import sqlite3
+    with sqlite3.connect(db) as c:
+        assert c.execute("select count(*) from runs").fetchone()[0] == 1
 
 
 def test_two_threads_run_concurrently_with_the_same_results():
