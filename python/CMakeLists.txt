@@ -24,15 +24,19 @@ endforeach()
 add_custom_target(gesim_python ALL DEPENDS ${gesim_python_outputs} _gesim)
 
 if(GESIM_BUILD_TESTS)
-  # pytest under ctest: the module from this build, the CLI beside it for the cross-checks.
-  add_test(NAME python_test
-           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
-                   ${CMAKE_CURRENT_SOURCE_DIR}/tests
-           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(python_test PROPERTIES
-                       LABELS python
-                       ENVIRONMENT "PYTHONPATH=${GESIM_PYTHON_DIR};GESIM_CLI=$<TARGET_FILE:gesim>;GESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1"
-                       TIMEOUT 900)
+  # pytest under ctest, one test per file: the module from this build, the CLI beside it for the
+  # cross-checks.
+  file(GLOB gesim_python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+  foreach(t ${gesim_python_tests})
+    get_filename_component(stem ${t} NAME_WE)
+    add_test(NAME python_${stem}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(python_${stem} PROPERTIES
+                         LABELS python
+                         ENVIRONMENT "PYTHONPATH=${GESIM_PYTHON_DIR};GESIM_CLI=$<TARGET_FILE:gesim>;GESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1"
+                         TIMEOUT 600)
+  endforeach()
 endif()
 
 # The overhead of model.run() over the C++ run (python/bench/run_overhead.py).
