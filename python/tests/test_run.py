@@ -205,6 +205,26 @@ def test_two_threads_run_concurrently_with_the_same_results():
     assert switches >= 2, switches
 
 
+def test_the_gil_is_released_while_the_engine_runs():
+    # A run of about a second in a thread; the main thread keeps running Python meanwhile. With
+    # the GIL held by the engine, the main thread would stall for the whole run.
+    m = gesim.new("four-bar", t_end=1.0)
+    done = threading.Event()
+    worker = threading.Thread(
+        target=lambda: (m.run(t_incr=2e-5, set={"trajectory": "outputs"}), done.set()))
+    stamps = []
+    start = time.monotonic()
+    worker.start()
+    while worker.is_alive():
+        stamps.append(time.monotonic())
+    worker.join()
+    assert done.is_set()
+    duration = time.monotonic() - start
+    gaps = np.diff(np.array([start] + stamps))
+    assert duration > 0.2, duration  # the run is long enough to see a stall
+    assert gaps.max() < 0.5 * duration, (gaps.max(), duration)
+
+
 def rss_kib():
     with open("/proc/self/status") as f:
         for line in f:
