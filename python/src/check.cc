@@ -113,11 +113,12 @@ Overrides SplitOverrides(const py::dict& values, const std::string& argument) {
 
 run::CheckedModel CheckWithOverrides(const PyModel& m, const Overrides& overrides,
                                      bool numeric_check) {
+  // Copies, taken with the GIL: another thread may edit or save the model during the check.
   const std::string text = m.Text();
+  const std::string file = m.file;
   run::CheckOptions options;
   options.numeric_check = numeric_check;
   options.parameters = overrides.parameters;
-  const std::string& file = m.file;
   options.check_parameters = [&](const model::Model& read) {
     for (const auto& [key, value] : overrides.parameters) {
       bool found = false;

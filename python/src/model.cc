@@ -98,9 +98,10 @@ void RegisterModel(py::module_& m) {
       .def(
           "save",
           [](PyModel& self, const std::string& path) {
+            const model::Model copy = self.model;  // another thread may edit it meanwhile
             {
               py::gil_scoped_release release;
-              model::SaveModel(self.model, path);
+              model::SaveModel(copy, path);
             }
             self.file = path;
             self.text.clear();

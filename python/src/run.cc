@@ -176,7 +176,9 @@ py::dict Run(const PyModel& self, const RunArguments& a) {
   const Overrides overrides = SplitOverrides(a.set, "set");
   const auto start = SteadyClock::now();
   run::CheckedModel checked = CheckWithOverrides(self, overrides, true);
-  out["diagnostics"] = DiagnosticList(checked.diagnostics, self.file);
+  // A copy: another Python thread may save (rename) the model while this one runs.
+  const std::string file = self.file;
+  out["diagnostics"] = DiagnosticList(checked.diagnostics, file);
   out["coherent"] = checked.coherent();
   if (!checked.coherent()) return out;
 
@@ -203,10 +205,10 @@ py::dict Run(const PyModel& self, const RunArguments& a) {
   std::optional<tuning::RunnableModel> runnable;
   {
     py::gil_scoped_release release;
-    const run::RunPlan plan = run::PlanRun(m, self.file, choices);
+    const run::RunPlan plan = run::PlanRun(m, file, choices);
     const auto compile_start = SteadyClock::now();
     const double check_seconds = SecondsSince(start);
-    runnable.emplace(tuning::RunnableModel::Compile(m, self.file));
+    runnable.emplace(tuning::RunnableModel::Compile(m, file));
     const double compile_seconds = SecondsSince(compile_start);
     prepared = run::PrepareRun(*runnable, plan);
     prepared.check_seconds = check_seconds;
