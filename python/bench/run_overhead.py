@@ -34,23 +34,24 @@ def main():
             m.run()
             times.append(time.perf_counter() - start)
         python_rounds.append(times)
-        done = subprocess.run([binary, "--benchmark_format=json", "--benchmark_repetitions=" + str(repeats),
+        done = subprocess.run([binary, "--benchmark_format=json",
+                               "--benchmark_repetitions=" + str(repeats),
                                "--benchmark_min_time=0.01"],
                               capture_output=True, text=True, check=True)
         runs = [b for b in json.loads(done.stdout)["benchmarks"] if b["run_type"] == "iteration"]
         factor = {"ms": 1e-3, "us": 1e-6, "ns": 1e-9, "s": 1.0}[runs[0]["time_unit"]]
         cpp_rounds.append([b["real_time"] * factor for b in runs])
-    # On a loaded machine the minimum is the steadier estimate of a call's own cost.
+    # Both statistics: on a loaded machine neither is steady alone (docs/performance.md).
     for label, pick in (("median", statistics.median), ("minimum", min)):
         p = statistics.median(pick(r) for r in python_rounds)
         c = statistics.median(pick(r) for r in cpp_rounds)
         print(f"{label:8s} C++ {c * 1e3:.3f} ms, Python {p * 1e3:.3f} ms: overhead "
               f"{(p - c) * 1e6:.1f} us ({100 * (p - c) / c:.2f} %)")
-    python_s = statistics.median(min(r) for r in python_rounds)
-    cpp_s = statistics.median(min(r) for r in cpp_rounds)
+    python_s = statistics.median(statistics.median(r) for r in python_rounds)
+    cpp_s = statistics.median(statistics.median(r) for r in cpp_rounds)
     overhead = python_s - cpp_s
     print(f"C++ run (1000-step four-bar): {cpp_s * 1e3:.3f} ms")
-    print(f"Python model.run():           {python_s * 1e3:.3f} ms (minimum per round, median "
+    print(f"Python model.run():           {python_s * 1e3:.3f} ms (median per round, median "
           f"of 5 rounds of {repeats} calls)")
     print(f"overhead: {overhead * 1e6:.1f} us per call, {100 * overhead / cpp_s:.2f} %")
     target = max(0.05 * cpp_s, 50e-6)

@@ -52,7 +52,8 @@ def test_parameters_and_settings_as_gesim_run_set(tmp_path, cli):
     bx, by = r.q[:, r.coordinates.index("B.x")], r.q[:, r.coordinates.index("B.y")]
     assert np.allclose(np.hypot(bx, by), 0.25, atol=1e-12)
     assert list(r.outputs) == ["rocker_angle"]
-    assert np.array_equal(r.outputs["rocker_angle"], np.array(rows)[:, header.index("q:rocker_angle")])
+    column = np.array(rows)[:, header.index("q:rocker_angle")]
+    assert np.array_equal(r.outputs["rocker_angle"], column)
 
 
 def test_out_folder_keeps_the_files(tmp_path):
