@@ -75,3 +75,18 @@ def test_report_as_dataframe(tmp_path):
     small().run(mode="normal", db=db, repetitions=1, threads=["1x1"])
     frame = gesim.report(db, table=3, as_dataframe=True)
     assert isinstance(frame, pd.DataFrame) and len(frame) == 1
+
+
+def test_an_interrupted_sweep_keeps_only_complete_runs_and_resumes(tmp_path):
+    db = tmp_path / "runs.db"
+    m = small()
+    choices = dict(repetitions=1, threads=["1x1"], backend=["dense-small", "sparse-klu"])
+
+    def stop_after_first(done, planned, t):
+        if done == 1:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        m.run(mode="normal", db=db, progress=stop_after_first, **choices)
+    resumed = m.run(mode="normal", db=db, **choices)
+    assert resumed.skipped == 1 and resumed.ran == 1 and len(resumed.runs) == 2
