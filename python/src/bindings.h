@@ -13,6 +13,7 @@
 #include "gesim/core/diagnostic.h"
 #include "gesim/model/model.h"
 #include "gesim/run/model_check_sequence.h"
+#include "gesim/run/settings_override.h"
 
 namespace gesim::python {
 
@@ -33,13 +34,9 @@ pybind11::list DiagnosticList(const Diagnostics& diagnostics, const std::string&
 // settings by their file-format names (tEnd, tIncr, absoluteTolerance, relativeTolerance,
 // residualTolerance, maxIterations, onFailure, trajectory). Throws ArgumentError naming the
 // Python argument `argument` for a name that is neither, or a value of the wrong type.
-struct Overrides {
-  model::ParameterOverrides parameters;
-  std::vector<std::pair<std::string, pybind11::object>> settings;
-};
-Overrides SplitOverrides(const pybind11::dict& values, const std::string& argument);
+run::Overrides SplitOverrides(const pybind11::dict& values, const std::string& argument);
 // The model read from `m`'s text with `overrides`, checked as `gesim check` does.
-run::CheckedModel CheckWithOverrides(const PyModel& m, const Overrides& overrides,
+run::CheckedModel CheckWithOverrides(const PyModel& m, const run::Overrides& overrides,
                                      bool numeric_check);
 
 void RegisterErrors(pybind11::module_& m);    // errors.cc

@@ -173,7 +173,7 @@ py::dict Run(const PyModel& self, const RunArguments& a) {
       throw ArgumentError("mode: unknown mode '" + *a.mode + "'; modes: " + run::ModeList());
     }
   }
-  const Overrides overrides = SplitOverrides(a.set, "set");
+  const run::Overrides overrides = SplitOverrides(a.set, "set");
   const auto start = SteadyClock::now();
   run::CheckedModel checked = CheckWithOverrides(self, overrides, true);
   // A copy: another Python thread may save (rename) the model while this one runs.

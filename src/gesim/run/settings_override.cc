@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "gesim/core/argument_error.h"
+#include "gesim/core/text.h"
 
 namespace gesim::run {
 
@@ -55,6 +56,71 @@ void SetNumericSetting(model::Settings& settings, const std::string& key, double
   } else {
     throw ArgumentError("'" + key + "' is not a setting");
   }
+}
+
+void ApplySetting(model::Settings& settings, const std::string& key, const SettingValue& value) {
+  const std::string* word = std::get_if<std::string>(&value);
+  if (!IsSettingKey(key)) throw ArgumentError("'" + key + "' is not a setting", "setting-value");
+  if (IsNumericSetting(key)) {
+    if (word) throw ArgumentError(key + " takes a number, not '" + *word + "'", "setting-value");
+    const double number = std::get<double>(value);
+    if (!std::isfinite(number)) {
+      throw ArgumentError(key + " needs a finite number, not " + std::to_string(number),
+                          "setting-value");
+    }
+    if (key == "maxIterations" && !(number >= 1.0 && number == std::floor(number))) {
+      throw ArgumentError(key + " must be a whole number of at least 1", "setting-value");
+    }
+    SetNumericSetting(settings, key, number);
+    return;
+  }
+  const bool on_failure = key == "onFailure";
+  const std::string first = on_failure ? "stop" : "coordinates";
+  const std::string second = on_failure ? "continue" : "outputs";
+  if (!word || (*word != first && *word != second)) {
+    throw ArgumentError(key + " must be " + first + " or " + second + ", not " +
+                            (word ? "'" + *word + "'" : "a number"),
+                        "setting-value");
+  }
+  if (on_failure) {
+    settings.stop_on_failure = *word == first;
+  } else {
+    settings.write_coordinates = *word == first;
+  }
+}
+
+void AddOverride(Overrides& overrides, const std::string& key, const SettingValue& value) {
+  if (IsSettingKey(key)) {
+    model::Settings probe;
+    ApplySetting(probe, key, value);  // a bad value is refused before anything is read
+    overrides.settings.emplace_back(key, value);
+    return;
+  }
+  const double* number = std::get_if<double>(&value);
+  if (!number || !std::isfinite(*number)) {
+    throw ArgumentError(key + " is a parameter: it needs a finite number", "parameter-value");
+  }
+  overrides.parameters[key] = *number;
+}
+
+CheckOptions OverrideCheckOptions(const Overrides& overrides, const std::string& file) {
+  CheckOptions options;
+  options.parameters = overrides.parameters;
+  options.check_parameters = [parameters = overrides.parameters, file](const model::Model& read) {
+    std::vector<std::string> known;
+    for (const auto& p : read.parameters) known.push_back(p.name);
+    for (const auto& [key, value] : parameters) {
+      if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+      throw ArgumentError("'" + key + "' is neither a setting (" + Join(SettingKeys(), ", ") +
+                              ") nor a parameter of " + file +
+                              (known.empty() ? " (it has none)" : " (" + Join(known, ", ") + ")"),
+                          "unknown-override");
+    }
+  };
+  options.adjust = [settings = overrides.settings](model::Model& m) {
+    for (const auto& [key, value] : settings) ApplySetting(m.settings, key, value);
+  };
+  return options;
 }
 
 }  // namespace gesim::run
