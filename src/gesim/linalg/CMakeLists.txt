@@ -11,7 +11,8 @@ option(GESIM_WITH_CUDA
        "Build the gpu-dense, gpu-dense-host and gpu-batched backends (CUDA: cuSOLVER, cuBLAS)" ON)
 
 set(linalg_sources sparsity_pattern.cc linear_solver.cc dense_lu.cc dense_qr.cc permutation_parity.cc
-                   batched_lu.cc batched_lu_solver.cc backend_registry.cc direct_solve.cc)
+                   batched_lu.cc batched_lu_solver.cc backend_registry.cc direct_solve.cc
+                   auto_solver.cc)
 set(linalg_private_deps)
 set(linalg_public_definitions)
 set(linalg_private_definitions)
@@ -186,7 +187,8 @@ endif()
 
 gesim_add_test(linalg_test SOURCES sparsity_pattern_test.cc linear_solver_test.cc dense_lu_test.cc
                dense_qr_test.cc permutation_parity_test.cc batched_lu_test.cc batched_lu_solver_test.cc
-               backend_registry_test.cc direct_solve_test.cc ${linalg_backend_tests}
+               backend_registry_test.cc direct_solve_test.cc auto_solver_test.cc
+               ${linalg_backend_tests}
                DEPS gesim::linalg Eigen3::Eigen)
 if(GESIM_CUDA_FOUND AND TARGET linalg_test)
   # cuda_library_test.cc checks the entry points against the headers.

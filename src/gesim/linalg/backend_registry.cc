@@ -1,10 +1,12 @@
 #include "gesim/linalg/backend_registry.h"
 
+#include <algorithm>
 #include <utility>
 #include <vector>
 
 #include "gesim/core/text.h"
 #include "gesim/core/version.h"
+#include "gesim/linalg/auto_solver.h"
 #include "gesim/linalg/dense_lu.h"
 #ifdef GESIM_HAVE_KLU
 #include "gesim/linalg/klu_solver.h"
@@ -178,6 +180,40 @@ BackendRegistry::BackendRegistry() {
   missing_.push_back({"gpu-dense-host", GESIM_CUDA_MISSING});
   missing_.push_back({"gpu-batched", GESIM_CUDA_MISSING});
 #endif
+  bool any_thread_control = false;
+  for (const auto& b : backends_) any_thread_control = any_thread_control || b.thread_control;
+  auto_ = {.name = kAutoBackend,
+           .library = "gesim (calibrates the other backends)",
+           .version = kVersion,
+           .kind = BackendKind::kDense,
+           .devices = {"cpu"},
+           .thread_control = any_thread_control,
+           .description =
+               "per group: dense-small when small, else the fastest backend on the "
+               "group's own Jacobian (a calibration at the start of the run)",
+           .factory = [this] { return MakeAuto(-1); },
+           .device_factory = [this](int device) { return MakeAuto(device); }};
+}
+
+std::unique_ptr<LinearSolver> BackendRegistry::MakeAuto(int device) const {
+  std::vector<AutoCandidate> candidates;
+  for (const auto& b : backends_) {
+    const bool cpu = std::find(b.devices.begin(), b.devices.end(), "cpu") != b.devices.end();
+    const bool gpu = std::find(b.devices.begin(), b.devices.end(), "gpu") != b.devices.end();
+    // GPU backends only for a group the schedule gave a device; their host-solve twins and the
+    // batched interface are other ways to reach the same kernels.
+    if (!cpu && !(gpu && device >= 0 && b.device_factory && !b.batched_factory &&
+                  !b.name.ends_with("-host"))) {
+      continue;
+    }
+    if (!b.WhyUnavailable().empty()) continue;
+    if (cpu) {
+      candidates.push_back({b.name, b.factory});
+    } else {
+      candidates.push_back({b.name, [f = b.device_factory, device] { return f(device); }});
+    }
+  }
+  return std::make_unique<AutoSolver>(std::move(candidates));
 }
 
 void BackendRegistry::Register(BackendInfo info) {
@@ -191,6 +227,7 @@ void BackendRegistry::Register(BackendInfo info) {
 }
 
 const BackendInfo* BackendRegistry::Find(const std::string& name) const {
+  if (name == auto_.name) return &auto_;
   for (const auto& b : backends_) {
     if (b.name == name) return &b;
   }

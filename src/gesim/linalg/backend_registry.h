@@ -81,7 +81,8 @@ class BackendRegistry {
   // Known backends that are not built, and why.
   const std::vector<MissingBackend>& missing() const { return missing_; }
 
-  // nullptr when `name` is not registered.
+  // nullptr when `name` is not registered. "auto" (auto_solver.h) is found though it is not in
+  // backends(): it is a choice among them, not one more to list or to sweep.
   const BackendInfo* Find(const std::string& name) const;
   // Throws UnknownBackendError naming the registered backends (and, when `name` is a known
   // backend that was not built, why).
@@ -95,7 +96,10 @@ class BackendRegistry {
 
  private:
   BackendRegistry();
+  // An AutoSolver over the usable backends (dense-small first), GPU ones too when device >= 0.
+  std::unique_ptr<LinearSolver> MakeAuto(int device) const;
   std::vector<BackendInfo> backends_;
+  BackendInfo auto_;
   std::vector<MissingBackend> missing_;
 };
 
