@@ -20,8 +20,10 @@
 #include "gesim/exec/backend_choice.h"
 #include "gesim/kinematics/simulation.h"
 #include "gesim/kinematics/system.h"
+#include "gesim/linalg/auto_solver.h"
 #include "gesim/linalg/backend_registry.h"
 #include "gesim/output/machine_json.h"
+#include "gesim/output/run_summary.h"
 #include "gesim/tuning/table.h"
 #include "model_input.h"
 #include "usage_error.h"
@@ -102,6 +104,7 @@ struct ModelBench {
   double max = 0.0;
   double steps_per_second = 0.0;
   std::string backend;  // the --backend spec
+  std::string chosen;   // exec::AutoChoiceText: what the auto backend chose ("" when not asked)
 };
 
 std::string ModelBenchCsv(const ModelBench& b, const MachineInfo& machine) {
@@ -126,13 +129,14 @@ std::string ModelBenchMarkdown(const ModelBench& b, const MachineInfo& machine) 
   t.rows = {{b.name, std::to_string(b.coordinates), std::to_string(b.groups),
              std::to_string(b.steps), std::to_string(b.repeats.size()), Printf("%.3f", b.median),
              Printf("%.3f", b.min), Printf("%.3f", b.max), Printf("%.0f", b.steps_per_second),
-             b.backend, "1 x 1"}};
+             b.chosen.empty() ? b.backend : b.backend + " (" + b.chosen + ")", "1 x 1"}};
   return tuning::FormatMarkdownTable(t) + "\nmachine: " + machine.cpu_model + ", " +
          std::to_string(machine.logical_cores) + " logical cores, " + machine.os + "; gesim " +
          kVersion + " (" + BuildDescription() + ")\n";
 }
 
 nlohmann::ordered_json ModelBenchJson(const ModelBench& b, const kinematics::System& system,
+                                      const kinematics::Simulation& sim,
                                       const std::vector<std::string>& group_backends,
                                       const MachineInfo& machine) {
   nlohmann::ordered_json repeats_json = nlohmann::ordered_json::array();
@@ -144,7 +148,16 @@ nlohmann::ordered_json ModelBenchJson(const ModelBench& b, const kinematics::Sys
   }
   nlohmann::ordered_json backends = nlohmann::ordered_json::array();
   for (std::size_t g = 0; g < system.groups().size(); ++g) {
-    backends.push_back({{"group", system.groups()[g].name}, {"backend", group_backends[g]}});
+    nlohmann::ordered_json entry = {{"group", system.groups()[g].name},
+                                    {"backend", group_backends[g]}};
+    // The auto backend's choice (made in the warm-up pass's assembly) and why.
+    if (const auto* chosen =
+            dynamic_cast<const linalg::AutoSolver*>(&sim.solver(static_cast<int>(g)));
+        chosen != nullptr && !chosen->decision().backend.empty()) {
+      entry["backend"] = chosen->decision().backend;
+      entry["choice"] = output::BackendChoiceJson(chosen->decision());
+    }
+    backends.push_back(std::move(entry));
   }
   return {{"model", {{"name", b.name}, {"file", b.file}}},
           {"coordinates", b.coordinates},
@@ -205,7 +218,13 @@ int BenchModel(const Arguments& arguments) {
   PrintDiagnostics(checked.diagnostics, file);
   if (!checked.coherent()) return kExitIncoherent;
   const kinematics::System system = kinematics::System::Compile(checked.model, file);
-  const exec::BackendChoice choice = exec::BackendChoice::Parse(args.Values("backend"));
+  // --backend, else the config's, else the auto backend's choice per group (as `gesim run`).
+  std::vector<std::string> backend_texts = args.Values("backend");
+  if (backend_texts.empty() && !checked.model.config.backend.empty()) {
+    backend_texts = {checked.model.config.backend};
+  }
+  if (backend_texts.empty()) backend_texts = {linalg::kAutoBackend};
+  const exec::BackendChoice choice = exec::BackendChoice::Parse(backend_texts);
   choice.Validate(system);
   const std::vector<std::string> group_backends = choice.Assign(system);
   kinematics::Simulation sim(system, choice.Factory());
@@ -236,10 +255,15 @@ int BenchModel(const Arguments& arguments) {
   b.max = *std::max_element(us.begin(), us.end());
   b.steps_per_second = b.median > 0.0 ? 1e6 / b.median : 0.0;
   b.backend = choice.ToString();
+  std::vector<std::string> ran;
+  for (std::size_t g = 0; g < group_backends.size(); ++g) {
+    ran.push_back(sim.solver(static_cast<int>(g)).name());
+  }
+  b.chosen = exec::AutoChoiceText(group_backends, ran);
   const MachineInfo& machine = ThisMachine();
 
   if (format == "json") {
-    std::printf("%s\n", ModelBenchJson(b, system, group_backends, machine).dump(2).c_str());
+    std::printf("%s\n", ModelBenchJson(b, system, sim, group_backends, machine).dump(2).c_str());
   } else if (format == "csv") {
     std::fputs(ModelBenchCsv(b, machine).c_str(), stdout);
   } else {

@@ -12,6 +12,7 @@
 #include "gesim/core/atomic_file.h"
 #include "gesim/core/clock.h"
 #include "gesim/core/error.h"
+#include "gesim/exec/backend_choice.h"
 #include "gesim/output/progress.h"
 #include "gesim/run/run.h"
 #include "interrupt.h"
@@ -128,12 +129,15 @@ int RunSimple(const tuning::RunnableModel& model, const run::PreparedRun& prepar
                  outcome.failures, outcome.failures == 1 ? "" : "s", outcome.first_failure.c_str(),
                  outcome.summary_path.c_str());
   }
+  // The auto backend's choice, only when some group asked for it.
+  std::string chosen = exec::AutoChoiceText(result.backends, result.chosen_backends);
+  if (!chosen.empty()) chosen = ", " + chosen;
   std::fprintf(stderr,
-               "gesim run: %s: %d steps in %.3g s (%.3g us/step, E=%d I=%d); wrote %s, "
+               "gesim run: %s: %d steps in %.3g s (%.3g us/step, E=%d I=%d%s); wrote %s, "
                "%s%s\n",
                model.name().c_str(), outcome.steps_completed, result.wall_seconds,
                result.wall_seconds / std::max(1, outcome.steps_completed) * 1e6,
-               result.explicit_threads_used, result.implicit_threads_used,
+               result.explicit_threads_used, result.implicit_threads_used, chosen.c_str(),
                outcome.trajectory_path.c_str(), outcome.summary_path.c_str(), Where(plan).c_str());
   return kExitOk;
 }

@@ -1,11 +1,13 @@
 #include "gesim/exec/backend_choice.h"
 
+#include <algorithm>
 #include <memory>
 
 #include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/exec/backend_choice_text.h"
 #include "gesim/exec/mechanism_workload.h"
+#include "gesim/linalg/auto_solver.h"
 #include "gesim/linalg/backend_registry.h"
 
 namespace gesim::exec {
@@ -125,6 +127,26 @@ void BackendChoice::Validate(const kinematics::System& system) const {
 
 std::vector<std::string> BackendChoice::Assign(const kinematics::System& system) const {
   return Assign(GroupNodes(system));
+}
+
+std::string AutoChoiceText(const std::vector<std::string>& asked,
+                           const std::vector<std::string>& chosen) {
+  std::vector<std::pair<std::string, int>> counts;
+  for (std::size_t g = 0; g < asked.size() && g < chosen.size(); ++g) {
+    if (asked[g] != linalg::kAutoBackend) continue;
+    auto it = std::find_if(counts.begin(), counts.end(),
+                           [&](const auto& c) { return c.first == chosen[g]; });
+    if (it == counts.end()) {
+      counts.emplace_back(chosen[g], 1);
+    } else {
+      ++it->second;
+    }
+  }
+  std::string out;
+  for (const auto& [name, count] : counts) {
+    out += (out.empty() ? "auto: " : ", ") + std::to_string(count) + " " + name;
+  }
+  return out;
 }
 
 kinematics::SolverFactory BackendChoice::Factory() const {

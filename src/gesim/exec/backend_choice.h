@@ -60,6 +60,12 @@ class BackendChoice {
   std::vector<std::pair<std::string, std::string>> by_group_;  // group name -> backend
 };
 
+// What the auto backend chose, for a run's summary line: "auto: 6 dense-small, 1 sparse-klu"
+// (groups per chosen backend, in order of first appearance), over the groups whose `asked`
+// backend is "auto"; "" when none is.
+std::string AutoChoiceText(const std::vector<std::string>& asked,
+                           const std::vector<std::string>& chosen);
+
 }  // namespace gesim::exec
 
 #endif  // GESIM_EXEC_BACKEND_CHOICE_H_

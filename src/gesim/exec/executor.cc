@@ -16,6 +16,7 @@
 #include "gesim/exec/backend_choice.h"
 #include "gesim/exec/devices.h"
 #include "gesim/exec/schedule.h"
+#include "gesim/linalg/auto_solver.h"
 #include "gesim/linalg/backend_registry.h"
 
 namespace gesim::exec {
@@ -317,7 +318,14 @@ ExecutionResult Execute(Workload& workload, const ExecutionOptions& options) {
   // The workload holds the cancel flag for this run only (a later Prepare outside Execute must
   // not poll a flag that may be gone).
   const CancelScope cancel_scope(workload, options.cancel);
+  result.chosen_backends = result.backends;
   if (!SetUp(workload, options, backends, schedule, result)) return result;
+  if (const std::vector<std::string> chosen = workload.ChosenBackends();
+      chosen.size() == groups.size()) {
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      if (result.backends[g] == linalg::kAutoBackend) result.chosen_backends[g] = chosen[g];
+    }
+  }
 
   const int steps = options.steps < 0 ? workload.step_count() : options.steps;
   LoopState state(groups.size(), config.explicit_threads);

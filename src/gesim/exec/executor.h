@@ -45,7 +45,10 @@ struct ExecutionResult {
   Configuration configuration;
   int explicit_threads_used = 1;  // what OpenMP gave the team
   int implicit_threads_used = 1;
-  std::vector<std::string> backends;       // per group, as Prepare got them
+  std::vector<std::string> backends;  // per group, as Prepare got them
+  // Per group, what ran: the backend the auto backend chose where `backends` says "auto" (once
+  // Initialise has calibrated it), else as `backends`.
+  std::vector<std::string> chosen_backends;
   std::vector<int> devices;                // per group: its GPU, or -1 on the CPU
   std::vector<RoutineTimes> group_times;   // per group, summed over the steps
   std::vector<double> group_wall_seconds;  // per group: its SolveGroup calls, summed

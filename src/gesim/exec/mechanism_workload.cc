@@ -74,7 +74,17 @@ bool MechanismWorkload::Initialise() {
   failed_ = false;
   failure_ = simulation_->Initialise();
   failed_ = !failure_.ok();
+  solver_names_ = ChosenBackends();  // the auto backend has chosen by now (or will next time)
   return !failed_;
+}
+
+std::vector<std::string> MechanismWorkload::ChosenBackends() const {
+  std::vector<std::string> names;
+  if (!simulation_) return names;
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    names.push_back(simulation_->solver(static_cast<int>(g)).name());
+  }
+  return names;
 }
 
 void MechanismWorkload::BeginStep() { simulation_->BeginStep(); }

@@ -36,6 +36,7 @@ class MechanismWorkload final : public Workload {
   void Prepare(const std::vector<std::string>& backends, int implicit_threads,
                const std::vector<int>& devices) override;
   bool Initialise() override;
+  std::vector<std::string> ChosenBackends() const override;
   void BeginStep() override;
   // Simulation::SolveGroup. A branch flip still leaves a solution (as in Step()): it is
   // reported by EndStep, after the whole step is solved.
@@ -46,6 +47,7 @@ class MechanismWorkload final : public Workload {
   std::vector<double> State() const override;
 
   // The solver name each group got in Prepare (for summaries).
+  // As the factory made them, and after Initialise what the auto backend chose.
   const std::vector<std::string>& solver_names() const { return solver_names_; }
   // The first failure since Initialise (ok() when none): the failed assembly, or the group that
   // stopped the run (the lowest-index one when several of one level failed).

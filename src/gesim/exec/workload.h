@@ -57,6 +57,10 @@ class Workload {
   // After every group of the step is solved; serial (branch checks, recorders).
   virtual bool EndStep() { return true; }
 
+  // After Initialise: the backend each group's solver runs on (the auto backend's choice where
+  // it was asked for), one per group; empty when the workload cannot say.
+  virtual std::vector<std::string> ChosenBackends() const { return {}; }
+
   // The first failure since Initialise: "group 'leg3' at t = 0.25 (step 250): ...".
   virtual std::string FailureMessage() const = 0;
 

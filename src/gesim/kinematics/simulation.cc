@@ -698,6 +698,10 @@ double Simulation::time() const { return state_->time; }
 int Simulation::step() const { return state_->step; }
 int Simulation::step_count() const { return state_->steps; }
 
+const linalg::LinearSolver& Simulation::solver(int group) const {
+  return *state_->groups.at(static_cast<size_t>(group)).solver;
+}
+
 std::span<const double> Simulation::positions() const {
   return {state_->q.data(), state_->q.size() - 1};
 }

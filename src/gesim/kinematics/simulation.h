@@ -113,6 +113,10 @@ class Simulation {
 
   const std::vector<GroupStats>& group_stats() const;
 
+  // The linear solver of group `group` (what the factory made, or the default's), for reports
+  // of the backend a group actually ran on (the auto backend chooses during Initialise).
+  const linalg::LinearSolver& solver(int group) const;
+
  private:
   const System& system_;
   std::unique_ptr<SimulationState> state_;

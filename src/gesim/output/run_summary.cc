@@ -43,6 +43,18 @@ const char* FailureKindName(kinematics::StepStatus::Failure failure) {
   return "unknown";
 }
 
+nlohmann::ordered_json BackendChoiceJson(const linalg::BackendDecision& d) {
+  json out = {{"reason", d.reason}};
+  if (d.reason != "calibrated") return out;
+  json times = json::object();
+  for (const auto& c : d.candidates) {
+    times[c.backend] = c.failed ? json() : Number(c.solve_seconds * 1e6);
+  }
+  out["solve_us"] = times;
+  out["calibration_s"] = Number(d.calibration_seconds);
+  return out;
+}
+
 RunSummary SummarizeRun(const kinematics::System& system, const kinematics::Simulation& simulation,
                         const RunStatistics& statistics, const std::string& model_file,
                         const std::vector<std::string>& backends) {
@@ -82,6 +94,13 @@ RunSummary SummarizeRun(const kinematics::System& system, const kinematics::Simu
     gs.terminal = groups[g].terminal;
     for (int p : groups[g].predecessors) gs.predecessors.push_back(groups[p].name);
     if (!backends.empty()) gs.backend = backends[g];
+    // The auto backend names its choice only once the run has calibrated it.
+    if (const auto* chosen =
+            dynamic_cast<const linalg::AutoSolver*>(&simulation.solver(static_cast<int>(g)));
+        chosen != nullptr && !chosen->decision().backend.empty()) {
+      gs.backend = chosen->decision().backend;
+      gs.backend_choice = chosen->decision();
+    }
     if (g < stats.size()) {
       gs.iterations_total = stats[g].total_iterations;
       gs.iterations_mean = static_cast<double>(stats[g].total_iterations) / solves;
@@ -126,7 +145,9 @@ std::string SummaryToJson(const RunSummary& s) {
                         {"max", g.iterations_max}}},
                       {"max_residual", Number(g.max_residual)},
                       {"failures", g.failures}});
-    backends.push_back({{"group", g.name}, {"backend", g.backend}});
+    json entry = {{"group", g.name}, {"backend", g.backend}};
+    if (g.backend_choice) entry["choice"] = BackendChoiceJson(*g.backend_choice);
+    backends.push_back(std::move(entry));
   }
   json failures = json::array();
   for (const auto& f : s.failures) {

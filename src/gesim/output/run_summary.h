@@ -4,11 +4,14 @@
 #ifndef GESIM_OUTPUT_RUN_SUMMARY_H_
 #define GESIM_OUTPUT_RUN_SUMMARY_H_
 
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "gesim/kinematics/simulation.h"
 #include "gesim/kinematics/system.h"
+#include "gesim/linalg/auto_solver.h"
 #include "gesim/output/run_statistics.h"
 
 namespace gesim::output {
@@ -23,6 +26,8 @@ struct GroupSummary {
   // The linear-algebra backend that solved the group (linalg::BackendRegistry name); a
   // Simulation built without a SolverFactory gives every group dense-small.
   std::string backend = "dense-small";
+  // Why `backend`, when the auto backend chose it (linalg/auto_solver.h); unset otherwise.
+  std::optional<linalg::BackendDecision> backend_choice;
   long iterations_total = 0;
   double iterations_mean = 0.0;  // per position solve (the initial assembly included)
   int iterations_max = 0;        // the most any one step took
@@ -90,6 +95,11 @@ const char* FailureKindName(kinematics::StepStatus::Failure failure);
 RunSummary SummarizeRun(const kinematics::System& system, const kinematics::Simulation& simulation,
                         const RunStatistics& statistics, const std::string& model_file,
                         const std::vector<std::string>& backends = {});
+
+// Why the auto backend chose a group's backend, as summary.json's configuration.backends[].choice
+// writes it: {"reason": "small"}, or {"reason": "calibrated", "solve_us": {backend: the fastest
+// factorise + solve on the group's first Jacobian, null where it failed}, "calibration_s": ...}.
+nlohmann::ordered_json BackendChoiceJson(const linalg::BackendDecision& decision);
 
 // The JSON text, with the machine (ThisMachine) and the gesim version. Numbers that are not
 // finite are written as null.

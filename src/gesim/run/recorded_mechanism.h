@@ -34,6 +34,7 @@ class RecordedMechanism final : public exec::Workload {
   bool EndStep() override;
   std::string FailureMessage() const override;
   std::vector<double> State() const override { return inner_.State(); }
+  std::vector<std::string> ChosenBackends() const override { return inner_.ChosenBackends(); }
 
   // Called after a successful or failed assembly at t = 0 (the status says which).
   std::function<void(const kinematics::StepStatus&)> after_initialise;

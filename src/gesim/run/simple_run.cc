@@ -12,6 +12,7 @@
 #include "gesim/core/error.h"
 #include "gesim/core/version.h"
 #include "gesim/exec/backend_choice.h"
+#include "gesim/linalg/auto_solver.h"
 #include "gesim/output/machine_json.h"
 #include "gesim/output/run_statistics.h"
 #include "gesim/output/run_summary.h"
@@ -299,10 +300,12 @@ exec::Configuration SimpleConfiguration(const tuning::RunnableModel& model,
       choices.threads ? choices.threads->first : std::max(1, config.explicit_threads);
   c.implicit_threads =
       choices.threads ? choices.threads->second : std::max(1, config.implicit_threads);
-  const exec::BackendChoice choice =
-      exec::BackendChoice::Parse(!choices.backends.empty() || config.backend.empty()
-                                     ? choices.backends
-                                     : std::vector<std::string>{config.backend});
+  // Neither the caller nor the config names one: a mechanism's groups each get the auto
+  // backend's choice; a synthetic scenario keeps dense-small (its backends are what it studies).
+  std::vector<std::string> texts = choices.backends;
+  if (texts.empty() && !config.backend.empty()) texts = {config.backend};
+  if (texts.empty() && !model.synthetic()) texts = {linalg::kAutoBackend};
+  const exec::BackendChoice choice = exec::BackendChoice::Parse(texts);
   choice.Validate(model.groups());
   c.backend = choice.ToString();
   c.gpus = choices.gpus ? *choices.gpus : config.gpus;
