@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -24,6 +25,7 @@
 #include "gesim/exec/mechanism_workload.h"
 #include "gesim/exec/schedule.h"
 #include "gesim/kinematics/test_models.h"
+#include "gesim/linalg/auto_solver.h"
 #include "gesim/linalg/backend_registry.h"
 #include "gesim/mechanisms/mechanisms.h"
 #include "gesim/model/model.h"
@@ -588,6 +590,89 @@ TEST(ExecutorDoc, TheExampleRuns) {
   EXPECT_EQ(r.steps, 200);
   EXPECT_EQ(r.backends.front(), "dense-lapack");
   EXPECT_EQ(r.backends.back(), "dense-small");
+}
+
+}  // namespace
+}  // namespace gesim::exec
+
+namespace gesim::exec {
+namespace {
+
+// The auto backend's decision for group `g` of a workload that ran with it.
+const linalg::BackendDecision& Decision(const MechanismWorkload& workload, int g) {
+  const auto* solver = dynamic_cast<const linalg::AutoSolver*>(&workload.simulation().solver(g));
+  if (solver == nullptr) throw std::logic_error("group not on the auto backend");
+  return solver->decision();
+}
+
+bool SparseBuilt() {
+  for (const auto& b : linalg::BackendRegistry::Instance().backends()) {
+    if (b.kind == linalg::BackendKind::kSparse && b.WhyUnavailable().empty()) return true;
+  }
+  return false;
+}
+
+TEST(Executor, AutoOnTheLegDrivenStewartChoosesSparseAndMatchesDenseSmall) {
+  if (!SparseBuilt()) GTEST_SKIP() << "no sparse backend in this build";
+  model::Model m = mechanisms::MakeMechanism("stewart", {{"drive", "legs"}});
+  m.settings.t_end = 0.05;
+  const kinematics::System system = kinematics::System::Compile(m);
+  ASSERT_EQ(system.groups().size(), 1u);  // one coupled group: platform and legs
+  ASSERT_GT(system.groups()[0].unknowns.size(), 100u);
+
+  MechanismWorkload dense(system);
+  const ExecutionResult d = Execute(dense, Options(1, 1, "dense-small", -1));
+  ASSERT_TRUE(d.ok) << d.failure;
+  MechanismWorkload chosen(system);
+  const ExecutionResult a = Execute(chosen, Options(1, 1, "auto", -1));
+  ASSERT_TRUE(a.ok) << a.failure;
+
+  // Chosen by calibration (not by size), and a sparse backend: dense LU of 102 unknowns costs
+  // ~n^3/3 flops against a few hundred for the sparse factorisation of this pattern.
+  const linalg::BackendDecision& decision = Decision(chosen, 0);
+  EXPECT_EQ(decision.reason, "calibrated");
+  EXPECT_EQ(linalg::BackendRegistry::Instance().Get(decision.backend).kind,
+            linalg::BackendKind::kSparse)
+      << decision.backend;
+  EXPECT_EQ(a.backends, std::vector<std::string>{"auto"});
+  EXPECT_EQ(a.chosen_backends, std::vector<std::string>{decision.backend});
+  EXPECT_EQ(d.chosen_backends, d.backends);  // nothing to choose under an explicit backend
+  EXPECT_EQ(AutoChoiceText(a.backends, a.chosen_backends), "auto: 1 " + decision.backend);
+  EXPECT_EQ(chosen.solver_names(), a.chosen_backends);
+
+  // The same motion to the solver's tolerance (relativeTolerance 1e-13 of the model) whatever
+  // backend solved it: positions, velocities and accelerations.
+  const std::vector<double> x = dense.State(), y = chosen.State();
+  ASSERT_EQ(x.size(), y.size());
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    EXPECT_NEAR(y[k], x[k], 1e-10 * (1.0 + std::abs(x[k]))) << "state entry " << k;
+  }
+}
+
+TEST(Executor, AutoKeepsDenseSmallForSmallGroupsWithoutCalibrating) {
+  model::Model m = mechanisms::MakeMechanism("n-four-bar");
+  m.settings.t_end = 0.02;
+  const kinematics::System system = kinematics::System::Compile(m);
+  MechanismWorkload workload(system);
+  const ExecutionResult r = Execute(workload, Options(1, 1, "auto", -1));
+  ASSERT_TRUE(r.ok) << r.failure;
+  for (std::size_t g = 0; g < system.groups().size(); ++g) {
+    ASSERT_LE(system.groups()[g].unknowns.size(), 2u);
+    const linalg::BackendDecision& decision = Decision(workload, static_cast<int>(g));
+    EXPECT_EQ(decision.reason, "small");
+    EXPECT_EQ(decision.backend, "dense-small");
+    EXPECT_TRUE(decision.candidates.empty());
+  }
+  EXPECT_EQ(r.chosen_backends, std::vector<std::string>(system.groups().size(), "dense-small"));
+  // Bit for bit the dense-small run: the same solver did the same work.
+  EXPECT_EQ(workload.State(), SerialState(system, "dense-small", r.steps));
+}
+
+TEST(AutoChoiceText, CountsTheChoicesOfTheGroupsThatAskedForAuto) {
+  EXPECT_EQ(AutoChoiceText({"auto", "sparse-klu", "auto", "auto"},
+                           {"dense-small", "sparse-klu", "sparse-klu", "dense-small"}),
+            "auto: 2 dense-small, 1 sparse-klu");
+  EXPECT_EQ(AutoChoiceText({"dense-small"}, {"dense-small"}), "");
 }
 
 }  // namespace

@@ -46,8 +46,9 @@ struct BackendDecision {
 
 class AutoSolver final : public LinearSolver {
  public:
-  // Below or at this size dense-small wins whatever the pattern (docs/executor.md: measured).
-  static constexpr int kSmallSize = 12;
+  // At or below this size dense-small won every case of `gesim bench solvers --sizes
+  // 4,...,48 --sparsity 50,75,90` by 1.7x or more (docs/executor.md, "The auto backend").
+  static constexpr int kSmallSize = 24;
   // Repetitions per candidate, and the time the calibration of one group may take (a candidate
   // stops repeating once its share is spent, but always runs once).
   static constexpr int kRepetitions = 5;
