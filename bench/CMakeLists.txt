@@ -15,3 +15,7 @@ endif()
 # A design study over 1 and 2 threads, and one variant alone (docs/design-studies.md).
 gesim_add_benchmark(design_study_benchmark SOURCES design_study_benchmark.cc
                     DEPS gesim::run gesim::mechanisms gesim::model)
+# The default backend (auto) against dense-small and sparse-klu on the leg-driven Stewart
+# platform (docs/performance.md, "The auto backend").
+gesim_add_benchmark(backend_choice_benchmark SOURCES backend_choice_benchmark.cc
+                    DEPS gesim::exec gesim::mechanisms gesim::kinematics gesim::linalg)

@@ -981,5 +981,49 @@ TEST_F(CliTest, StructurallySingularModelIsIncoherentNamingTheElements) {
   }
 }
 
+// With no --backend and no config backend, each group gets the auto backend's choice: the
+// leg-driven Stewart's one group of 102 coordinates is calibrated (and runs the motion of
+// dense-small to the solver's tolerance), the pose-driven one's groups of 12 and 15 are small.
+TEST_F(CliTest, RunChoosesEachGroupsBackendByDefaultAndSaysWhy) {
+  Result r = Gesim({"new", "stewart", "--drive", "legs", "--t-end", "0.02", "-o", "legs.yaml"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  r = Gesim({"run", "legs.yaml", "--out", "auto", "--progress", "none"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.err.find("E=1 I=1, auto: 1 "), std::string::npos) << r.err;
+  const json chosen = json::parse(Slurp(Path("auto/summary.json")));
+  const json& entry = chosen["configuration"]["backends"][0];
+  EXPECT_EQ(entry["choice"]["reason"], "calibrated") << entry.dump();
+  EXPECT_NE(entry["backend"], "auto");
+  EXPECT_TRUE(entry["choice"]["solve_us"].contains("dense-small")) << entry.dump();
+  EXPECT_GT(entry["choice"]["calibration_s"].get<double>(), 0.0);
+
+  r = Gesim(
+      {"run", "legs.yaml", "--out", "dense", "--progress", "none", "--backend", "dense-small"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(r.err.find("auto:"), std::string::npos) << r.err;  // nothing chosen, nothing said
+  const json dense = json::parse(Slurp(Path("dense/summary.json")));
+  EXPECT_FALSE(dense["configuration"]["backends"][0].contains("choice"));
+  ExpectSameTrajectory(ReadCsv(Path("auto/trajectory.csv")), ReadCsv(Path("dense/trajectory.csv")),
+                       1e-12);
+
+  // gesim bench model reports the same choice.
+  r = Gesim({"bench", "model", "legs.yaml", "--steps", "5", "--repeat", "1", "--min-time", "0",
+             "--format", "json"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const json bench = json::parse(r.out);
+  EXPECT_EQ(bench["configuration"]["backends"][0]["choice"]["reason"], "calibrated") << r.out;
+
+  r = Gesim({"new", "stewart", "--t-end", "0.02", "-o", "pose.yaml"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  r = Gesim({"run", "pose.yaml", "--out", "pose", "--progress", "none"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.err.find("auto: 7 dense-small"), std::string::npos) << r.err;
+  const json pose = json::parse(Slurp(Path("pose/summary.json")));
+  for (const auto& b : pose["configuration"]["backends"]) {
+    EXPECT_EQ(b["backend"], "dense-small");
+    EXPECT_EQ(b["choice"]["reason"], "small");
+  }
+}
+
 }  // namespace
 }  // namespace gesim

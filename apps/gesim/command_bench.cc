@@ -189,7 +189,10 @@ int BenchModel(const Arguments& arguments) {
               "total time to measure for at least, 0 to 3600 (default 0.5)")
       .Option("format", 0, "md|json|csv", "output format (default md)")
       .Option("set", 0, "KEY=VALUE", "override a setting or a parameter, as 'gesim run' does", true)
-      .Option("backend", 0, "SPEC", "linear-algebra backend per group, as 'gesim run' does", true)
+      .Option("backend", 0, "SPEC",
+              "linear-algebra backend per group, as 'gesim run' does (default: the config's, "
+              "else auto)",
+              true)
       .Positionals(1, 1, "FILE (the model file to time)")
       .Epilog("example:\n  gesim bench model stewart.yaml --format json");
   const Args args = parser.Parse(arguments);

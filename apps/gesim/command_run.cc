@@ -80,7 +80,8 @@ int CommandRun(const Arguments& arguments) {
               "simple mode: the linear-algebra backend of every group, of each group class "
               "(terminal: groups without predecessors; structural: the others) or of a named "
               "group; entries combine with commas, a group's own entry first (default: the "
-              "config's, else dense-small; 'gesim backends' lists the names). Other modes: each "
+              "config's, else auto: dense-small for small groups, else the fastest on the group's "
+              "own Jacobian; 'gesim backends' lists the names). Other modes: each "
               "--backend is one choice to try, replacing the scripts' backends",
               true)
       .Option("threads", 0, "ExI",
