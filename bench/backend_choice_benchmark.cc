@@ -58,7 +58,7 @@ void BM_StewartLegsStep(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(sim.positions().data());
   }
-  state.counters["coordinates"] = static_cast<double>(system.coordinates().size());
+  state.counters["unknowns"] = static_cast<double>(system.groups()[0].unknowns.size());
   state.counters["threads"] = 1;
   state.SetLabel(backend + " -> " + sim.solver(0).name());
 }

@@ -129,7 +129,10 @@ std::string ModelBenchMarkdown(const ModelBench& b, const MachineInfo& machine) 
   t.rows = {{b.name, std::to_string(b.coordinates), std::to_string(b.groups),
              std::to_string(b.steps), std::to_string(b.repeats.size()), Printf("%.3f", b.median),
              Printf("%.3f", b.min), Printf("%.3f", b.max), Printf("%.0f", b.steps_per_second),
-             b.chosen.empty() ? b.backend : b.backend + " (" + b.chosen + ")", "1 x 1"}};
+             b.chosen.empty()      ? b.backend
+             : b.backend == "auto" ? b.chosen
+                                   : b.backend + " (" + b.chosen + ")",
+             "1 x 1"}};
   return tuning::FormatMarkdownTable(t) + "\nmachine: " + machine.cpu_model + ", " +
          std::to_string(machine.logical_cores) + " logical cores, " + machine.os + "; gesim " +
          kVersion + " (" + BuildDescription() + ")\n";

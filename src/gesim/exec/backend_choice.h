@@ -6,7 +6,10 @@
 //                                     structural: every other group)
 //   GROUP=NAME                        one group by its name
 // Entries combine with commas; a group takes its own entry first, then its class's, then a bare
-// NAME, then dense-small. The option may be repeated (entries are then joined).
+// NAME, then dense-small. The option may be repeated (entries are then joined). NAME may be
+// "auto" (linalg/auto_solver.h: each group's backend chosen when the run starts), which is what
+// a run's configuration defaults to when neither the caller nor the model names a backend
+// (run::SimpleConfiguration, `gesim bench model`); this class's own default stays dense-small.
 #ifndef GESIM_EXEC_BACKEND_CHOICE_H_
 #define GESIM_EXEC_BACKEND_CHOICE_H_
 

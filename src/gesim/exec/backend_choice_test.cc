@@ -62,6 +62,24 @@ TEST_F(BackendChoiceTest, DefaultIsDenseSmallForEveryGroup) {
   EXPECT_EQ(none.ToString(), "dense-small");
 }
 
+// "auto" is a backend name like the others (found by the registry, not listed among its
+// backends): per class or per group, and its solvers choose their backend when first factorised.
+TEST_F(BackendChoiceTest, AutoIsChosenLikeAnyBackend) {
+  const BackendChoice c = BackendChoice::Parse({"auto,terminal=dense-small"});
+  EXPECT_EQ(c.ToString(), "auto,terminal=dense-small");
+  std::vector<std::string> expected(7, "auto");
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    if (groups_[g].terminal) expected[g] = "dense-small";
+  }
+  EXPECT_EQ(c.Assign(groups_), expected);
+  kinematics::Simulation sim(system_, c.Factory());
+  ASSERT_TRUE(sim.Initialise().ok());
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    // Every group of this Stewart platform is small (12 or 15 unknowns): dense-small either way.
+    EXPECT_EQ(sim.solver(static_cast<int>(g)).name(), "dense-small");
+  }
+}
+
 // Any DAG, not only a mechanism's: a hand-made list (as a synthetic scenario gives).
 TEST_F(BackendChoiceTest, WorksOnAnyGroupList) {
   std::vector<GroupNode> dag(3);
