@@ -116,11 +116,14 @@ int RunSimple(const tuning::RunnableModel& model, const run::PreparedRun& prepar
     return kExitFailure;
   }
   if (style == output::ProgressStyle::kJsonl) return kExitOk;
+  // The auto backend's choice, only when some group asked for it.
+  std::string chosen = exec::AutoChoiceText(result.backends, result.chosen_backends);
+  if (!chosen.empty()) chosen = ", " + chosen;
   if (model.synthetic()) {
-    std::fprintf(stderr, "gesim run: %s: %d steps in %.3g s (%.3g us/step, %s); wrote %s%s\n",
+    std::fprintf(stderr, "gesim run: %s: %d steps in %.3g s (%.3g us/step, %s%s); wrote %s%s\n",
                  model.name().c_str(), result.steps, result.wall_seconds,
                  result.wall_seconds / std::max(1, result.steps) * 1e6,
-                 result.configuration.Key().c_str(), outcome.summary_path.c_str(),
+                 result.configuration.Key().c_str(), chosen.c_str(), outcome.summary_path.c_str(),
                  Where(plan).c_str());
     return kExitOk;
   }
@@ -129,9 +132,6 @@ int RunSimple(const tuning::RunnableModel& model, const run::PreparedRun& prepar
                  outcome.failures, outcome.failures == 1 ? "" : "s", outcome.first_failure.c_str(),
                  outcome.summary_path.c_str());
   }
-  // The auto backend's choice, only when some group asked for it.
-  std::string chosen = exec::AutoChoiceText(result.backends, result.chosen_backends);
-  if (!chosen.empty()) chosen = ", " + chosen;
   std::fprintf(stderr,
                "gesim run: %s: %d steps in %.3g s (%.3g us/step, E=%d I=%d%s); wrote %s, "
                "%s%s\n",

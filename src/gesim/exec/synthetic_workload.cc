@@ -38,6 +38,7 @@ void SyntheticWorkload::Prepare(const std::vector<std::string>& backends, int im
   }
   run_.reset();
   solver_names_.assign(groups_.size(), "");
+  solvers_.assign(groups_.size(), nullptr);
   const auto& infos = system_.groups();
   try {
     run_ = std::make_unique<synthetic::SyntheticRun>(
@@ -50,6 +51,7 @@ void SyntheticWorkload::Prepare(const std::vector<std::string>& backends, int im
               registry.Create(backends.at(g), g < devices.size() ? devices[g] : -1);
           solver->SetThreads(implicit_threads);
           solver_names_.at(g) = solver->name();
+          solvers_.at(g) = solver.get();
           return solver;
         },
         implicit_threads, cancel());
@@ -64,6 +66,16 @@ bool SyntheticWorkload::Initialise() {
   if (!run_) throw std::logic_error("SyntheticWorkload: Initialise() before Prepare()");
   run_->Initialise();
   return true;
+}
+
+std::vector<std::string> SyntheticWorkload::ChosenBackends() const {
+  std::vector<std::string> names;
+  if (!run_) return names;
+  for (const linalg::LinearSolver* s : solvers_) {
+    if (s == nullptr) return {};
+    names.push_back(s->name());
+  }
+  return names;
 }
 
 void SyntheticWorkload::BeginStep() { run_->BeginStep(); }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "gesim/exec/workload.h"
+#include "gesim/linalg/linear_solver.h"
 #include "gesim/synthetic/synthetic_system.h"
 
 namespace gesim::exec {
@@ -40,6 +41,7 @@ class SyntheticWorkload final : public Workload {
   std::string FailureMessage() const override;
   // Every group's checksum (a digest of its solution x and result C).
   std::vector<double> State() const override;
+  std::vector<std::string> ChosenBackends() const override;
 
   const synthetic::SyntheticSystem& system() const { return system_; }
   // The solver name each group got in Prepare (for summaries).
@@ -50,6 +52,8 @@ class SyntheticWorkload final : public Workload {
   std::vector<GroupNode> groups_;
   std::unique_ptr<synthetic::SyntheticRun> run_;
   std::vector<std::string> solver_names_;
+  // Each group's solver as made (owned by the run), for what the auto backend chose.
+  std::vector<const linalg::LinearSolver*> solvers_;
 };
 
 }  // namespace gesim::exec

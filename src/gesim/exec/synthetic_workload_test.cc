@@ -155,5 +155,31 @@ TEST(SyntheticWorkload, TheExecutorGivesTheSameStateForEveryThreadConfiguration)
   }
 }
 
+// Groups of 30 and 20 unknowns: the terminal is calibrated, the others (n <= 24) are small; what
+// ran is reported per group, and the results are those of the backends chosen.
+TEST(SyntheticWorkload, ReportsWhatTheAutoBackendChose) {
+  const synthetic::SyntheticSystem system = Scenario(2, 30, 20);
+  SyntheticWorkload w(system);
+  ExecutionOptions o;
+  o.configuration.backend = "auto";
+  const ExecutionResult r = Execute(w, o);
+  ASSERT_TRUE(r.ok) << r.failure;
+  ASSERT_EQ(r.chosen_backends.size(), 3u);
+  EXPECT_EQ(r.backends, std::vector<std::string>(3, "auto"));
+  for (const auto& name : r.chosen_backends) {
+    EXPECT_NE(linalg::BackendRegistry::Instance().Find(name), nullptr) << name;
+    EXPECT_NE(name, "auto");
+  }
+  EXPECT_EQ(r.chosen_backends[1], "dense-small");
+  EXPECT_EQ(r.chosen_backends[2], "dense-small");
+
+  std::string spec = r.chosen_backends[0];  // the same backends by name: the same results
+  spec += ",SG1=dense-small,SG2=dense-small";
+  SyntheticWorkload by_name(system);
+  o.configuration.backend = spec;
+  ASSERT_TRUE(Execute(by_name, o).ok);
+  EXPECT_TRUE(SameBits(w.State(), by_name.State()));
+}
+
 }  // namespace
 }  // namespace gesim::exec
