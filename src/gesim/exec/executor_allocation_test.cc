@@ -4,6 +4,7 @@
 // warm-up lie outside that window.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <string>
 
 #include "gesim/core/allocation_counter.h"
@@ -16,9 +17,10 @@ namespace gesim::exec {
 namespace {
 
 // Allocations during steps 2..steps of one Execute.
-long StepLoopAllocations(const std::string& backend, int explicit_threads, int steps) {
+long StepLoopAllocations(const std::string& backend, int explicit_threads, int steps,
+                         const std::map<std::string, std::string>& parameters = {}) {
   const kinematics::System system =
-      kinematics::System::Compile(mechanisms::MakeMechanism("stewart"));
+      kinematics::System::Compile(mechanisms::MakeMechanism("stewart", parameters));
   MechanismWorkload workload(system);
   ExecutionOptions o;
   o.configuration.explicit_threads = explicit_threads;
@@ -60,6 +62,14 @@ TEST(ExecutorAllocation, SparseStepsDoNotAllocate) {
     GTEST_SKIP() << "sparse-klu is not built";
   }
   EXPECT_EQ(StepLoopAllocations("sparse-klu", 2, 100), 0);
+}
+
+// The auto backend chooses inside Initialise (analyses, calibration, the losers freed): the
+// steps then run on the chosen solver alone. The leg-driven platform's group of 102 is
+// calibrated; the pose-driven one's groups are small.
+TEST(ExecutorAllocation, AutoStepsDoNotAllocate) {
+  EXPECT_EQ(StepLoopAllocations("auto", 1, 100), 0);
+  EXPECT_EQ(StepLoopAllocations("auto", 1, 100, {{"drive", "legs"}}), 0);
 }
 
 }  // namespace
