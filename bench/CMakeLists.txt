@@ -15,6 +15,13 @@ endif()
 # A design study over 1 and 2 threads, and one variant alone (docs/design-studies.md).
 gesim_add_benchmark(design_study_benchmark SOURCES design_study_benchmark.cc
                     DEPS gesim::run gesim::mechanisms gesim::model)
+# One frame of the studio's mechanism view with 10 000 points and links (QPainter into an
+# offscreen QImage); only when the studio is built (Qt 6).
+if(TARGET gesim_studio_widgets)
+  gesim_add_benchmark(mechanism_view_benchmark SOURCES mechanism_view_benchmark.cc
+                      DEPS gesim_studio_widgets)
+endif()
+
 # The default backend (auto) against dense-small and sparse-klu on the leg-driven Stewart
 # platform (docs/performance.md, "The auto backend").
 gesim_add_benchmark(backend_choice_benchmark SOURCES backend_choice_benchmark.cc

@@ -6,6 +6,7 @@ gesim_add_library(model
           model_reader_mechanism.cc model_reader_scenario.cc model_reader_shared.cc
           model_writer.cc model_check.cc model_check_mechanism.cc model_check_groups.cc
           model_check_run_sections.cc structure_report.cc group_resolution.cc utf8.cc edit.cc
+          mechanism_positions.cc replace_element.cc
   DEPS gesim::core
   PRIVATE_DEPS yaml-cpp)
 
@@ -16,6 +17,7 @@ gesim_add_test(model_test
           model_check_mechanism_test.cc model_check_groups_test.cc group_resolution_test.cc
           model_format_doc_test.cc utf8_test.cc edit_test.cc model_check_run_sections_test.cc
           structure_report_test.cc
+          mechanism_positions_test.cc replace_element_test.cc
   DEPS gesim::model)
 
 # The JSON Schema against the documented examples, with Debian's python3-jsonschema and

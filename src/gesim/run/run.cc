@@ -112,6 +112,8 @@ RunOutcome ExecuteRun(const tuning::RunnableModel& model, const PreparedRun& run
     options.on_start = observer.on_start;
     options.on_step = observer.on_step;
     options.on_failure = observer.on_failure;
+    options.on_end = observer.on_end;
+    options.write_files = plan.choices.write_files;
     out.simple = RunSimple(model, options);
     out.cancelled = out.simple.cancelled;
     out.ok = out.simple.ok();

@@ -36,6 +36,8 @@ struct RunChoices {
   // gesim.db beside the model, as the sweeps always do).
   bool store_simple = false;
   std::string out_dir;  // the simple mode's results folder; else out/NAME beside the model
+  // Simple mode: false writes no results folder (SimpleRunOptions::write_files).
+  bool write_files = true;
   std::optional<int> repetitions;  // normal and training modes; else config.repetitions (>= 1)
   std::optional<int> training_passes;
   // Simple mode: the configuration's parts; the sweeps: threads and backends replace the
@@ -97,6 +99,9 @@ struct RunObserver {
   std::function<void(int steps, double t_end, double t_incr)> on_start;
   std::function<void(int step, double time)> on_step;
   std::function<void(const SimpleRunFailure&)> on_failure;
+  // Simple mode, a mechanism: its recorded rows and statistics once after the steps
+  // (SimpleRunOptions::on_end).
+  std::function<void(const output::TrajectoryRecorder&, const output::RunStatistics&)> on_end;
   // Normal mode: after each run (or skipped stored one).
   std::function<void(const tuning::SweepProgress&)> on_run;
   // Training mode: after each job.

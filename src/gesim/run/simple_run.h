@@ -55,8 +55,13 @@ struct SimpleRunOptions {
   std::function<void(const SimpleRunFailure&)> on_failure;
   // A mechanism's run, once it ended and before its files are written: the rows recorded (all
   // of them when it finished, up to the failure when it stopped) and its statistics. A design
-  // study (design_study.h) takes its extremes and residual from here.
+  // study (design_study.h) takes its extremes and residual from here, the Python module the
+  // trajectory.
   std::function<void(const output::TrajectoryRecorder&, const output::RunStatistics&)> on_end;
+  // false: no results folder and no files (out_dir is not used); summary.json's text comes back
+  // in the outcome, the rows through on_end (a front end that keeps them in memory: the Python
+  // module).
+  bool write_files = true;
 };
 
 struct SimpleRunOutcome {
@@ -73,6 +78,7 @@ struct SimpleRunOutcome {
   std::string summary_path;     // DIR/summary.json (always written)
   std::string trajectory_path;  // DIR/trajectory.csv; "" when none was written
   bool stored = false;          // in `database`
+  std::string summary_json;     // summary.json's text (also when write_files is false)
   bool ok() const { return status == "ok" || status == "failures"; }
 };
 
