@@ -21,3 +21,8 @@ if(TARGET gesim_studio_widgets)
   gesim_add_benchmark(mechanism_view_benchmark SOURCES mechanism_view_benchmark.cc
                       DEPS gesim_studio_widgets)
 endif()
+
+# The default backend (auto) against dense-small and sparse-klu on the leg-driven Stewart
+# platform (docs/performance.md, "The auto backend").
+gesim_add_benchmark(backend_choice_benchmark SOURCES backend_choice_benchmark.cc
+                    DEPS gesim::exec gesim::mechanisms gesim::kinematics gesim::linalg)

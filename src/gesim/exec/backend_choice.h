@@ -6,7 +6,10 @@
 //                                     structural: every other group)
 //   GROUP=NAME                        one group by its name
 // Entries combine with commas; a group takes its own entry first, then its class's, then a bare
-// NAME, then dense-small. The option may be repeated (entries are then joined).
+// NAME, then dense-small. The option may be repeated (entries are then joined). NAME may be
+// "auto" (linalg/auto_solver.h: each group's backend chosen when the run starts), which is what
+// a run's configuration defaults to when neither the caller nor the model names a backend
+// (run::SimpleConfiguration, `gesim bench model`); this class's own default stays dense-small.
 #ifndef GESIM_EXEC_BACKEND_CHOICE_H_
 #define GESIM_EXEC_BACKEND_CHOICE_H_
 
@@ -59,6 +62,12 @@ class BackendChoice {
   std::string terminal_, structural_;                          // "" when not given
   std::vector<std::pair<std::string, std::string>> by_group_;  // group name -> backend
 };
+
+// What the auto backend chose, for a run's summary line: "auto: 6 dense-small, 1 sparse-klu"
+// (groups per chosen backend, in order of first appearance), over the groups whose `asked`
+// backend is "auto"; "" when none is.
+std::string AutoChoiceText(const std::vector<std::string>& asked,
+                           const std::vector<std::string>& chosen);
 
 }  // namespace gesim::exec
 
