@@ -1,9 +1,11 @@
 # module_graph_test: the module graph of docs/architecture.md (the block between the markers
 # "<!-- module-graph -->" and "<!-- /module-graph -->") against the one CMake wrote from the
 # targets' link dependencies (GesimPackage.cmake: ${build}/module_graph.txt).
-#   cmake -DGRAPH=build/module_graph.txt -DDOC=docs/architecture.md -P CheckModuleGraph.cmake
+#   cmake -DGRAPH=build/module_graph.txt -DDOC=docs/architecture.md [-DNOT_BUILT=a;b]
+#         -P CheckModuleGraph.cmake
 # Both list one node a line, "NAME → DEP, DEP" ("—" for none). A node the build did not
-# configure (apps/studio without Qt 6) is not compared; every difference is reported as an edge.
+# configure (apps/studio without Qt 6, and the optional modules NOT_BUILT names: distributed
+# without MPI, with the edges to them) is not compared; every difference is reported as an edge.
 
 cmake_minimum_required(VERSION 3.25)
 
@@ -50,6 +52,11 @@ string(SUBSTRING "${doc}" ${begin} ${length} block)
 
 gesim_graph_edges("${built}" built_nodes built_edges)
 gesim_graph_edges("${block}" doc_nodes doc_edges)
+foreach(optional IN LISTS NOT_BUILT)
+  message(STATUS "module graph: ${optional} is not configured in this build: not checked")
+  list(REMOVE_ITEM doc_nodes ${optional})
+  list(FILTER doc_edges EXCLUDE REGEX "(^${optional} → )|( → ${optional}$)")
+endforeach()
 
 set(differences)
 foreach(node IN LISTS built_nodes)

@@ -78,6 +78,7 @@ set(gesim_pc_requires_Eigen3::Eigen eigen3)
 set(gesim_pc_requires_yaml-cpp yaml-cpp)
 set(gesim_pc_requires_PkgConfig::CAIRO cairo)
 set(gesim_pc_requires_nlohmann_json::nlohmann_json nlohmann_json)
+set(gesim_pc_requires_MPI::MPI_CXX ompi-c)
 set(gesim_pc_libs)
 set(gesim_pc_external)
 set(gesim_pc_requires)
@@ -164,8 +165,14 @@ list(SORT gesim_graph_lines)
 list(JOIN gesim_graph_lines "\n" gesim_graph_text)
 file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/module_graph.txt CONTENT "${gesim_graph_text}\n" @ONLY)
 if(GESIM_BUILD_TESTS)
+  # The optional modules this build left out (no MPI: no distributed).
+  set(gesim_graph_not_built)
+  if(NOT TARGET gesim_distributed)
+    list(APPEND gesim_graph_not_built distributed)
+  endif()
   add_test(NAME module_graph_test
            COMMAND ${CMAKE_COMMAND} -DGRAPH=${PROJECT_BINARY_DIR}/module_graph.txt
+                   "-DNOT_BUILT=${gesim_graph_not_built}"
                    -DDOC=${PROJECT_SOURCE_DIR}/docs/architecture.md
                    -P ${PROJECT_SOURCE_DIR}/cmake/CheckModuleGraph.cmake)
   set_tests_properties(module_graph_test PROPERTIES LABELS unit)

@@ -9,6 +9,11 @@ target_link_libraries(gesim PRIVATE gesim::bench gesim::run gesim::tuning gesim:
                                     gesim::kinematics gesim::linalg gesim::model gesim::core nlohmann_json::nlohmann_json
                                     gesim_options)
 target_compile_definitions(gesim PRIVATE GESIM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+# Under mpirun: design studies over the ranks (gesim/distributed), where MPI was found.
+if(TARGET gesim_distributed)
+  target_link_libraries(gesim PRIVATE gesim::distributed)
+  target_compile_definitions(gesim PRIVATE GESIM_HAVE_MPI=1)
+endif()
 install(TARGETS gesim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 gesim_add_test(cli_args_test SOURCES args_test.cc args.cc settings_override_test.cc

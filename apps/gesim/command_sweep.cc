@@ -16,6 +16,10 @@
 #include "interrupt.h"
 #include "model_input.h"
 #include "usage_error.h"
+#ifdef GESIM_HAVE_MPI
+#include "gesim/distributed/distributed_study.h"
+#include "gesim/distributed/mpi_session.h"
+#endif
 
 namespace gesim::cli {
 
@@ -67,7 +71,9 @@ int CommandSweep(const Arguments& arguments) {
       "time and reason of the first failure), the largest constraint residual and each "
       "output's min, max and final value. The table is the same whatever --threads; it is "
       "written once every variant ran (Ctrl-C stops between variants and writes none). An "
-      "earlier study's table and DIR/variants are removed first. docs/design-studies.md");
+      "earlier study's table and DIR/variants are removed first. Under mpirun -n K the variants "
+      "are spread over the ranks, rank 0 writing the table (docs/scaling.md). "
+      "docs/design-studies.md");
   parser
       .Option("vary", 0, "NAME=FROM:TO:COUNT",
               "a model parameter or a numeric setting (tEnd, tIncr, absoluteTolerance, "
@@ -83,7 +89,8 @@ int CommandSweep(const Arguments& arguments) {
               "--samples points")
       .Option("samples", 0, "N", "--design lhs: the number of variants")
       .Option("seed", 0, "S", "--design lhs: the random seed (default 1)")
-      .Option("threads", 0, "E", "variants run at once, one per thread (default 1)")
+      .Option("threads", 0, "E",
+              "variants run at once, one per thread (default 1; under mpirun one per rank)")
       .Option("out", 0, "DIR", "the study's folder (required)")
       .Flag("trajectories", 0,
             "keep each variant's summary.json and trajectory.csv in DIR/variants/K")
@@ -154,14 +161,23 @@ int CommandSweep(const Arguments& arguments) {
   } catch (const ArgumentError& e) {
     throw UsageError(InSweepTerms(e.what(), varies, limit_texts));
   }
-  PrintDiagnostics(study.base().diagnostics, file);
+#ifdef GESIM_HAVE_MPI
+  // Under mpirun every rank prepares the same study; rank 0 alone speaks and writes the table.
+  distributed::MpiSession* mpi = distributed::MpiSession::Current();
+  const bool lead = mpi == nullptr || mpi->rank() == 0;
+#else
+  const bool lead = true;
+#endif
+  if (lead) PrintDiagnostics(study.base().diagnostics, file);
   if (!study.base().coherent()) {
-    std::fprintf(stderr, "%s: incoherent model; nothing was run (see 'gesim check %s')\n",
-                 file.c_str(), file.c_str());
+    if (lead) {
+      std::fprintf(stderr, "%s: incoherent model; nothing was run (see 'gesim check %s')\n",
+                   file.c_str(), file.c_str());
+    }
     return kExitIncoherent;
   }
 
-  const bool terminal = isatty(STDERR_FILENO) != 0;
+  const bool terminal = lead && isatty(STDERR_FILENO) != 0;
   run::StudyOptions options;
   options.threads = threads;
   options.out_dir = out;
@@ -181,7 +197,14 @@ int CommandSweep(const Arguments& arguments) {
       std::fflush(stderr);
     }
   };
+#ifdef GESIM_HAVE_MPI
+  const run::StudyOutcome outcome = mpi != nullptr
+                                        ? distributed::RunStudyOverRanks(*mpi, study, options)
+                                        : run::RunStudy(study, options);
+  if (!lead) return kExitOk;  // rank 0 reports the study
+#else
   const run::StudyOutcome outcome = run::RunStudy(study, options);
+#endif
   const int total = static_cast<int>(study.variants().size());
   if (outcome.cancelled) {
     if (terminal) std::fputs("\n", stderr);

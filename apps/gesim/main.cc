@@ -14,6 +14,11 @@
 #include "gesim/core/error.h"
 #include "gesim/core/version.h"
 #include "usage_error.h"
+#ifdef GESIM_HAVE_MPI
+#include <optional>
+
+#include "gesim/distributed/mpi_session.h"
+#endif
 
 namespace gesim::cli {
 namespace {
@@ -84,10 +89,10 @@ int Dispatch(const std::vector<std::string>& argv) {
 }  // namespace
 }  // namespace gesim::cli
 
-int main(int argc, char** argv) {
-  using namespace gesim;
-  using namespace gesim::cli;
-  const std::vector<std::string> args(argv + 1, argv + argc);
+namespace gesim::cli {
+namespace {
+
+int DispatchAndReport(const std::vector<std::string>& args) {
   try {
     return Dispatch(args);
   } catch (const UsageError& e) {
@@ -119,4 +124,44 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "gesim: internal error: %s; please report it\n", e.what());
     return kExitFailure;
   }
+}
+
+}  // namespace
+}  // namespace gesim::cli
+
+int main(int argc, char** argv) {
+  using namespace gesim;
+  using namespace gesim::cli;
+#ifdef GESIM_HAVE_MPI
+  // MPI only under mpirun (gesim/distributed/mpi_launch.h): a plain gesim never calls MPI_Init.
+  std::optional<distributed::MpiSession> mpi;
+  try {
+    mpi.emplace(&argc, &argv);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "gesim: error: %s\n", e.what());
+    return kExitFailure;
+  }
+#endif
+  const std::vector<std::string> args(argv + 1, argv + argc);
+#ifdef GESIM_HAVE_MPI
+  // Only design studies are spread over ranks so far; any other command would run whole on every
+  // rank, each writing the same files.
+  if (mpi->distributed() && (args.empty() || args.front() != "sweep")) {
+    if (mpi->rank() == 0) {
+      std::fprintf(stderr,
+                   "gesim: usage error: under mpirun only 'gesim sweep' runs over the ranks; run "
+                   "'gesim %s' without mpirun (docs/scaling.md)\n",
+                   args.empty() ? "" : args.front().c_str());
+    }
+    mpi->MarkPeersReleased();  // no rank waits for another
+    return kExitUsage;
+  }
+#endif
+  const int rc = DispatchAndReport(args);
+#ifdef GESIM_HAVE_MPI
+  // A rank that fails while the others may still wait for its messages ends the whole job
+  // rather than leaving it hanging.
+  if (rc != kExitOk && mpi->distributed() && !mpi->peers_released()) mpi->Abort(rc);
+#endif
+  return rc;
 }

@@ -347,20 +347,32 @@ void WriteStudyTable(const DesignStudy& study, const output::StudyTable& table,
   WriteFileAtomically((fs::path(dir) / "study.json").string(), StudyJson(study, table));
 }
 
-StudyOutcome RunStudy(const DesignStudy& study, const StudyOptions& options) {
-  StudyOutcome outcome;
+std::string PrepareStudyFolder(const StudyOptions& options, StudyOutcome* outcome) {
   const fs::path dir = options.out_dir;
-  outcome.csv_path = (dir / "study.csv").string();
-  outcome.json_path = (dir / "study.json").string();
+  outcome->csv_path = (dir / "study.csv").string();
+  outcome->json_path = (dir / "study.json").string();
   MakeFolder(options.out_dir);
   // A folder, device or FIFO where the table goes is refused before any variant runs.
-  RequireWritableFilePath(outcome.csv_path);
-  RequireWritableFilePath(outcome.json_path);
-  RemoveEarlierResult(outcome.csv_path);
-  RemoveEarlierResult(outcome.json_path);
+  RequireWritableFilePath(outcome->csv_path);
+  RequireWritableFilePath(outcome->json_path);
+  RemoveEarlierResult(outcome->csv_path);
+  RemoveEarlierResult(outcome->json_path);
   RemoveFolder((dir / "variants").string());
   // Without --trajectories each variant's folder lives here while it runs.
-  const fs::path work = dir / (options.trajectories ? "variants" : ".running");
+  return (dir / (options.trajectories ? "variants" : ".running")).string();
+}
+
+void FinishStudy(const DesignStudy& study, const StudyOptions& options,
+                 std::vector<output::StudyRow> rows, StudyOutcome* outcome) {
+  if (!options.trajectories) RemoveFolder((fs::path(options.out_dir) / ".running").string());
+  outcome->table = MakeStudyTable(study, std::move(rows));
+  for (const auto& r : outcome->table.rows) (r.assembled ? outcome->assembled : outcome->failed)++;
+  WriteStudyTable(study, outcome->table, options.out_dir);
+}
+
+StudyOutcome RunStudy(const DesignStudy& study, const StudyOptions& options) {
+  StudyOutcome outcome;
+  const fs::path work = PrepareStudyFolder(options, &outcome);
 
   const int total = static_cast<int>(study.variants().size());
   std::vector<output::StudyRow> rows(static_cast<std::size_t>(total));
@@ -406,9 +418,7 @@ StudyOutcome RunStudy(const DesignStudy& study, const StudyOptions& options) {
     outcome.cancelled = true;
     return outcome;
   }
-  outcome.table = MakeStudyTable(study, std::move(rows));
-  for (const auto& r : outcome.table.rows) (r.assembled ? outcome.assembled : outcome.failed)++;
-  WriteStudyTable(study, outcome.table, options.out_dir);
+  FinishStudy(study, options, std::move(rows), &outcome);
   return outcome;
 }
 

@@ -121,6 +121,18 @@ struct StudyOutcome {
 // or written.
 StudyOutcome RunStudy(const DesignStudy& study, const StudyOptions& options);
 
+// The two ends of RunStudy, for a caller that hands the variants out its own way (over MPI
+// ranks, gesim/distributed/distributed_study.h). PrepareStudyFolder makes DIR, refuses a table
+// path that cannot be written, removes an earlier study's table and DIR/variants, sets
+// outcome's paths and returns the folder under which variant K's results folder goes (K's
+// VariantRunOptions::out_dir is that folder / K). Throws InputError.
+std::string PrepareStudyFolder(const StudyOptions& options, StudyOutcome* outcome);
+
+// Once every variant ran: removes the variants' working folders (unless kept), gathers `rows`
+// into outcome's table, counts them and writes the table. Throws InputError.
+void FinishStudy(const DesignStudy& study, const StudyOptions& options,
+                 std::vector<output::StudyRow> rows, StudyOutcome* outcome);
+
 // The table of rows gathered in any order (sorted by variant).
 output::StudyTable MakeStudyTable(const DesignStudy& study, std::vector<output::StudyRow> rows);
 

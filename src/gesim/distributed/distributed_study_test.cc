@@ -1,0 +1,131 @@
+#include "gesim/distributed/distributed_study.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "gesim/distributed/study_row_message.h"
+
+namespace gesim::distributed {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A centred slider-crank (crank r = 0.1): for rod lengths l < r the rod fails to reach the
+// slider's line part-way, so the study has both assembled and failed rows.
+constexpr const char* kSliderCrank = R"(gesim: 1
+name: centred-slider-crank
+dimension: 2
+parameters:
+  - {name: r, value: 0.1}
+  - {name: l, value: 0.35}
+points:
+  - {name: A, fixed: [0, 0]}
+  - {name: O, fixed: [0, 0]}
+  - {name: B, at: [r, 0]}
+  - {name: C, at: ["r + l", 0]}
+vectors:
+  - {name: ex, fixed: [1, 0]}
+  - {name: ey, fixed: [0, 1]}
+constraints:
+  - {name: crank, kind: distance, points: [A, B], length: r}
+  - {name: rod, kind: distance, points: [B, C], length: l}
+  - {name: slider, kind: dot, a: ey, b: [O, C], value: 0}
+drivers:
+  - {name: crank_angle, kind: angle, a: ex, b: [A, B], law: {type: linear, value: 0, rate: "2*pi"}}
+groups:
+  - {name: crank, unknowns: [B], equations: [crank, crank_angle]}
+  - {name: rod, unknowns: [C], equations: [rod, slider]}
+connections:
+  - {from: crank, to: rod}
+outputs:
+  - {name: piston, kind: coordinate, point: C, axis: x}
+settings: {tEnd: 1, tIncr: 0.005}
+)";
+
+run::StudySpec RodLengths() {
+  run::StudySpec spec;
+  spec.variations = {{"l", 0.055, 0.205, 16}};
+  return spec;
+}
+
+std::string Fresh(const std::string& name) {
+  const fs::path dir = fs::path(GESIM_TEST_TMP) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// What rank 0 gathers: every variant run on its own, its row sent as bytes and decoded, in an
+// order no thread pool gives (odd variants first, then the even ones backwards). The written
+// table is RunStudy's byte for byte, failures' texts and NaNs included.
+TEST(DistributedStudyTest, RowsThroughTheMessageGiveTheSerialTableByteForByte) {
+  const run::DesignStudy study =
+      run::DesignStudy::Prepare("centred.yaml", kSliderCrank, RodLengths());
+  const std::string dir = Fresh("message");
+  const int total = static_cast<int>(study.variants().size());
+  std::vector<int> order;
+  for (int k = 1; k < total; k += 2) order.push_back(k);
+  for (int k = total - 1 - (total % 2 == 0 ? 1 : 0); k >= 0; k -= 2) order.push_back(k);
+  ASSERT_EQ(static_cast<int>(order.size()), total);
+  std::vector<output::StudyRow> rows;
+  int failed = 0;
+  for (int k : order) {
+    const output::StudyRow row =
+        study.RunVariant(k, {dir + "/v" + std::to_string(k), false, nullptr}).row;
+    failed += row.assembled ? 0 : 1;
+    rows.push_back(DecodeStudyRow(EncodeStudyRow(row)));
+  }
+  EXPECT_GT(failed, 0);
+  EXPECT_LT(failed, total);
+  run::StudyOptions gathered;
+  gathered.out_dir = dir + "/gathered";
+  run::StudyOutcome outcome;
+  run::PrepareStudyFolder(gathered, &outcome);
+  run::FinishStudy(study, gathered, rows, &outcome);
+  EXPECT_EQ(outcome.failed, failed);
+
+  run::StudyOptions serial;
+  serial.out_dir = dir + "/serial";
+  run::RunStudy(study, serial);
+  EXPECT_EQ(ReadFile(gathered.out_dir + "/study.csv"), ReadFile(serial.out_dir + "/study.csv"));
+  EXPECT_EQ(ReadFile(gathered.out_dir + "/study.json"), ReadFile(serial.out_dir + "/study.json"));
+}
+
+// A process not started by mpirun is a session of one rank: the study is RunStudy's, with the
+// progress callback called once per variant.
+TEST(DistributedStudyTest, OneRankIsTheThreadedStudy) {
+  int argc = 0;
+  char** argv = nullptr;
+  MpiSession session(&argc, &argv);
+  ASSERT_FALSE(session.distributed());
+  const run::DesignStudy study =
+      run::DesignStudy::Prepare("centred.yaml", kSliderCrank, RodLengths());
+  const std::string dir = Fresh("one-rank");
+  run::StudyOptions options;
+  options.out_dir = dir + "/ranks";
+  options.threads = 2;
+  int calls = 0;
+  options.on_variant = [&](int, int, const output::StudyRow&) { ++calls; };
+  const run::StudyOutcome outcome = RunStudyOverRanks(session, study, options);
+  EXPECT_FALSE(outcome.cancelled);
+  EXPECT_EQ(calls, static_cast<int>(study.variants().size()));
+  run::StudyOptions serial;
+  serial.out_dir = dir + "/serial";
+  run::RunStudy(study, serial);
+  EXPECT_EQ(ReadFile(options.out_dir + "/study.csv"), ReadFile(serial.out_dir + "/study.csv"));
+}
+
+}  // namespace
+}  // namespace gesim::distributed

@@ -1,0 +1,181 @@
+// gesim sweep under mpirun (docs/scaling.md): the table of a study spread over 3 ranks equals the
+// single-process one byte for byte, with fewer variants than ranks too, trajectories written by
+// the ranks, a SIGTERM to the job that writes no table, and commands not yet spread over ranks
+// refused. Skipped with the reason when mpirun is absent (label mpi).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "shell_support.h"
+
+namespace gesim::testing {
+namespace {
+
+// A centred slider-crank (crank r = 0.1): for rod lengths l < r the rod fails part-way, so the
+// table holds failed rows with their group, time and reason as well as assembled ones.
+constexpr const char* kModel = R"(gesim: 1
+name: centred-slider-crank
+dimension: 2
+parameters:
+  - {name: r, value: 0.1}
+  - {name: l, value: 0.35}
+points:
+  - {name: A, fixed: [0, 0]}
+  - {name: O, fixed: [0, 0]}
+  - {name: B, at: [r, 0]}
+  - {name: C, at: ["r + l", 0]}
+vectors:
+  - {name: ex, fixed: [1, 0]}
+  - {name: ey, fixed: [0, 1]}
+constraints:
+  - {name: crank, kind: distance, points: [A, B], length: r}
+  - {name: rod, kind: distance, points: [B, C], length: l}
+  - {name: slider, kind: dot, a: ey, b: [O, C], value: 0}
+drivers:
+  - {name: crank_angle, kind: angle, a: ex, b: [A, B], law: {type: linear, value: 0, rate: "2*pi"}}
+groups:
+  - {name: crank, unknowns: [B], equations: [crank, crank_angle]}
+  - {name: rod, unknowns: [C], equations: [rod, slider]}
+connections:
+  - {from: crank, to: rod}
+outputs:
+  - {name: piston, kind: coordinate, point: C, axis: x}
+settings: {tEnd: 1, tIncr: 0.005}
+)";
+
+bool HaveMpirun() { return std::system("command -v mpirun >/dev/null 2>&1") == 0; }
+
+class CliMpiTest : public CliFolderTest {
+ protected:
+  void SetUp() override {
+    if (!HaveMpirun()) GTEST_SKIP() << "mpirun not found: install openmpi-bin (scripts/bootstrap)";
+    CliFolderTest::SetUp();
+    Write("crank.yaml", kModel);
+  }
+
+  // `mpirun -n K gesim ARGS` in the test's folder; root may run it (containers, CI).
+  CliResult Mpirun(int ranks, const std::vector<std::string>& args, int timeout_s = 300) const {
+    std::string command = "cd " + Quote(dir_.string()) + " && timeout -s KILL " +
+                          std::to_string(timeout_s) + " mpirun -n " + std::to_string(ranks) +
+                          " --oversubscribe --allow-run-as-root " + Quote(GESIM_CLI);
+    for (const auto& a : args) command += " " + Quote(a);
+    command += " >stdout.txt 2>stderr.txt </dev/null";
+    const int status = std::system(command.c_str());
+    CliResult r;
+    r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.signalled = !WIFEXITED(status) || r.rc > 128;
+    r.out = Slurp(dir_ / "stdout.txt");
+    r.err = Slurp(dir_ / "stderr.txt");
+    return r;
+  }
+};
+
+TEST_F(CliMpiTest, ThreeRanksWriteTheSerialTableByteForByte) {
+  const std::vector<std::string> study = {"sweep",           "crank.yaml", "--vary",
+                                          "l=0.055:0.205:8", "--vary",     "r=0.08:0.12:3"};
+  std::vector<std::string> serial = study;
+  serial.insert(serial.end(), {"--out", "serial"});
+  const CliResult one = Gesim(serial);
+  ASSERT_EQ(one.rc, 0) << one.err;
+  std::vector<std::string> ranks = study;
+  ranks.insert(ranks.end(), {"--out", "ranks"});
+  const CliResult three = Mpirun(3, ranks);
+  ASSERT_EQ(three.rc, 0) << three.err;
+  // Rank 0 alone reports: one closing line, as the serial study's.
+  EXPECT_NE(three.err.find("24 variants"), std::string::npos) << three.err;
+  EXPECT_EQ(three.err.find("24 variants"), three.err.rfind("24 variants")) << three.err;
+  EXPECT_NE(three.err.find("failed"), std::string::npos) << three.err;
+  const std::string csv = Slurp(Path("serial/study.csv"));
+  ASSERT_FALSE(csv.empty());
+  EXPECT_EQ(Slurp(Path("ranks/study.csv")), csv);
+  EXPECT_EQ(Slurp(Path("ranks/study.json")), Slurp(Path("serial/study.json")));
+  EXPECT_FALSE(std::filesystem::exists(Path("ranks/.running")));
+  EXPECT_FALSE(std::filesystem::exists(Path("ranks/variants")));
+}
+
+TEST_F(CliMpiTest, AStudyWithFewerVariantsThanRanks) {
+  ASSERT_EQ(Gesim({"sweep", "crank.yaml", "--vary", "l=0.05:0.3:2", "--out", "serial"}).rc, 0);
+  const CliResult r =
+      Mpirun(3, {"sweep", "crank.yaml", "--vary", "l=0.05:0.3:2", "--out", "ranks"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(Slurp(Path("ranks/study.csv")), Slurp(Path("serial/study.csv")));
+  EXPECT_EQ(Slurp(Path("ranks/study.json")), Slurp(Path("serial/study.json")));
+}
+
+TEST_F(CliMpiTest, EachVariantsTrajectoryIsWrittenByTheRankThatRanIt) {
+  ASSERT_EQ(
+      Gesim({"sweep", "crank.yaml", "--vary", "l=0.15:0.3:5", "--trajectories", "--out", "serial"})
+          .rc,
+      0);
+  const CliResult r = Mpirun(
+      3, {"sweep", "crank.yaml", "--vary", "l=0.15:0.3:5", "--trajectories", "--out", "ranks"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  for (int k = 0; k < 5; ++k) {
+    const std::string v = "/variants/" + std::to_string(k) + "/trajectory.csv";
+    const std::string serial = Slurp(Path("serial" + v));
+    ASSERT_FALSE(serial.empty()) << v;
+    EXPECT_EQ(Slurp(Path("ranks" + v)), serial) << v;
+  }
+  EXPECT_EQ(Slurp(Path("ranks/study.csv")), Slurp(Path("serial/study.csv")));
+}
+
+TEST_F(CliMpiTest, ATerminatedStudyWritesNoTableAndLeavesNoStaleOne) {
+  // Long variants (tEnd 50: 10000 steps each): the job is terminated while they run.
+  std::string model = kModel;
+  model.replace(model.find("tEnd: 1"), 7, "tEnd: 50");
+  Write("long.yaml", model);
+  std::filesystem::create_directories(Path("st"));
+  Write("st/study.csv", "an earlier study's table\n");
+  const std::string script =
+      "cd " + Quote(dir_.string()) + " && (timeout -s KILL 120 mpirun -n 3 --oversubscribe " +
+      "--allow-run-as-root " + Quote(GESIM_CLI) +
+      " sweep long.yaml --vary l=0.2:0.35:60 --out st 2>err.txt </dev/null & pid=$!; "
+      "for i in $(seq 600); do [ -d st/.running ] && break; sleep 0.05; done; sleep 0.5; "
+      "kill -TERM $pid; wait $pid; echo $? >rc.txt)";
+  ASSERT_EQ(std::system(script.c_str()), 0);
+  EXPECT_NE(Slurp(Path("rc.txt")), "0\n") << Slurp(Path("err.txt"));
+  EXPECT_FALSE(std::filesystem::exists(Path("st/study.csv"))) << Slurp(Path("err.txt"));
+  EXPECT_FALSE(std::filesystem::exists(Path("st/study.json")));
+}
+
+TEST_F(CliMpiTest, SigtermOnRankZeroStopsHandingOutWorkAndWritesNoTable) {
+  std::string model = kModel;
+  model.replace(model.find("tEnd: 1"), 7, "tEnd: 50");
+  Write("long.yaml", model);
+  // Rank 0 is the child of mpirun (under timeout) whose environment says
+  // OMPI_COMM_WORLD_RANK=0.
+  const std::string script =
+      "cd " + Quote(dir_.string()) + " && (timeout -s KILL 120 mpirun -n 3 --oversubscribe " +
+      "--allow-run-as-root " + Quote(GESIM_CLI) +
+      " sweep long.yaml --vary l=0.2:0.35:60 --out st 2>err.txt </dev/null & pid=$!; "
+      "for i in $(seq 600); do [ -d st/.running ] && break; sleep 0.05; done; sleep 0.5; "
+      "for m in $(pgrep -P $pid); do for p in $(pgrep -P $m); do "
+      "tr '\\0' '\\n' </proc/$p/environ 2>/dev/null | grep -qx OMPI_COMM_WORLD_RANK=0 && "
+      "kill -TERM $p && echo $p >rank0.txt; done; done; "
+      "wait $pid; echo $? >rc.txt)";
+  ASSERT_EQ(std::system(script.c_str()), 0);
+  const std::string err = Slurp(Path("err.txt"));
+  ASSERT_FALSE(Slurp(Path("rank0.txt")).empty()) << "rank 0 not found\n" << err;
+  EXPECT_EQ(Slurp(Path("rc.txt")), "1\n") << err;
+  EXPECT_NE(err.find("interrupted before every variant ran (60 in all); no table was written"),
+            std::string::npos)
+      << err;
+  EXPECT_FALSE(std::filesystem::exists(Path("st/study.csv")));
+  EXPECT_FALSE(std::filesystem::exists(Path("st/study.json")));
+  EXPECT_FALSE(std::filesystem::exists(Path("st/.running")));
+}
+
+TEST_F(CliMpiTest, CommandsNotSpreadOverRanksAreRefusedOnce) {
+  const CliResult r = Mpirun(2, {"run", "crank.yaml", "--out", "run"});
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_NE(r.err.find("under mpirun only 'gesim sweep' runs over the ranks"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("usage error"), r.err.rfind("usage error")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(Path("run")));
+}
+
+}  // namespace
+}  // namespace gesim::testing
