@@ -133,6 +133,40 @@ TEST(DesignStudy, TheSeamGivesTheThreadedTable) {
   EXPECT_EQ(ReadFile(dir + "/study.json"), ReadFile(threaded.json_path));
 }
 
+TEST(DesignStudy, PrepareAndFinishAreRunStudysTwoEnds) {
+  // What a caller that hands variants out its own way does: prepare the folder (an earlier
+  // table and DIR/variants gone), run each variant under the folder it names, finish.
+  const DesignStudy study = DesignStudy::Prepare("centred.yaml", kSliderCrank, RodLengths());
+  const std::string dir = FreshTestFolder();
+  StudyOptions options;
+  options.out_dir = dir + "/own";
+  std::filesystem::create_directories(options.out_dir + "/variants/3");
+  WriteFileAtomically(options.out_dir + "/study.csv", "stale");
+  StudyOutcome outcome;
+  const std::string work = PrepareStudyFolder(options, &outcome);
+  EXPECT_EQ(work, options.out_dir + "/.running");
+  EXPECT_EQ(outcome.csv_path, options.out_dir + "/study.csv");
+  EXPECT_FALSE(std::filesystem::exists(outcome.csv_path));
+  EXPECT_FALSE(std::filesystem::exists(options.out_dir + "/variants"));
+  std::vector<output::StudyRow> rows;
+  for (const auto& v : study.variants()) {
+    rows.push_back(
+        study.RunVariant(v.index, {work + "/" + std::to_string(v.index), false, nullptr}).row);
+  }
+  FinishStudy(study, options, rows, &outcome);
+  EXPECT_FALSE(std::filesystem::exists(work));
+  StudyOptions serial;
+  serial.out_dir = dir + "/serial";
+  const StudyOutcome reference = RunStudy(study, serial);
+  EXPECT_EQ(outcome.assembled, reference.assembled);
+  EXPECT_EQ(outcome.failed, reference.failed);
+  EXPECT_EQ(ReadFile(outcome.csv_path), ReadFile(reference.csv_path));
+  EXPECT_EQ(ReadFile(outcome.json_path), ReadFile(reference.json_path));
+  StudyOptions kept = options;
+  kept.trajectories = true;
+  EXPECT_EQ(PrepareStudyFolder(kept, &outcome), options.out_dir + "/variants");
+}
+
 TEST(DesignStudy, AVariantsExtremesAreThoseOfItsTrajectory) {
   StudySpec spec;
   spec.variations = {{"l", 0.3, 0.4, 2}, {"tIncr", 0.01, 0.02, 2}};
