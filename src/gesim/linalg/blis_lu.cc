@@ -36,11 +36,12 @@ double Clock(clockid_t clock) {
 }
 
 // Whether a team may open here: inside an explicit parallel region a nested team is active
-// only when max-active-levels allows one more level. libgomp keeps that setting in one
-// process-wide variable (omp_set_max_active_levels writes a global, whatever thread calls it)
-// whose default is 1 unless OMP_NESTED, OMP_MAX_ACTIVE_LEVELS or a list in OMP_NUM_THREADS say
-// otherwise; so it is raised here, under a lock, to the level needed, and never when the user
-// chose with OMP_MAX_ACTIVE_LEVELS or OMP_NESTED (then the call runs with the team it gets).
+// only when max-active-levels allows one more level. libgomp (GCC 12) keeps that setting per
+// thread, as OpenMP 5 says (a data-environment ICV, inherited by a region's threads; checked:
+// a value set on one std::thread is not seen by another), whose default is 1 unless
+// OMP_NESTED, OMP_MAX_ACTIVE_LEVELS or a list in OMP_NUM_THREADS say otherwise; so it is raised
+// here to the level needed, and never when the user chose with OMP_MAX_ACTIVE_LEVELS or
+// OMP_NESTED (then the call runs with the team it gets).
 bool NestedTeamAllowed() {
   const int needed = omp_get_active_level() + 1;
   if (omp_get_max_active_levels() >= needed) return true;
