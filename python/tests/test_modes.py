@@ -74,7 +74,10 @@ def test_report_as_dataframe(tmp_path):
     db = tmp_path / "r.db"
     small().run(mode="normal", db=db, repetitions=1, threads=["1x1"])
     frame = gesim.report(db, table=3, as_dataframe=True)
-    assert isinstance(frame, pd.DataFrame) and len(frame) == 1
+    rows = gesim.report(db, table=3)
+    assert isinstance(frame, pd.DataFrame) and len(frame) == len(rows) > 0
+    assert list(frame.columns) == list(rows[0])
+    assert frame.to_dict("records") == rows
 
 
 def test_an_interrupted_sweep_keeps_only_complete_runs_and_resumes(tmp_path):
