@@ -169,7 +169,9 @@ def _threads(value) -> List[Tuple[int, int]]:
 
 
 def _backends(value) -> List[str]:
-    if value is None or value == "auto":
+    # None: the model's config, else auto; "auto" names auto, which wins over the config as
+    # `gesim run --backend auto` does.
+    if value is None:
         return []
     if isinstance(value, str):
         return [value]
@@ -284,7 +286,8 @@ class Model:
           settings by their file-format names (``{"L1": 0.3, "maxIterations": 50}``).
         * `backend`: the linear-algebra backend ("dense-small", "sparse-klu", a per-group
           choice "terminal=dense-small,structural=sparse-klu", or a list of such entries);
-          "auto" or None: the model's config, else dense-small. `threads`: "2x1" or (2, 1)
+          "auto": each group's fastest, calibrated on its own Jacobian (over the config's);
+          None: the model's config, else "auto". `threads`: "2x1" or (2, 1)
           (explicit x implicit; a list of them for the sweeps). `gpus`: GPUs to use.
         * `on_failure`: "stop" (a failed step raises :class:`SolveError`) or "continue" (the
           failures are in ``Result.failures``); else the model's onFailure.

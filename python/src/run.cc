@@ -136,12 +136,15 @@ struct Trajectory {
 
 py::array_t<double> ToArray(Trajectory& t) {
   const auto cols = static_cast<py::ssize_t>(t.names.size());
-  auto* owned = new std::vector<double>(std::move(t.data));
-  py::capsule free(owned, [](void* p) { delete static_cast<std::vector<double>*>(p); });
+  auto owned = std::make_unique<std::vector<double>>(std::move(t.data));
+  double* data = owned->data();
+  // The capsule owns the rows from here on (released only once it exists: no leak if it throws).
+  py::capsule free(owned.get(), [](void* p) { delete static_cast<std::vector<double>*>(p); });
+  owned.release();
   return py::array_t<double>(
       {t.rows, cols},
       {cols * static_cast<py::ssize_t>(sizeof(double)), static_cast<py::ssize_t>(sizeof(double))},
-      owned->data(), free);
+      data, free);
 }
 
 struct RunArguments {

@@ -270,3 +270,14 @@ def test_an_unusable_out_folder_names_the_argument(tmp_path):
     with pytest.raises(gesim.InputError) as e:
         gesim.new("four-bar", t_end=0.01).run(out=blocker / "sub")
     assert "out=" in str(e.value) and "--out" not in str(e.value)
+
+
+def test_backend_auto_wins_over_the_config_and_none_keeps_it():
+    text = gesim.new("four-bar", t_end=0.01).to_yaml() + "config: {backend: sparse-klu}\n"
+    m = gesim.loads(text)
+    kept = m.run().summary["configuration"]["backends"]
+    assert {b["backend"] for b in kept} == {"sparse-klu"} and all("choice" not in b for b in kept)
+    auto = m.run(backend="auto").summary["configuration"]["backends"]
+    # the four-bar's 2 x 2 groups are small: auto takes dense-small without calibrating
+    assert [b["choice"]["reason"] for b in auto] == ["small"] * len(auto)
+    assert {b["backend"] for b in auto} == {"dense-small"}

@@ -73,17 +73,18 @@ void AutoSolver::Calibrate(std::span<const double> values) {
         ++t.repetitions;
         if (SecondsSince(candidate_start) > share) break;
       }
-    } catch (const NumericalError&) {
-      t.failed = true;
+    } catch (const Error&) {
+      t.failed = true;  // any refusal of these values (singular, a library's limit) drops it
     }
     if (t.failed) continue;
     if (best == candidates_.size() || t.solve_seconds < times[best].solve_seconds) best = c;
   }
-  if (best == candidates_.size()) return;  // nothing factorised these values: Factorise throws
-  decision_.reason = "calibrated";
+  // Nothing factorised these values: dense-small stays, for good, so that no later step
+  // calibrates (and allocates) inside the time-step loop; its Factorise reports why.
+  decision_.reason = best == candidates_.size() ? "fallback" : "calibrated";
   decision_.candidates = std::move(times);
   decision_.calibration_seconds = analyse_seconds_ + SecondsSince(start);
-  Choose(best);
+  Choose(best == candidates_.size() ? 0 : best);
 }
 
 void AutoSolver::Choose(std::size_t candidate) {
@@ -96,14 +97,8 @@ void AutoSolver::Choose(std::size_t candidate) {
 }
 
 void AutoSolver::Factorise(std::span<const double> values) {
-  if (!chosen_ && !analysed_.empty()) Calibrate(values);
-  if (chosen_) {
-    chosen_->Factorise(values);
-    return;
-  }
-  // Every candidate failed on these values: dense-small's error says why (it still is analysed).
-  analysed_.front()->Factorise(values);
-  throw std::logic_error("backend auto: dense-small took values every candidate refused");
+  if (!chosen_) Calibrate(values);
+  chosen_->Factorise(values);
 }
 
 void AutoSolver::Solve(std::span<double> rhs, int count) const {

@@ -36,9 +36,10 @@ struct CandidateTime {
 
 struct BackendDecision {
   std::string backend;  // the backend chosen ("" before the first Factorise of a large group)
-  // "small": n <= kSmallSize, no calibration; "calibrated": the fastest of `candidates`. When
-  // every candidate fails on the first Jacobian (singular to working precision), that Factorise
-  // throws dense-small's error and the next one calibrates again.
+  // "small": n <= kSmallSize, no calibration; "calibrated": the fastest of `candidates`;
+  // "fallback": every candidate failed on the first Jacobian (singular to working precision), so
+  // dense-small stays (that Factorise throws its error) and nothing calibrates again, not even a
+  // later step's Factorise (no calibration, and no allocation, inside the time-step loop).
   std::string reason;
   std::vector<CandidateTime> candidates;
   double calibration_seconds = 0.0;  // analyses and calibration together

@@ -111,16 +111,19 @@ TEST(AutoSolver, CalibrationKeepsTheFastestAndSkipsARefusingCandidate) {
   for (double x : b) EXPECT_NEAR(x, 1.0, 1e-13);
 }
 
-TEST(AutoSolver, SingularFirstJacobianThrowsAndTheNextOneCalibrates) {
+TEST(AutoSolver, SingularFirstJacobianThrowsAndDenseSmallStays) {
   std::vector<double> v;
   const SparsityPattern p = Tridiagonal(AutoSolver::kSmallSize + 4, &v);
   AutoSolver solver({DenseSmall(), Slow("other", 0)});
   solver.Analyse(p);
   const std::vector<double> zero(v.size(), 0.0);
   EXPECT_THROW(solver.Factorise(zero), SingularMatrixError);
-  EXPECT_EQ(solver.name(), "auto");
-  solver.Factorise(v);
-  EXPECT_EQ(solver.decision().reason, "calibrated");
+  EXPECT_EQ(solver.name(), "dense-small");
+  EXPECT_EQ(solver.decision().reason, "fallback");
+  ASSERT_EQ(solver.decision().candidates.size(), 2u);
+  EXPECT_TRUE(solver.decision().candidates[0].failed && solver.decision().candidates[1].failed);
+  solver.Factorise(v);  // no second calibration: the decision stays
+  EXPECT_EQ(solver.decision().reason, "fallback");
   const std::vector<double> ones(p.rows, 1.0);
   std::vector<double> b = Multiply(p, v, ones.data());
   solver.Solve(b);

@@ -75,7 +75,7 @@ struct SimpleRunOutcome {
   int steps_completed = 0;
   long failures = 0;  // failed steps
   exec::ExecutionResult result;
-  std::string summary_path;     // DIR/summary.json (always written)
+  std::string summary_path;     // DIR/summary.json; "" when write_files is false
   std::string trajectory_path;  // DIR/trajectory.csv; "" when none was written
   bool stored = false;          // in `database`
   std::string summary_json;     // summary.json's text (also when write_files is false)
