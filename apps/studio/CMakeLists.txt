@@ -29,7 +29,7 @@ target_sources(gesim_studio_widgets PRIVATE model_actions.cc element_text.cc ele
 find_package(Qt6 REQUIRED COMPONENTS Svg)
 target_sources(gesim_studio_widgets PRIVATE camera.cc mechanism_scene.cc mechanism_painter.cc
                                             mechanism_view.cc animation_controller.cc
-                                            mechanism_panel.cc chart_export.cc)
+                                            mechanism_panel.cc chart_export.cc image_file.cc)
 target_link_libraries(gesim_studio_widgets PUBLIC Qt6::Svg)
 # Execution: runs on a worker thread through the run facade (docs/studio.md, "Execution").
 target_sources(gesim_studio_widgets PRIVATE run_worker.cc execution_panel.cc)

@@ -194,6 +194,16 @@ TEST(Animation, TheFrameSequenceHasOneImageOfTheRequestedSizePerFrame) {
   EXPECT_FALSE(QFileInfo::exists(QDir(folder).filePath("frame_0004.png")));
   EXPECT_NEAR(panel.animation()->time(), 0.3, 1e-12);  // the view is back where it was
   EXPECT_FALSE(panel.ExportFrames(TempPath("no-such-folder"), QSize(64, 48), 2, &error));
+
+  // The disk fills after 100 bytes: the first frame fails, and no half of it is left.
+  const QString full_folder = TempPath("frames-full-disk");
+  QDir().mkpath(full_folder);
+  {
+    const FileSizeLimit full(100);
+    EXPECT_FALSE(panel.ExportFrames(full_folder, QSize(320, 240), 3, &error));
+  }
+  EXPECT_TRUE(error.contains("frame_0000.png")) << error.toStdString();
+  EXPECT_EQ(FolderEntries(full_folder), QStringList()) << error.toStdString();
 }
 
 }  // namespace

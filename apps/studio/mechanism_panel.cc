@@ -18,6 +18,7 @@
 #include "animation_controller.h"
 #include "gesim/output/assembled_positions.h"
 #include "gesim/output/trajectory_csv.h"
+#include "image_file.h"
 #include "mechanism_view.h"
 
 namespace gesim::studio {
@@ -297,9 +298,10 @@ bool MechanismPanel::ExportPng(const QString& path, QSize size, QString* error) 
     if (error) *error = tr("Export: the image size must be at least 1 x 1 pixel");
     return false;
   }
-  if (!view_->Render(size).save(path, "PNG")) {
-    if (error)
-      *error = tr("Export: cannot write %1 (check the folder exists and is writable)").arg(path);
+  // Encoded in memory, then written whole or not at all: a failed write leaves no half a PNG.
+  QString why;
+  if (!SavePngAtomically(view_->Render(size), path, &why)) {
+    if (error) *error = tr("Export: %1").arg(why);  // names the file and why
     return false;
   }
   emit Message(tr("Saved %1 (%2 x %3)").arg(path).arg(size.width()).arg(size.height()));
@@ -330,8 +332,9 @@ bool MechanismPanel::ExportFrames(const QString& folder, QSize size, int frames,
     const double t = frames == 1 ? t0 : t0 + (t1 - t0) * f / (frames - 1);
     view_->SetPositions(output::PositionsAtTime(model_, trajectory_, columns_, t));
     const QString path = dir.filePath(QStringLiteral("frame_%1.png").arg(f, 4, 10, QChar('0')));
-    if (!view_->Render(size).save(path, "PNG")) {
-      if (error) *error = tr("Export frames: cannot write %1").arg(path);
+    QString why;
+    if (!SavePngAtomically(view_->Render(size), path, &why)) {
+      if (error) *error = tr("Export frames: %1").arg(why);
       ok = false;
     }
   }

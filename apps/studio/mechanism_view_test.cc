@@ -3,8 +3,11 @@
 #include "mechanism_view.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <QApplication>
+#include <QDir>
+#include <QFile>
 #include <QImage>
 #include <QMouseEvent>
 #include <cmath>
@@ -225,6 +228,60 @@ TEST(MechanismView, RendersAndExportsImagesOfTheRequestedSize) {
   EXPECT_EQ(QImage(path).size(), QSize(1920, 1080));
   EXPECT_FALSE(panel.ExportPng(TempPath("no/such/folder/view.png"), QSize(10, 10), &error));
   EXPECT_TRUE(error.contains("no/such/folder")) << error.toStdString();
+}
+
+TEST(MechanismView, AFailedExportLeavesNoHalfWrittenPng) {
+  EnsureApplication();
+  MechanismPanel panel;
+  panel.resize(500, 400);
+  panel.ShowModel(mechanisms::MakeMechanism("stewart"), true);
+  const QString folder = TempPath("failed-export");
+  ASSERT_TRUE(QDir().mkpath(folder));
+  const QString path = QDir(folder).filePath("view.png");
+  QString error;
+  {
+    // The disk fills after 200 bytes: the encoded image (kilobytes) cannot all be written.
+    const FileSizeLimit full(200);
+    EXPECT_FALSE(panel.ExportPng(path, QSize(640, 480), &error));
+  }
+  EXPECT_TRUE(error.contains(path)) << error.toStdString();
+  EXPECT_EQ(FolderEntries(folder), QStringList()) << error.toStdString();
+
+  // An earlier export stays whole when a later one fails.
+  ASSERT_TRUE(panel.ExportPng(path, QSize(320, 240), &error)) << error.toStdString();
+  QFile before(path);
+  ASSERT_TRUE(before.open(QIODevice::ReadOnly));
+  const QByteArray bytes = before.readAll();
+  before.close();
+  {
+    const FileSizeLimit full(200);
+    EXPECT_FALSE(panel.ExportPng(path, QSize(640, 480), &error));
+  }
+  QFile after(path);
+  ASSERT_TRUE(after.open(QIODevice::ReadOnly));
+  EXPECT_EQ(after.readAll(), bytes);
+  EXPECT_EQ(FolderEntries(folder), QStringList{"view.png"});
+  EXPECT_EQ(QImage(path).size(), QSize(320, 240));
+
+  // A "folder" that is a file cannot take one, even for root.
+  const QString plain = TempPath("plain-file");
+  {
+    QFile file(plain);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+  }
+  EXPECT_FALSE(panel.ExportPng(plain + "/view.png", QSize(10, 10), &error));
+  EXPECT_TRUE(error.contains("plain-file/view.png")) << error.toStdString();
+
+  // A read-only folder (unless the tests run as root, whom permissions do not stop).
+  const QString locked = TempPath("read-only");
+  ASSERT_TRUE(QDir().mkpath(locked));
+  QFile::setPermissions(locked, QFile::ReadOwner | QFile::ExeOwner);
+  if (::access(QFile::encodeName(locked).constData(), W_OK) != 0) {
+    EXPECT_FALSE(panel.ExportPng(QDir(locked).filePath("view.png"), QSize(10, 10), &error));
+    EXPECT_TRUE(error.contains("read-only/view.png")) << error.toStdString();
+    EXPECT_EQ(FolderEntries(locked), QStringList());
+  }
+  QFile::setPermissions(locked, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
 }
 
 }  // namespace

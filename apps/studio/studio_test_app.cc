@@ -1,7 +1,11 @@
 #include "studio_test_app.h"
 
+#include <sys/resource.h>
+
 #include <QApplication>
+#include <QDir>
 #include <QTemporaryDir>
+#include <csignal>
 
 namespace gesim::studio {
 
@@ -21,6 +25,28 @@ void EnsureApplication() {
 QString TempPath(const QString& name) {
   static QTemporaryDir dir;
   return dir.filePath(name);
+}
+
+FileSizeLimit::FileSizeLimit(unsigned long long bytes) {
+  old_handler_ = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit limit{};
+  ::getrlimit(RLIMIT_FSIZE, &limit);
+  old_soft_ = limit.rlim_cur;
+  limit.rlim_cur = static_cast<rlim_t>(bytes);
+  ::setrlimit(RLIMIT_FSIZE, &limit);
+}
+
+FileSizeLimit::~FileSizeLimit() {
+  rlimit limit{};
+  ::getrlimit(RLIMIT_FSIZE, &limit);
+  limit.rlim_cur = static_cast<rlim_t>(old_soft_);
+  ::setrlimit(RLIMIT_FSIZE, &limit);
+  std::signal(SIGXFSZ, old_handler_);
+}
+
+QStringList FolderEntries(const QString& folder) {
+  return QDir(folder).entryList(
+      QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot, QDir::Name);
 }
 
 }  // namespace gesim::studio

@@ -4,6 +4,7 @@
 #define GESIM_APPS_STUDIO_STUDIO_TEST_APP_H_
 
 #include <QString>
+#include <QStringList>
 
 namespace gesim::studio {
 
@@ -11,6 +12,23 @@ void EnsureApplication();
 
 // A path inside a fresh temporary folder that lives until the test program ends.
 QString TempPath(const QString& name);
+
+// While it lives, no file of this process grows past `bytes` (RLIMIT_FSIZE, SIGXFSZ ignored): a
+// write beyond fails with EFBIG, as on a full disk, after the first bytes went to the file.
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(unsigned long long bytes);
+  ~FileSizeLimit();
+  FileSizeLimit(const FileSizeLimit&) = delete;
+  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+
+ private:
+  unsigned long long old_soft_;
+  void (*old_handler_)(int);
+};
+
+// The names in `folder` (none of . and ..), sorted.
+QStringList FolderEntries(const QString& folder);
 
 }  // namespace gesim::studio
 
