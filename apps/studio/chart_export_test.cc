@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QChart>
 #include <QChartView>
+#include <QDir>
 #include <QFile>
 #include <QImage>
 #include <QLineSeries>
@@ -52,6 +53,18 @@ TEST(ChartExport, PngAndSvgOfTheRequestedSize) {
   EXPECT_FALSE(SaveChart(chart, TempPath("none/chart.png"), QSize(10, 10), &error));
   EXPECT_TRUE(error.contains("none/chart.png")) << error.toStdString();
   EXPECT_FALSE(SaveChart(chart, TempPath("empty.png"), QSize(0, 10), &error));
+
+  // A write that fails part way (the disk fills after 100 bytes) leaves nothing, PNG or SVG.
+  const QString folder = TempPath("chart-full-disk");
+  QDir().mkpath(folder);
+  {
+    const FileSizeLimit full(100);
+    EXPECT_FALSE(SaveChart(chart, QDir(folder).filePath("chart.png"), QSize(640, 360), &error));
+    EXPECT_TRUE(error.contains("chart.png")) << error.toStdString();
+    EXPECT_FALSE(SaveChart(chart, QDir(folder).filePath("chart.svg"), QSize(640, 360), &error));
+    EXPECT_TRUE(error.contains("chart.svg")) << error.toStdString();
+  }
+  EXPECT_EQ(FolderEntries(folder), QStringList());
 }
 
 }  // namespace
