@@ -15,9 +15,14 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
 #include <exception>
 
+#include "gesim/core/diagnostic.h"
 #include "gesim/exec/backend_choice.h"
+#include "gesim/model/model_writer.h"
+#include "gesim/run/model_check_sequence.h"
+#include "gesim/run/settings_override.h"
 #include "scripts_form.h"
 
 namespace gesim::studio {
@@ -42,6 +47,7 @@ ExecutionPanel::ExecutionPanel(QWidget* parent)
       threads_(new QLineEdit),
       backend_(new QLineEdit),
       on_failure_(new QComboBox),
+      overrides_(new QPlainTextEdit),
       run_(new QToolButton),
       cancel_(new QPushButton(tr("Cancel"))),
       progress_(new QProgressBar),
@@ -89,6 +95,13 @@ ExecutionPanel::ExecutionPanel(QWidget* parent)
   on_failure_->addItem(tr("stop"), QStringLiteral("stop"));
   on_failure_->addItem(tr("continue"), QStringLiteral("continue"));
   on_failure_->setToolTip(tr("When a step fails (gesim run --on-failure)"));
+  overrides_->setObjectName("executionOverrides");
+  overrides_->setPlaceholderText(tr("set KEY=VALUE, one a line: tEnd=2, L1=0.3"));
+  overrides_->setToolTip(
+      tr("Overrides (gesim run --set), one KEY=VALUE a line: a setting (tEnd, tIncr, the "
+         "tolerances, maxIterations, onFailure, trajectory) or a parameter of the model; for "
+         "this run only, the document is not changed"));
+  overrides_->setMaximumHeight(3 * overrides_->fontMetrics().lineSpacing() + 12);
 
   auto* controls = new QHBoxLayout;
   controls->addWidget(new QLabel(tr("Mode:")));
@@ -106,6 +119,10 @@ ExecutionPanel::ExecutionPanel(QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addLayout(controls);
+  auto* set_row = new QHBoxLayout;
+  set_row->addWidget(new QLabel(tr("Set:")), 0, Qt::AlignTop);
+  set_row->addWidget(overrides_, 1);
+  layout->addLayout(set_row);
   layout->addWidget(log_, 1);
 
   timer_->setInterval(100);
@@ -137,6 +154,31 @@ bool ExecutionPanel::Options(RunOptions* options, QString* error) const {
   if (!backend_->text().trimmed().isEmpty()) options->backends = ParseBackends(backend_->text());
   const QString on_failure = on_failure_->currentData().toString();
   if (!on_failure.isEmpty()) options->stop_on_failure = on_failure == QLatin1String("stop");
+  // Each line KEY=VALUE (blank lines skipped); VALUE a number where it reads as one, else a
+  // word. The library checks the key and the value and words the refusal.
+  const QStringList lines = overrides_->toPlainText().split('\n');
+  for (int i = 0; i < lines.size(); ++i) {
+    const QString line = lines[i].trimmed();
+    if (line.isEmpty()) continue;
+    const qsizetype equals = line.indexOf('=');
+    const QString key = equals < 0 ? QString() : line.left(equals).trimmed();
+    const QString text = equals < 0 ? QString() : line.mid(equals + 1).trimmed();
+    if (key.isEmpty() || text.isEmpty()) {
+      if (error)
+        *error = tr("set, line %1: '%2' is not KEY=VALUE, e.g. tEnd=2").arg(i + 1).arg(line);
+      return false;
+    }
+    bool is_number = false;
+    const double number = text.toDouble(&is_number);
+    run::SettingValue value = text.toStdString();
+    if (is_number && std::isfinite(number)) value = number;
+    try {
+      run::AddOverride(options->overrides, key.toStdString(), value);
+    } catch (const std::exception& e) {
+      if (error) *error = tr("set %1").arg(QString::fromStdString(e.what()));
+      return false;
+    }
+  }
   return true;
 }
 
@@ -159,9 +201,26 @@ bool ExecutionPanel::Start(const model::Model& model, const QString& file) {
     return false;
   }
   model::Model run_model = model;
-  if (options.stop_on_failure) run_model.settings.stop_on_failure = *options.stop_on_failure;
   run::RunPlan plan;
   try {
+    if (!options.overrides.settings.empty() || !options.overrides.parameters.empty()) {
+      // As gesim run --set does it: the model's text read again with the parameter values
+      // replaced (their expressions follow), the settings applied, then the full check.
+      const std::string path = file.toStdString();
+      const run::CheckedModel checked = run::CheckModelText(
+          model::WriteModelText(model), path, run::OverrideCheckOptions(options.overrides, path));
+      if (!checked.coherent()) {
+        for (const Diagnostic& d : checked.diagnostics) {
+          if (d.severity == Diagnostic::Severity::kError) {
+            AppendLine(tr("set: %1").arg(QString::fromStdString(d.Format(path))));
+          }
+        }
+        AppendLine(tr("error: the model with these overrides is not coherent; nothing ran"));
+        return false;
+      }
+      run_model = checked.model;
+    }
+    if (options.stop_on_failure) run_model.settings.stop_on_failure = *options.stop_on_failure;
     // Backend texts are checked as gesim run checks them, before anything runs.
     for (const std::string& text : options.backends) exec::BackendChoice::Parse({text});
     plan = PlanRun(run_model, file.toStdString(), mode().toStdString(), options);
@@ -186,7 +245,7 @@ bool ExecutionPanel::Start(const model::Model& model, const QString& file) {
   remaining_->setText(tr("remaining: -"));
   cancel_->setEnabled(true);
   mode_->setEnabled(false);
-  for (QWidget* w : std::initializer_list<QWidget*>{threads_, backend_, on_failure_}) {
+  for (QWidget* w : std::initializer_list<QWidget*>{threads_, backend_, on_failure_, overrides_}) {
     w->setEnabled(false);
   }
   timer_->start();
@@ -232,7 +291,7 @@ void ExecutionPanel::Poll() {
                          : tr("--- failed after %1").arg(Duration(elapsed)));
   cancel_->setEnabled(false);
   mode_->setEnabled(true);
-  for (QWidget* w : std::initializer_list<QWidget*>{threads_, backend_, on_failure_}) {
+  for (QWidget* w : std::initializer_list<QWidget*>{threads_, backend_, on_failure_, overrides_}) {
     w->setEnabled(true);
   }
   emit RunningChanged(false);

@@ -49,9 +49,10 @@ class ExecutionPanel : public QWidget {
   void Cancel();  // asks the running run to stop (the library checks between steps or runs)
   bool running() const { return worker_.running() || running_; }
 
-  // The run options (`gesim run`'s --threads, --backend, --on-failure): E x I pairs
-  // ("2x1"; several for a sweep), backends separated by ';', and stop / continue. Empty fields
-  // leave the model's. False with `error` for text that does not read.
+  // The run options (`gesim run`'s --threads, --backend, --on-failure, --set): E x I pairs
+  // ("2x1"; several for a sweep), backends separated by ';', stop / continue, and KEY=VALUE
+  // overrides one a line (checked by run::AddOverride). Empty fields leave the model's. False
+  // with `error` for text that does not read or an override the library refuses.
   bool Options(RunOptions* options, QString* error) const;
 
   // For tests and the window.
@@ -59,6 +60,7 @@ class ExecutionPanel : public QWidget {
   QLineEdit* threads_field() { return threads_; }
   QLineEdit* backend_field() { return backend_; }
   QComboBox* on_failure_chooser() { return on_failure_; }
+  QPlainTextEdit* overrides_field() { return overrides_; }
   QPushButton* cancel_button() { return cancel_; }
   QProgressBar* progress_bar() { return progress_; }
   QPlainTextEdit* log() { return log_; }
@@ -86,6 +88,7 @@ class ExecutionPanel : public QWidget {
   QLineEdit* threads_;
   QLineEdit* backend_;
   QComboBox* on_failure_;
+  QPlainTextEdit* overrides_;  // set KEY=VALUE, one a line
   QToolButton* run_;
   QPushButton* cancel_;
   QProgressBar* progress_;

@@ -24,10 +24,12 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <variant>
 
 #include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
 #include "gesim/mechanisms/mechanisms.h"
+#include "gesim/model/model_reader.h"
 #include "gesim/store/database.h"
 #include "gesim/synthetic/synthetic_system.h"
 #include "gesim/tuning/machine_fingerprint.h"
@@ -407,6 +409,78 @@ TEST(ExecutionPanel, OnFailureIsTheModelsUnlessChosen) {
   EXPECT_FALSE(*options.stop_on_failure);
   EXPECT_EQ(options.backends, (std::vector<std::string>{
                                   "terminal=dense-blis,structural=dense-small", "dense-lapack"}));
+}
+
+TEST(ExecutionPanel, SetOverridesAreReadLineByLineAndCheckedByTheLibrary) {
+  EnsureApplication();
+  ExecutionPanel panel;
+  RunOptions options;
+  QString error;
+  panel.overrides_field()->setPlainText("tEnd = 0.05\n\n  L1=0.3\nonFailure=continue\n");
+  ASSERT_TRUE(panel.Options(&options, &error)) << error.toStdString();
+  ASSERT_EQ(options.overrides.settings.size(), 2u);
+  EXPECT_EQ(options.overrides.settings[0].first, "tEnd");
+  EXPECT_EQ(std::get<double>(options.overrides.settings[0].second), 0.05);
+  EXPECT_EQ(options.overrides.settings[1].first, "onFailure");
+  EXPECT_EQ(std::get<std::string>(options.overrides.settings[1].second), "continue");
+  EXPECT_EQ(options.overrides.parameters, (model::ParameterOverrides{{"L1", 0.3}}));
+
+  panel.overrides_field()->setPlainText("tEnd=soon");
+  EXPECT_FALSE(panel.Options(&options, &error));
+  EXPECT_TRUE(error.startsWith("set tEnd")) << error.toStdString();
+  EXPECT_TRUE(error.contains("number")) << error.toStdString();
+  panel.overrides_field()->setPlainText("onFailure=retry");
+  EXPECT_FALSE(panel.Options(&options, &error));
+  EXPECT_TRUE(error.contains("retry")) << error.toStdString();
+  panel.overrides_field()->setPlainText("tEnd=1\njust words");
+  EXPECT_FALSE(panel.Options(&options, &error));
+  EXPECT_TRUE(error.contains("line 2")) << error.toStdString();
+}
+
+TEST(ExecutionPanel, ASetOverrideAppliesToTheRunOnlyAndAnUnknownKeyRunsNothing) {
+  EnsureApplication();
+  MainWindow window;
+  model::Model m = mechanisms::MakeMechanism("slider-crank");
+  m.settings.t_incr = 0.01;
+  m.settings.t_end = 0.2;
+  ASSERT_NO_FATAL_FAILURE(OpenSaved(&window, m, "exec-set/slider-crank.yaml"));
+  ExecutionPanel* panel = window.execution();
+  panel->set_mode("simple");
+  panel->overrides_field()->setPlainText("tEnd=0.1");
+  ASSERT_TRUE(window.Execute());
+  ASSERT_TRUE(WaitForFinished(panel, 60000));
+  EXPECT_TRUE(panel->last_ok()) << panel->LogText().toStdString();
+  QFile file(QDir(panel->last_out_dir()).filePath("trajectory.csv"));
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  const QStringList rows = QString::fromUtf8(file.readAll()).trimmed().split('\n');
+  EXPECT_EQ(rows.size(), 1 + 1 + 10);  // the header, t = 0 and 10 steps of 0.01 to 0.1
+  EXPECT_EQ(panel->progress_bar()->value(), 10);
+  EXPECT_EQ(window.document()->model().settings.t_end.value, 0.2);  // the document keeps its own
+
+  // A parameter of the model: its expressions follow (the slider's line y = e moves).
+  ASSERT_NO_FATAL_FAILURE(
+      OpenSaved(&window, model::LoadModel(GESIM_SOURCE_DIR "/models/slider-crank-by-hand.yaml"),
+                "exec-set/by-hand.yaml"));
+  panel->overrides_field()->setPlainText("e=0.05\ntEnd=0.01\ntIncr=0.005");
+  ASSERT_TRUE(window.Execute());
+  ASSERT_TRUE(WaitForFinished(panel, 60000));
+  EXPECT_TRUE(panel->last_ok()) << panel->LogText().toStdString();
+  QFile by_hand(QDir(panel->last_out_dir()).filePath("trajectory.csv"));
+  ASSERT_TRUE(by_hand.open(QIODevice::ReadOnly));
+  const QStringList lines = QString::fromUtf8(by_hand.readAll()).trimmed().split('\n');
+  ASSERT_EQ(lines.size(), 1 + 1 + 2);
+  const qsizetype cy = lines[0].trimmed().split(QLatin1Char(',')).indexOf("q:C.y");
+  ASSERT_GE(cy, 0) << lines[0].toStdString();
+  for (int r = 1; r < lines.size(); ++r) {
+    EXPECT_NEAR(lines[r].trimmed().split(',')[cy].toDouble(), 0.05, 1e-9) << r;
+  }
+
+  // A key that is neither a setting nor a parameter of the model: the library's refusal.
+  panel->overrides_field()->setPlainText("noSuchKey=1");
+  EXPECT_FALSE(window.Execute());
+  EXPECT_FALSE(panel->running());
+  EXPECT_TRUE(panel->LogText().contains("'noSuchKey' is neither a setting"))
+      << panel->LogText().toStdString();
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 
 #include "gesim/model/model.h"
 #include "gesim/run/run.h"
+#include "gesim/run/settings_override.h"
 
 namespace gesim::studio {
 
@@ -29,13 +30,16 @@ run::RunPlan PlanRun(const model::Model& model, const std::string& file, const s
 
 // The options of `gesim run` the Execution panel offers: --threads (simple mode: its one E x I
 // pair; the sweeps: the pairs to try, replacing the scripts'), --backend (each one choice in the
-// exec::BackendChoice syntax; the sweeps try each) and --on-failure (unset: the model's
-// onFailure). PrepareRun checks them as it checks the CLI's (a backend naming a missing group,
-// more than one pair in simple mode).
+// exec::BackendChoice syntax; the sweeps try each), --on-failure (unset: the model's
+// onFailure) and --set KEY=VALUE. PrepareRun checks them as it checks the CLI's (a backend naming a
+// missing group, more than one pair in simple mode).
 struct RunOptions {
   std::vector<std::pair<int, int>> threads;
   std::vector<std::string> backends;
   std::optional<bool> stop_on_failure;
+  // `set` overrides (gesim run --set): settings and parameter values, checked by the library
+  // (run::AddOverride) and applied by ExecutionPanel::Start (run::OverrideCheckOptions).
+  run::Overrides overrides;
 };
 run::RunPlan PlanRun(const model::Model& model, const std::string& file, const std::string& mode,
                      const RunOptions& options);
