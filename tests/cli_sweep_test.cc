@@ -197,6 +197,23 @@ TEST_F(CliSweepTest, TrajectoriesAreKeptPerVariantWhenAsked) {
   EXPECT_FALSE(std::filesystem::exists(Path("st/variants")));
 }
 
+TEST_F(CliSweepTest, VariantsRunDenseSmallUnlessABackendIsNamed) {
+  // Not auto (gesim run's default), whose choice for a large group rests on timings: the table
+  // stays the same in every run. --backend, as gesim run's, chooses otherwise.
+  ASSERT_EQ(
+      Gesim({"sweep", "crank.yaml", "--vary", "l=0.3:0.3:1", "--trajectories", "--out", "st"}).rc,
+      0);
+  std::string summary = Slurp(Path("st/variants/0/summary.json"));
+  EXPECT_NE(summary.find("\"backend\": \"dense-small\""), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("\"choice\""), std::string::npos) << summary;  // auto's record
+  ASSERT_EQ(Gesim({"sweep", "crank.yaml", "--vary", "l=0.3:0.3:1", "--backend", "auto",
+                   "--trajectories", "--out", "st"})
+                .rc,
+            0);
+  summary = Slurp(Path("st/variants/0/summary.json"));
+  EXPECT_NE(summary.find("\"choice\""), std::string::npos) << summary;
+}
+
 TEST_F(CliSweepTest, PlotDrawsALineOrAHeatMapWithTheFailuresMarked) {
   ASSERT_EQ(Gesim({"sweep", "crank.yaml", "--vary", "l=0.055:0.205:16", "--out", "one"}).rc, 0);
   CliResult r = Gesim({"plot", "one", "-o", "line.svg"});
@@ -246,6 +263,10 @@ TEST_F(CliSweepTest, BadArgumentsAreUsageErrorsNamingThem) {
        "--limit valve=0:1: crank.yaml has no output 'valve' (piston)"},
       {{"--vary", "l=0.1:0.2:2", "--limit", "piston=0:x", "--out", "st"},
        "--limit piston=0:x: MAX 'x' is not a number"},
+      {{"--vary", "l=0.1:0.2:2", "--backend", "valve=auto", "--out", "st"},
+       "gesim sweep: backend choice: "},
+      {{"--vary", "l=0.1:0.2:2", "--backend", "no-such-backend", "--out", "st"},
+       "gesim sweep: backend choice: "},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = {"sweep", "crank.yaml"};

@@ -89,6 +89,11 @@ int CommandSweep(const Arguments& arguments) {
               "--samples points")
       .Option("samples", 0, "N", "--design lhs: the number of variants")
       .Option("seed", 0, "S", "--design lhs: the random seed (default 1)")
+      .Option("backend", 0, "NAME|KEY=NAME,...",
+              "every variant's linear-algebra backend, as gesim run's --backend (default: the "
+              "model's config backend, else dense-small, not auto, so that the table is the "
+              "same in every run)",
+              true)
       .Option("threads", 0, "E",
               "variants run at once, one per thread (default 1; under mpirun one per rank)")
       .Option("out", 0, "DIR", "the study's folder (required)")
@@ -149,6 +154,7 @@ int CommandSweep(const Arguments& arguments) {
   } else if (args.Has("samples") || args.Has("seed")) {
     throw UsageError("gesim sweep: --samples and --seed are for --design lhs");
   }
+  spec.backends = args.Values("backend");
   const int threads = ParseInt("--threads", args.Value("threads", "1"), 1);
   if (!args.Has("out")) throw UsageError("gesim sweep: name the study's folder with --out DIR");
   const std::string out = args.Value("out");

@@ -16,6 +16,7 @@
 #include "gesim/core/atomic_file.h"
 #include "gesim/core/error.h"
 #include "gesim/core/version.h"
+#include "gesim/exec/backend_choice.h"
 #include "gesim/run/run.h"
 #include "gesim/run/settings_override.h"
 #include "gesim/run/simple_run.h"
@@ -149,6 +150,11 @@ DesignStudy DesignStudy::Prepare(const std::string& file, const std::string& tex
                             (known.empty() ? " (it has none)" : " (" + known + ")"),
                         "limit");
   }
+  if (!spec.backends.empty()) {
+    // Refused here, not as a failed row in every variant.
+    const exec::BackendChoice choice = exec::BackendChoice::Parse(spec.backends);
+    choice.Validate(tuning::RunnableModel::Compile(m, file).groups());
+  }
   const std::vector<std::vector<double>> points =
       spec.design == Design::kGrid ? GridPoints(spec.variations)
                                    : LatinHypercubePoints(spec.variations, spec.samples, spec.seed);
@@ -198,6 +204,12 @@ VariantOutcome DesignStudy::RunVariant(int k, const VariantRunOptions& options) 
     // One variant per thread, and one thread per variant: then the executor's OpenMP nesting
     // level, a process-wide setting each run sets and restores, cannot change a variant's run.
     choices.threads = std::make_pair(1, 1);
+    // The study's backends, else the config's, else dense-small rather than auto, whose choice
+    // for a large group depends on timings: the table is then the same in every run.
+    choices.backends = spec_.backends;
+    if (choices.backends.empty() && checked.model.config.backend.empty()) {
+      choices.backends = {exec::kDefaultBackend};
+    }
     run.configuration = SimpleConfiguration(runnable, choices);
     run.out_dir = options.out_dir;
     run.cancel = options.cancel;

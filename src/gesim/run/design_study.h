@@ -42,6 +42,10 @@ struct StudySpec {
   Design design = Design::kGrid;
   int samples = 0;         // Latin hypercube
   std::uint64_t seed = 1;  // Latin hypercube
+  // Every variant's backend (exec::BackendChoice texts, `gesim sweep --backend`). None: the
+  // model's config backend, else dense-small, never auto: auto chooses a large group's backend
+  // from timings, so variants (and one study run with other threads or ranks) could differ.
+  std::vector<std::string> backends;
 };
 
 struct StudyVariant {
@@ -69,7 +73,8 @@ class DesignStudy {
   // numeric setting or a parameter of the file) and makes the design's variants. Throws
   // ArgumentError (reason "variation") for a name that is neither, a setting that takes a word,
   // no variation, a synthetic scenario, and what the design's functions throw; (reason "limit")
-  // for a limit on an output the model lacks.
+  // for a limit on an output the model lacks; (reason "backend-choice") for spec.backends that
+  // do not parse or name a group the base model lacks.
   static DesignStudy Prepare(const std::string& file, const std::string& text,
                              const StudySpec& spec);
 

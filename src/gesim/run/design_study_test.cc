@@ -225,6 +225,48 @@ TEST(DesignStudy, AVariantOutsideAnOutputsLimitsFailsWhenItFirstLeavesThem) {
   EXPECT_THROW(ParseOutputLimit("=0:1"), ArgumentError);
 }
 
+// The backends a variant's summary.json records, group by group ("choice" marks auto's).
+std::vector<std::string> VariantBackends(const DesignStudy& study, const std::string& dir) {
+  const VariantOutcome v = study.RunVariant(0, {dir, true, nullptr});
+  EXPECT_TRUE(v.row.assembled) << v.row.reason;
+  const auto summary = nlohmann::json::parse(ReadFile(dir + "/summary.json"));
+  std::vector<std::string> out;
+  for (const auto& b : summary["configuration"]["backends"]) {
+    out.push_back(b["backend"].get<std::string>() + (b.contains("choice") ? " (auto)" : ""));
+  }
+  return out;
+}
+
+TEST(DesignStudy, AVariantRunsDenseSmallUnlessABackendIsNamed) {
+  // Not auto (the default of gesim run), whose choice for a large group rests on timings.
+  StudySpec spec;
+  spec.variations = {{"l", 0.3, 0.3, 1}};
+  const std::vector<std::string> dense = {"dense-small", "dense-small"};
+  EXPECT_EQ(VariantBackends(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec),
+                            FreshTestFolder() + "/none"),
+            dense);
+  // The config's backend, then the study's, choose otherwise.
+  std::string configured = kSliderCrank;
+  configured += "config: {backend: auto}\n";
+  const std::vector<std::string> automatic = {"dense-small (auto)", "dense-small (auto)"};
+  EXPECT_EQ(VariantBackends(DesignStudy::Prepare("centred.yaml", configured, spec),
+                            FreshTestFolder() + "/config"),
+            automatic);
+  spec.backends = {"auto"};
+  EXPECT_EQ(VariantBackends(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec),
+                            FreshTestFolder() + "/named"),
+            automatic);
+  spec.backends = {"rod=auto"};
+  const std::vector<std::string> by_group = {"dense-small", "dense-small (auto)"};
+  EXPECT_EQ(VariantBackends(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec),
+                            FreshTestFolder() + "/group"),
+            by_group);
+  spec.backends = {"valve=auto"};  // no such group: refused before any variant runs
+  EXPECT_THROW(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec), ArgumentError);
+  spec.backends = {"no-such-backend"};
+  EXPECT_THROW(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec), ArgumentError);
+}
+
 TEST(DesignStudy, AnIncoherentVariantIsAFailedRow) {
   StudySpec spec;
   spec.variations = {{"tIncr", -0.01, 0.01, 2}};
