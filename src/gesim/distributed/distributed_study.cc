@@ -145,58 +145,87 @@ run::StudyOutcome RunStudyOverRanks(MpiSession& session, const run::DesignStudy&
   }
 
   // Each other rank sends one report per message it is answered with; it has stopped once it
-  // was answered kStop.
+  // was answered kStop. An exception here (no memory for a report, the progress callback
+  // throwing) must not leave the local thread joinable, nor the ranks waiting: it stops the
+  // study, the ranks are still answered kStop as far as that goes, and it is rethrown once the
+  // local thread is joined. A second one (a report that cannot be received) gives up on the ranks:
+  // main() then aborts the job.
   int running = session.size() - 1;
   std::string bytes;
+  std::exception_ptr dispatch_error;
+  int unanswered = kStop;  // a rank whose report was received and not yet answered
   while (running > 0) {
-    int arrived = 0;
-    MPI_Status status;
-    PMPI_Iprobe(MPI_ANY_SOURCE, kTagReport, MPI_COMM_WORLD, &arrived, &status);
-    if (arrived == 0) {
-      // Polling with a nap rather than a blocking receive, which Open MPI spins on: the
-      // dispatcher must not take the core the local runner needs.
-      std::this_thread::sleep_for(std::chrono::microseconds(500));
-      continue;
-    }
-    int count = 0;
-    PMPI_Get_count(&status, MPI_BYTE, &count);
-    bytes.resize(static_cast<std::size_t>(count));
-    PMPI_Recv(bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, kTagReport, MPI_COMM_WORLD,
-              MPI_STATUS_IGNORE);
-    const int rank = status.MPI_SOURCE;
-    int k = kStop;
-    {
-      std::lock_guard<std::mutex> lock(g.mutex);
-      const char kind = bytes.empty() ? '\0' : bytes[0];
-      const auto fail = [&](const std::string& what) {
-        if (g.error.empty()) g.error = "rank " + std::to_string(rank) + ": " + what;
-        g.stop = true;
-      };
-      if (kind == kRow) {
-        try {
-          output::StudyRow row = DecodeStudyRow(std::string_view(bytes).substr(1));
-          if (row.variant < 0 || row.variant >= total) {
-            fail("a row for variant " + std::to_string(row.variant) + " of " +
-                 std::to_string(total));
-          } else {
-            store(std::move(row));
-          }
-        } catch (const Error& e) {
-          fail(e.what());
-        }
-      } else if (kind == kCancelled) {
-        g.stop = true;
-      } else if (kind == kFailed) {
-        fail(bytes.substr(1));
-      } else if (kind != kReady) {
-        fail("an unknown report");
+    try {
+      int arrived = 0;
+      MPI_Status status;
+      PMPI_Iprobe(MPI_ANY_SOURCE, kTagReport, MPI_COMM_WORLD, &arrived, &status);
+      if (arrived == 0) {
+        // Polling with a nap rather than a blocking receive, which Open MPI spins on: the
+        // dispatcher must not take the core the local runner needs.
+        std::this_thread::sleep_for(std::chrono::microseconds(500));
+        continue;
       }
-      k = take();
+      int count = 0;
+      PMPI_Get_count(&status, MPI_BYTE, &count);
+      bytes.resize(static_cast<std::size_t>(count));
+      PMPI_Recv(bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, kTagReport, MPI_COMM_WORLD,
+                MPI_STATUS_IGNORE);
+      const int rank = status.MPI_SOURCE;
+      if (dispatch_error) {  // stopping: the report is dropped, the rank told to stop
+        Assign(rank, kStop);
+        --running;
+        continue;
+      }
+      unanswered = rank;
+      int k = kStop;
+      {
+        std::lock_guard<std::mutex> lock(g.mutex);
+        const char kind = bytes.empty() ? '\0' : bytes[0];
+        const auto fail = [&](const std::string& what) {
+          if (g.error.empty()) g.error = "rank " + std::to_string(rank) + ": " + what;
+          g.stop = true;
+        };
+        if (kind == kRow) {
+          try {
+            output::StudyRow row = DecodeStudyRow(std::string_view(bytes).substr(1));
+            if (row.variant < 0 || row.variant >= total) {
+              fail("a row for variant " + std::to_string(row.variant) + " of " +
+                   std::to_string(total));
+            } else {
+              store(std::move(row));
+            }
+          } catch (const Error& e) {
+            fail(e.what());
+          }
+        } else if (kind == kCancelled) {
+          g.stop = true;
+        } else if (kind == kFailed) {
+          fail(bytes.substr(1));
+        } else if (kind != kReady) {
+          fail("an unknown report");
+        }
+        k = take();
+      }
+      Assign(rank, k);
+      unanswered = kStop;
+      if (k == kStop) --running;
+    } catch (...) {
+      if (dispatch_error) break;
+      dispatch_error = std::current_exception();
+      try {
+        std::lock_guard<std::mutex> lock(g.mutex);
+        g.stop = true;  // the local thread stops after its variant; every rank is answered kStop
+      } catch (...) {
+        break;
+      }
+      if (unanswered != kStop) {
+        Assign(unanswered, kStop);
+        unanswered = kStop;
+        --running;
+      }
     }
-    Assign(rank, k);
-    if (k == kStop) --running;
   }
-  session.MarkPeersReleased();
+  if (running == 0) session.MarkPeersReleased();
   if (local.joinable()) local.join();
 
   if (setup_error) std::rethrow_exception(setup_error);
@@ -204,6 +233,7 @@ run::StudyOutcome RunStudyOverRanks(MpiSession& session, const run::DesignStudy&
     std::error_code ec;
     fs::remove_all(fs::path(options.out_dir) / ".running", ec);  // best effort, as RunStudy
   }
+  if (dispatch_error) std::rethrow_exception(dispatch_error);
   if (g.local_error) std::rethrow_exception(g.local_error);
   if (!g.error.empty()) throw Error("design study: " + g.error);
   if (g.done < total) {

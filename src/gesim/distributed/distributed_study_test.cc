@@ -1,13 +1,18 @@
 #include "gesim/distributed/distributed_study.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "gesim/distributed/mpi_launch.h"
 #include "gesim/distributed/study_row_message.h"
 
 namespace gesim::distributed {
@@ -125,6 +130,58 @@ TEST(DistributedStudyTest, OneRankIsTheThreadedStudy) {
   serial.out_dir = dir + "/serial";
   run::RunStudy(study, serial);
   EXPECT_EQ(ReadFile(options.out_dir + "/study.csv"), ReadFile(serial.out_dir + "/study.csv"));
+}
+
+// An exception in rank 0's dispatcher (here the progress callback, which it calls for the rows
+// of the other ranks) while its local thread runs variants: rank 0 stops the study, still
+// answers every rank "stop", joins its thread and rethrows; before, the joinable thread's
+// destructor called std::terminate. The test runs itself under `mpirun -n 3`, where this same
+// test is each rank's part.
+TEST(DistributedStudyTest, AnExceptionInRankZerosDispatcherStopsTheRanksAndIsRethrown) {
+  const char* name =
+      "DistributedStudyTest.AnExceptionInRankZerosDispatcherStopsTheRanksAndIsRethrown";
+  const std::string dir = fs::path(GESIM_TEST_TMP) / "dispatcher";
+  if (!StartedByMpiLauncher()) {
+    if (std::system("command -v mpirun >/dev/null 2>&1") != 0) {
+      GTEST_SKIP() << "mpirun not found: install openmpi-bin (scripts/bootstrap)";
+    }
+    Fresh("dispatcher");
+    const std::string command =
+        "timeout -s KILL 60 mpirun -n 3 --oversubscribe "
+        "--allow-run-as-root '" +
+        fs::read_symlink("/proc/self/exe").string() + "' --gtest_filter=" + name + " >'" + dir +
+        "/log.txt' 2>&1";
+    const int status = std::system(command.c_str());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status << ":\n"
+                                                               << ReadFile(dir + "/log.txt");
+    return;
+  }
+  int argc = 0;
+  char** argv = nullptr;
+  MpiSession session(&argc, &argv);
+  ASSERT_EQ(session.size(), 3);
+  run::StudySpec spec;
+  spec.variations = {{"l", 0.2, 0.35, 60}};  // enough for rows of ranks 1 and 2 to arrive
+  const run::DesignStudy study = run::DesignStudy::Prepare("centred.yaml", kSliderCrank, spec);
+  run::StudyOptions options;
+  options.out_dir = dir + "/study";
+  if (session.rank() != 0) {
+    RunStudyOverRanks(session, study, options);
+    EXPECT_TRUE(session.peers_released());
+    return;
+  }
+  const std::thread::id dispatcher = std::this_thread::get_id();
+  options.on_variant = [&](int, int, const output::StudyRow&) {
+    if (std::this_thread::get_id() == dispatcher) throw std::runtime_error("callback failed");
+  };
+  try {
+    RunStudyOverRanks(session, study, options);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "callback failed");
+  }
+  EXPECT_TRUE(session.peers_released());
+  EXPECT_FALSE(fs::exists(options.out_dir + "/study.csv"));
 }
 
 }  // namespace
