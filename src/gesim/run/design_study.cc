@@ -72,6 +72,26 @@ std::string Number(double v) {
   return buffer;
 }
 
+// maxIterations takes whole numbers: a variation that gives any other value would fail every
+// such variant at run time, so it is refused before any runs. A Latin hypercube draws values
+// anywhere in FROM..TO.
+void RequireWholeValues(const Variation& v, Design design) {
+  const auto refuse = [&](const std::string& why) {
+    throw ArgumentError("variation '" + v.name + "': " + v.name + " takes whole numbers; " + why,
+                        "variation");
+  };
+  if (design == Design::kLatinHypercube) {
+    refuse("a Latin hypercube draws any value in FROM..TO (use a grid whose values are whole)");
+  }
+  if (v.count < 1) return;  // GridPoints refuses it
+  for (const std::vector<double>& point : GridPoints({v})) {
+    if (point[0] != std::floor(point[0])) {
+      refuse("the grid " + Number(v.from) + ":" + Number(v.to) + ":" + std::to_string(v.count) +
+             " gives " + Number(point[0]));
+    }
+  }
+}
+
 }  // namespace
 
 OutputLimit ParseOutputLimit(const std::string& text) {
@@ -117,6 +137,7 @@ DesignStudy DesignStudy::Prepare(const std::string& file, const std::string& tex
                                 " takes a word, not a range of numbers",
                             "variation");
       }
+      if (v.name == "maxIterations") RequireWholeValues(v, spec.design);
       study.is_setting_.push_back(true);
       continue;
     }

@@ -72,6 +72,7 @@ class DesignStudy {
   // says whether it may be studied; the caller shows its diagnostics), the names (each a
   // numeric setting or a parameter of the file) and makes the design's variants. Throws
   // ArgumentError (reason "variation") for a name that is neither, a setting that takes a word,
+  // a maxIterations variation whose values are not all whole (any Latin hypercube of it),
   // no variation, a synthetic scenario, and what the design's functions throw; (reason "limit")
   // for a limit on an output the model lacks; (reason "backend-choice") for spec.backends that
   // do not parse or name a group the base model lacks.

@@ -339,6 +339,33 @@ TEST(DesignStudy, RefusesNamesThatAreNeitherParametersNorNumericSettings) {
   EXPECT_THROW(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec), ArgumentError);
 }
 
+TEST(DesignStudy, AMaxIterationsVariationMustGiveWholeNumbers) {
+  const auto refusal = [](const StudySpec& spec) -> std::string {
+    try {
+      DesignStudy::Prepare("centred.yaml", kSliderCrank, spec);
+    } catch (const ArgumentError& e) {
+      EXPECT_EQ(e.reason(), "variation");
+      return e.what();
+    }
+    return "";
+  };
+  StudySpec spec;
+  spec.variations = {{"maxIterations", 1, 10, 3}};  // 1, 5.5, 10
+  EXPECT_EQ(refusal(spec).rfind("variation 'maxIterations': ", 0), 0u) << refusal(spec);
+  EXPECT_NE(refusal(spec).find("5.5"), std::string::npos) << refusal(spec);
+  spec.design = Design::kLatinHypercube;
+  spec.samples = 4;
+  spec.variations = {{"maxIterations", 1, 10, 0}};
+  EXPECT_EQ(refusal(spec).rfind("variation 'maxIterations': ", 0), 0u) << refusal(spec);
+  // Whole values are studied, every variant assembling.
+  spec = {};
+  spec.variations = {{"maxIterations", 4, 10, 3}};  // 4, 7, 10
+  const DesignStudy study = DesignStudy::Prepare("centred.yaml", kSliderCrank, spec);
+  ASSERT_EQ(study.variants().size(), 3u);
+  const VariantOutcome v = study.RunVariant(1, {FreshTestFolder() + "/0", false, nullptr});
+  EXPECT_TRUE(v.row.assembled) << v.row.reason;
+}
+
 TEST(DesignStudy, AnIncoherentBaseModelIsReportedNotStudied) {
   const std::string broken = std::string(kSliderCrank) + "bogus: [\n";
   const DesignStudy study = DesignStudy::Prepare("broken.yaml", broken, RodLengths());
