@@ -263,6 +263,8 @@ TEST_F(CliSweepTest, BadArgumentsAreUsageErrorsNamingThem) {
        "--limit valve=0:1: crank.yaml has no output 'valve' (piston)"},
       {{"--vary", "l=0.1:0.2:2", "--limit", "piston=0:x", "--out", "st"},
        "--limit piston=0:x: MAX 'x' is not a number"},
+      {{"--vary", "l=0.1:0.2", "--design", "lhs", "--samples", "1000001", "--out", "st"},
+       "gesim sweep: a Latin hypercube of 1000001 samples has more than 1000000 points"},
       {{"--vary", "l=0.1:0.2:2", "--backend", "valve=auto", "--out", "st"},
        "gesim sweep: backend choice: "},
       {{"--vary", "l=0.1:0.2:2", "--backend", "no-such-backend", "--out", "st"},

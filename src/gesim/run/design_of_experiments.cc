@@ -142,6 +142,12 @@ std::vector<std::vector<double>> LatinHypercubePoints(const std::vector<Variatio
     throw ArgumentError("a Latin hypercube needs at least 1 sample, not " + std::to_string(samples),
                         kReason);
   }
+  if (samples > kMaxDesignPoints) {
+    throw ArgumentError("a Latin hypercube of " + std::to_string(samples) +
+                            " samples has more than " + std::to_string(kMaxDesignPoints) +
+                            " points; use fewer samples",
+                        kReason);
+  }
   std::mt19937_64 generator(seed);
   const auto n = static_cast<std::size_t>(samples);
   std::vector<std::vector<double>> points(n, std::vector<double>(variations.size()));

@@ -34,16 +34,20 @@ const char* ToString(Design design);
 // a count below 1 or not whole, FROM equal to TO with more than one value.
 Variation ParseVariation(const std::string& text);
 
+// The most points a design may have (a grid's product of counts, a hypercube's samples).
+inline constexpr long kMaxDesignPoints = 1000000;
+
 // The grid's points: the count values of each variation (from + i (to - from) / (count - 1); one
 // value: from), every combination, the last variation varying fastest. Throws ArgumentError
 // (reason "variation") when a variation has no count, when the names repeat or when the grid
 // would exceed `max_points`.
 std::vector<std::vector<double>> GridPoints(const std::vector<Variation>& variations,
-                                            long max_points = 1000000);
+                                            long max_points = kMaxDesignPoints);
 
 // `samples` points of a Latin hypercube over the variations' ranges (their counts are ignored):
 // for each variation a random permutation of the strata, and in each stratum a uniformly drawn
-// point. Throws ArgumentError for `samples` below 1 or repeated names.
+// point. Throws ArgumentError for `samples` below 1 or above kMaxDesignPoints (a grid's limit
+// too) or repeated names.
 std::vector<std::vector<double>> LatinHypercubePoints(const std::vector<Variation>& variations,
                                                       int samples, std::uint64_t seed);
 

@@ -86,8 +86,12 @@ TEST(LatinHypercube, TheSameSeedGivesTheSameSamplesAnotherSeedOthers) {
   EXPECT_LT(same, 20);
 }
 
-TEST(LatinHypercube, RefusesNoSamples) {
+TEST(LatinHypercube, RefusesNoSamplesAndTooMany) {
   EXPECT_THROW(LatinHypercubePoints({{"a", 0, 1, 0}}, 0, 1), ArgumentError);
+  // Above a grid's limit too: refused before anything is allocated, not std::bad_alloc.
+  EXPECT_THROW(LatinHypercubePoints({{"a", 0, 1, 0}}, static_cast<int>(kMaxDesignPoints) + 1, 1),
+               ArgumentError);
+  EXPECT_THROW(LatinHypercubePoints({{"a", 0, 1, 0}}, 2147483647, 1), ArgumentError);
 }
 
 TEST(Design, ParsesItsNames) {
