@@ -1,6 +1,7 @@
 #include "gesim/output/study_table.h"
 
 #include <cerrno>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -166,7 +167,11 @@ StudyTable ParseStudyCsv(std::string_view text, const std::string& file) {
     }
     StudyRow r;
     const double variant = p.Number(fields[0], "variant");
-    if (!(variant >= 0) || variant != std::floor(variant)) p.Fail("bad variant number");
+    // Checked before the conversions: a double outside int's range converts to undefined
+    // behaviour.
+    if (!(variant >= 0 && variant <= INT_MAX) || variant != std::floor(variant)) {
+      p.Fail("bad variant number '" + fields[0] + "'");
+    }
     r.variant = static_cast<int>(variant);
     for (std::size_t i = 1; i < status; ++i) r.values.push_back(p.Number(fields[i], header[i]));
     if (fields[status] != "assembled" && fields[status] != "failed") {
@@ -176,7 +181,11 @@ StudyTable ParseStudyCsv(std::string_view text, const std::string& file) {
     r.group = fields[status + 1];
     r.time = p.Number(fields[status + 2], "time");
     const double step = p.Number(fields[status + 3], "step");
-    r.step = std::isfinite(step) ? static_cast<int>(step) : -1;
+    if (!fields[status + 3].empty() &&
+        (!(step >= -1 && step <= INT_MAX) || step != std::floor(step))) {
+      p.Fail("bad step number '" + fields[status + 3] + "'");
+    }
+    r.step = fields[status + 3].empty() ? -1 : static_cast<int>(step);
     r.kind = fields[status + 4];
     r.reason = fields[status + 5];
     r.max_residual = p.Number(fields[status + 6], "max_residual");

@@ -76,5 +76,48 @@ TEST(StudyTable, RefusesOtherFilesNamingTheLine) {
   EXPECT_THROW(ParseStudyCsv(wrong, "study.csv"), InputError);
 }
 
+TEST(StudyTable, RefusesVariantAndStepNumbersOutsideAnInt) {
+  // One failed row: "3,0.05,failed,rod,0.135,STEP,..." (variant 3, step 27).
+  StudyTable t;
+  t.quantities = {"l"};
+  StudyRow bad;
+  bad.variant = 3;
+  bad.values = {0.05};
+  bad.group = "rod";
+  bad.time = 0.135;
+  bad.step = 27;
+  bad.kind = "no-convergence";
+  bad.reason = "r";
+  t.rows = {bad};
+  const std::string csv = FormatStudyCsv(t);
+  const std::size_t row = csv.find('\n') + 1;
+  ASSERT_EQ(csv.compare(row, 2, "3,"), 0) << csv;
+  const std::size_t step = csv.find(",27,", row);
+  ASSERT_NE(step, std::string::npos) << csv;
+  const auto with_variant = [&](const std::string& v) {
+    return csv.substr(0, row) + v + csv.substr(row + 1);
+  };
+  const auto with_step = [&](const std::string& v) {
+    return csv.substr(0, step + 1) + v + csv.substr(step + 3);
+  };
+  EXPECT_EQ(ParseStudyCsv(with_variant("2147483647"), "study.csv").rows[0].variant, 2147483647);
+  EXPECT_EQ(ParseStudyCsv(with_step("2147483647"), "study.csv").rows[0].step, 2147483647);
+  EXPECT_EQ(ParseStudyCsv(with_step("-1"), "study.csv").rows[0].step, -1);
+  EXPECT_EQ(ParseStudyCsv(with_step(""), "study.csv").rows[0].step, -1);
+  for (const std::string v : {"2147483648", "1e300", "-1", "inf", "nan", "2.5"}) {
+    EXPECT_THROW(ParseStudyCsv(with_variant(v), "study.csv"), InputError) << v;
+  }
+  for (const std::string v : {"2147483648", "1e300", "-2", "-1e300", "inf", "nan", "2.5"}) {
+    try {
+      ParseStudyCsv(with_step(v), "study.csv");
+      ADD_FAILURE() << v;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("study.csv:2: not a study table: bad step"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gesim::output
