@@ -136,8 +136,13 @@ TEST_F(CliMpiTest, ATerminatedStudyWritesNoTableAndLeavesNoStaleOne) {
       "for i in $(seq 600); do [ -d st/.running ] && break; sleep 0.05; done; sleep 0.5; "
       "kill -TERM $pid; wait $pid; echo $? >rc.txt)";
   ASSERT_EQ(std::system(script.c_str()), 0);
-  EXPECT_NE(Slurp(Path("rc.txt")), "0\n") << Slurp(Path("err.txt"));
-  EXPECT_FALSE(std::filesystem::exists(Path("st/study.csv"))) << Slurp(Path("err.txt"));
+  // Interrupted, not killed: exit 1 and rank 0's message (the timeout's KILL would give 137).
+  const std::string err = Slurp(Path("err.txt"));
+  EXPECT_EQ(Slurp(Path("rc.txt")), "1\n") << err;
+  EXPECT_NE(err.find("interrupted before every variant ran (60 in all); no table was written"),
+            std::string::npos)
+      << err;
+  EXPECT_FALSE(std::filesystem::exists(Path("st/study.csv"))) << err;
   EXPECT_FALSE(std::filesystem::exists(Path("st/study.json")));
 }
 
