@@ -442,7 +442,17 @@ StudyOutcome RunStudy(const DesignStudy& study, const StudyOptions& options) {
   };
   const int threads = std::clamp(options.threads, 1, std::max(1, total));
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  pool.reserve(static_cast<std::size_t>(threads));
+  try {
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  } catch (...) {
+    // No thread left joinable (its destructor would call std::terminate): the ones started
+    // stop after their variant.
+    stop = true;
+    for (auto& t : pool) t.join();
+    if (!options.trajectories) RemoveFolder(work.string());
+    throw;
+  }
   worker();
   for (auto& t : pool) t.join();
   if (!options.trajectories) RemoveFolder(work.string());

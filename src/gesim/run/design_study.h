@@ -124,7 +124,7 @@ struct StudyOutcome {
 // Runs every variant over `options.threads` threads and writes the table. Removes an earlier
 // study's DIR/study.csv, DIR/study.json and DIR/variants first, so that nothing stale passes
 // for this study's; a cancelled study writes no table. Throws InputError when DIR cannot be made
-// or written.
+// or written, std::system_error when a thread cannot be started (the started ones joined).
 StudyOutcome RunStudy(const DesignStudy& study, const StudyOptions& options);
 
 // The two ends of RunStudy, for a caller that hands the variants out its own way (over MPI

@@ -1,13 +1,16 @@
 #include "gesim/run/design_study.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
+#include <system_error>
 
 #include "gesim/core/argument_error.h"
 #include "gesim/core/atomic_file.h"
@@ -364,6 +367,51 @@ TEST(DesignStudy, AMaxIterationsVariationMustGiveWholeNumbers) {
   ASSERT_EQ(study.variants().size(), 3u);
   const VariantOutcome v = study.RunVariant(1, {FreshTestFolder() + "/0", false, nullptr});
   EXPECT_TRUE(v.row.assembled) << v.row.reason;
+}
+
+// The process's current address space, in bytes (VmSize).
+rlim_t AddressSpace() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmSize:") {
+      rlim_t kib = 0;
+      status >> kib;
+      return kib * 1024;
+    }
+    status.ignore(1 << 20, '\n');
+  }
+  return 0;
+}
+
+// Threads that cannot all start (an address-space limit that leaves room for a few 8 MiB
+// stacks): the study stops and joins those that did, then rethrows; before, the joinable ones
+// were destroyed, which calls std::terminate. In a child process, whose limit stays there.
+TEST(DesignStudy, AThreadThatCannotStartStopsTheStudyWithoutTerminate) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "a sanitizer's shadow memory does not run under an address-space limit";
+#endif
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  const DesignStudy study = DesignStudy::Prepare("centred.yaml", kSliderCrank, RodLengths());
+  StudyOptions options;
+  options.out_dir = FreshTestFolder();
+  options.threads = 16;
+  const auto run = [&] {
+    rlimit limit;
+    limit.rlim_cur = AddressSpace() + (48u << 20);
+    limit.rlim_max = RLIM_INFINITY;
+    setrlimit(RLIMIT_AS, &limit);
+    try {
+      RunStudy(study, options);
+    } catch (const std::system_error&) {
+      std::_Exit(3);  // a thread could not start: rethrown, nothing left running
+    } catch (...) {
+      std::_Exit(4);
+    }
+    std::_Exit(5);  // every thread started: the limit did not bite
+  };
+  EXPECT_EXIT(run(), ::testing::ExitedWithCode(3), "");
+  EXPECT_FALSE(std::filesystem::exists(options.out_dir + "/study.csv"));
 }
 
 TEST(DesignStudy, AnIncoherentBaseModelIsReportedNotStudied) {
