@@ -173,6 +173,37 @@ TEST_F(CliMpiTest, SigtermOnRankZeroStopsHandingOutWorkAndWritesNoTable) {
   EXPECT_FALSE(std::filesystem::exists(Path("st/.running")));
 }
 
+// A failure before the study starts is the same on every rank: reported once, by rank 0, and
+// the job ends with its exit code rather than an MPI_Abort of every rank.
+TEST_F(CliMpiTest, AUsageErrorOrAnIncoherentModelIsReportedOnceWithItsExitCode) {
+  const auto count = [](const std::string& text, const std::string& what) {
+    int n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) {
+      ++n;
+    }
+    return n;
+  };
+  CliResult r = Mpirun(3, {"sweep", "crank.yaml", "--vary", "l=0.1:0.2:x", "--out", "st"});
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_EQ(count(r.err, "--vary l=0.1:0.2:x: COUNT 'x'"), 1) << r.err;
+  EXPECT_EQ(r.err.find("MPI_ABORT"), std::string::npos) << r.err;
+  r = Mpirun(3, {"sweep", "missing.yaml", "--vary", "l=0.1:0.2:2", "--out", "st"});
+  EXPECT_EQ(r.rc, 1) << r.err;
+  EXPECT_EQ(count(r.err, "missing.yaml"), 1) << r.err;
+  EXPECT_EQ(r.err.find("MPI_ABORT"), std::string::npos) << r.err;
+  std::string broken = kModel;
+  broken.replace(broken.find("points: [A, B], length: r}"), 26, "points: [A, Q], length: r}");
+  Write("broken.yaml", broken);
+  r = Mpirun(3, {"sweep", "broken.yaml", "--vary", "l=0.1:0.2:2", "--out", "st"});
+  EXPECT_EQ(r.rc, 3) << r.err;
+  EXPECT_EQ(count(r.err, "incoherent model; nothing was run"), 1) << r.err;
+  EXPECT_EQ(r.err.find("MPI_ABORT"), std::string::npos) << r.err;
+  r = Mpirun(2, {"sweep", "--help"});
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(count(r.out, "gesim sweep"), count(Gesim({"sweep", "--help"}).out, "gesim sweep"));
+  EXPECT_FALSE(std::filesystem::exists(Path("st/study.csv")));
+}
+
 TEST_F(CliMpiTest, CommandsNotSpreadOverRanksAreRefusedOnce) {
   const CliResult r = Mpirun(2, {"run", "crank.yaml", "--out", "run"});
   EXPECT_EQ(r.rc, 2) << r.err;

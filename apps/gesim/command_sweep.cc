@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <exception>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -59,9 +60,18 @@ std::string Values(const run::DesignStudy& study, const output::StudyRow& row) {
   return out;
 }
 
-}  // namespace
+// What the command line and the model file give: the study, ready to run.
+struct Sweep {
+  bool help = false;  // --help: nothing else is set
+  std::string file;
+  run::DesignStudy study;
+  run::StudyOptions options;
+};
 
-int CommandSweep(const Arguments& arguments) {
+// Parses the arguments, reads the file and prepares the study; prints the help when `lead`.
+// Throws what gesim's commands throw (UsageError, InputError, ...); an incoherent base model is
+// not an exception (study.base().coherent() says).
+Sweep SetUp(const Arguments& arguments, bool lead) {
   ArgParser parser(
       "gesim sweep", "FILE --vary NAME=FROM:TO:COUNT ... --out DIR [options]",
       "A design study: runs every variant of a mechanism model over a design of experiments "
@@ -111,9 +121,11 @@ int CommandSweep(const Arguments& arguments) {
           "exit codes: 0 done (failed variants included), 1 I/O failure or interrupted, "
           "2 usage, 3 incoherent model");
   const Args args = parser.Parse(arguments);
+  Sweep sweep;
   if (args.help) {
-    std::fputs(parser.Help().c_str(), stdout);
-    return kExitOk;
+    if (lead) std::fputs(parser.Help().c_str(), stdout);
+    sweep.help = true;
+    return sweep;
   }
   run::StudySpec spec;
   const std::string design = args.Value("design", "grid");
@@ -161,33 +173,84 @@ int CommandSweep(const Arguments& arguments) {
   const std::string file = args.positional.front();
 
   const std::string text = model::ReadModelFileText(file);
-  run::DesignStudy study;
   try {
-    study = run::DesignStudy::Prepare(file, text, spec);
+    sweep.study = run::DesignStudy::Prepare(file, text, spec);
   } catch (const ArgumentError& e) {
     throw UsageError(InSweepTerms(e.what(), varies, limit_texts));
   }
+  sweep.file = file;
+  sweep.options.threads = threads;
+  sweep.options.out_dir = out;
+  sweep.options.trajectories = args.Has("trajectories");
+  return sweep;
+}
+
+// The exit code main() gives the exception (main.cc's DispatchAndReport), for a rank that
+// leaves the report to another.
+int ExitCodeOf(const std::exception_ptr& failure) {
+  try {
+    std::rethrow_exception(failure);
+  } catch (const UsageError&) {
+    return kExitUsage;
+  } catch (const ArgumentError&) {
+    return kExitUsage;
+  } catch (const ModelError&) {
+    return kExitIncoherent;
+  } catch (...) {
+    return kExitFailure;
+  }
+}
+
+}  // namespace
+
+int CommandSweep(const Arguments& arguments) {
 #ifdef GESIM_HAVE_MPI
-  // Under mpirun every rank prepares the same study; rank 0 alone speaks and writes the table.
+  // Under mpirun every rank sets up the same study; rank 0 alone speaks and writes the table.
   distributed::MpiSession* mpi = distributed::MpiSession::Current();
   const bool lead = mpi == nullptr || mpi->rank() == 0;
 #else
   const bool lead = true;
 #endif
-  if (lead) PrintDiagnostics(study.base().diagnostics, file);
-  if (!study.base().coherent()) {
-    if (lead) {
-      std::fprintf(stderr, "%s: incoherent model; nothing was run (see 'gesim check %s')\n",
-                   file.c_str(), file.c_str());
+  Sweep sweep;
+  std::exception_ptr failure;
+  int code = kExitOk;  // of this rank's set-up: a usage error, an unreadable or incoherent model
+  try {
+    sweep = SetUp(arguments, lead);
+    if (!sweep.help && !sweep.study.base().coherent()) code = kExitIncoherent;
+  } catch (...) {
+    failure = std::current_exception();
+    code = ExitCodeOf(failure);
+  }
+  bool reports = lead;  // this rank prints the set-up's failure
+#ifdef GESIM_HAVE_MPI
+  if (mpi != nullptr && mpi->distributed()) {
+    // No rank has sent a message yet: a set-up that fails (on every rank alike, or on some) is
+    // reported once, by the first rank it failed on, and every rank returns its exit code
+    // rather than aborting the job (main() aborts only while peers may wait).
+    const int first = mpi->MinOverRanks(code != kExitOk ? mpi->rank() : mpi->size());
+    if (first < mpi->size()) {
+      code = mpi->MaxOverRanks(mpi->rank() == first ? code : kExitOk);
+      mpi->MarkPeersReleased();
+      if (mpi->rank() != first) return code;
+      reports = true;
     }
+  }
+#else
+  static_cast<void>(code);  // one process: the exception or the incoherent model says it
+#endif
+  if (failure) std::rethrow_exception(failure);
+  if (sweep.help) return kExitOk;
+  const std::string& file = sweep.file;
+  const run::DesignStudy& study = sweep.study;
+  if (reports) PrintDiagnostics(study.base().diagnostics, file);
+  if (!study.base().coherent()) {
+    std::fprintf(stderr, "%s: incoherent model; nothing was run (see 'gesim check %s')\n",
+                 file.c_str(), file.c_str());
     return kExitIncoherent;
   }
 
   const bool terminal = lead && isatty(STDERR_FILENO) != 0;
-  run::StudyOptions options;
-  options.threads = threads;
-  options.out_dir = out;
-  options.trajectories = args.Has("trajectories");
+  run::StudyOptions& options = sweep.options;
   options.cancel = &InterruptFlag();
   int failed = 0;
   options.on_variant = [&](int done, int total, const output::StudyRow& row) {

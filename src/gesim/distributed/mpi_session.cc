@@ -41,6 +41,18 @@ void MpiSession::Abort(int exit_code) const {
   if (started_) PMPI_Abort(MPI_COMM_WORLD, exit_code);
 }
 
+int MpiSession::MinOverRanks(int value) const {
+  int out = value;
+  if (started_) PMPI_Allreduce(&value, &out, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  return out;
+}
+
+int MpiSession::MaxOverRanks(int value) const {
+  int out = value;
+  if (started_) PMPI_Allreduce(&value, &out, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  return out;
+}
+
 MpiSession* MpiSession::Current() { return current; }
 
 }  // namespace gesim::distributed

@@ -31,6 +31,11 @@ class MpiSession {
   bool peers_released() const { return peers_released_; }
   void MarkPeersReleased() { peers_released_ = true; }
 
+  // The least and the greatest of `value` over the ranks (MPI_Allreduce): every rank calls it at
+  // the same point, from the thread that made the session. `value` itself without MPI.
+  int MinOverRanks(int value) const;
+  int MaxOverRanks(int value) const;
+
   // The live session of this process, or nullptr when none was made.
   static MpiSession* Current();
 

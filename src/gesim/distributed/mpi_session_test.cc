@@ -23,6 +23,8 @@ TEST(MpiSessionTest, WithoutALauncherMpiIsNeverInitialised) {
     EXPECT_EQ(session.size(), 1);
     EXPECT_FALSE(session.distributed());
     EXPECT_EQ(MpiSession::Current(), &session);
+    EXPECT_EQ(session.MinOverRanks(7), 7);  // one rank: the value itself
+    EXPECT_EQ(session.MaxOverRanks(-3), -3);
     session.Abort(1);  // a no-op without MPI: the test goes on
   }
   EXPECT_EQ(MpiSession::Current(), nullptr);
