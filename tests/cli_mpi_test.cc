@@ -136,8 +136,13 @@ TEST_F(CliMpiTest, ATerminatedStudyWritesNoTableAndLeavesNoStaleOne) {
       "for i in $(seq 600); do [ -d st/.running ] && break; sleep 0.05; done; sleep 0.5; "
       "kill -TERM $pid; wait $pid; echo $? >rc.txt)";
   ASSERT_EQ(std::system(script.c_str()), 0);
-  EXPECT_NE(Slurp(Path("rc.txt")), "0\n") << Slurp(Path("err.txt"));
-  EXPECT_FALSE(std::filesystem::exists(Path("st/study.csv"))) << Slurp(Path("err.txt"));
+  // Interrupted, not killed: exit 1 and rank 0's message (the timeout's KILL would give 137).
+  const std::string err = Slurp(Path("err.txt"));
+  EXPECT_EQ(Slurp(Path("rc.txt")), "1\n") << err;
+  EXPECT_NE(err.find("interrupted before every variant ran (60 in all); no table was written"),
+            std::string::npos)
+      << err;
+  EXPECT_FALSE(std::filesystem::exists(Path("st/study.csv"))) << err;
   EXPECT_FALSE(std::filesystem::exists(Path("st/study.json")));
 }
 
@@ -166,6 +171,37 @@ TEST_F(CliMpiTest, SigtermOnRankZeroStopsHandingOutWorkAndWritesNoTable) {
   EXPECT_FALSE(std::filesystem::exists(Path("st/study.csv")));
   EXPECT_FALSE(std::filesystem::exists(Path("st/study.json")));
   EXPECT_FALSE(std::filesystem::exists(Path("st/.running")));
+}
+
+// A failure before the study starts is the same on every rank: reported once, by rank 0, and
+// the job ends with its exit code rather than an MPI_Abort of every rank.
+TEST_F(CliMpiTest, AUsageErrorOrAnIncoherentModelIsReportedOnceWithItsExitCode) {
+  const auto count = [](const std::string& text, const std::string& what) {
+    int n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) {
+      ++n;
+    }
+    return n;
+  };
+  CliResult r = Mpirun(3, {"sweep", "crank.yaml", "--vary", "l=0.1:0.2:x", "--out", "st"});
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_EQ(count(r.err, "--vary l=0.1:0.2:x: COUNT 'x'"), 1) << r.err;
+  EXPECT_EQ(r.err.find("MPI_ABORT"), std::string::npos) << r.err;
+  r = Mpirun(3, {"sweep", "missing.yaml", "--vary", "l=0.1:0.2:2", "--out", "st"});
+  EXPECT_EQ(r.rc, 1) << r.err;
+  EXPECT_EQ(count(r.err, "missing.yaml"), 1) << r.err;
+  EXPECT_EQ(r.err.find("MPI_ABORT"), std::string::npos) << r.err;
+  std::string broken = kModel;
+  broken.replace(broken.find("points: [A, B], length: r}"), 26, "points: [A, Q], length: r}");
+  Write("broken.yaml", broken);
+  r = Mpirun(3, {"sweep", "broken.yaml", "--vary", "l=0.1:0.2:2", "--out", "st"});
+  EXPECT_EQ(r.rc, 3) << r.err;
+  EXPECT_EQ(count(r.err, "incoherent model; nothing was run"), 1) << r.err;
+  EXPECT_EQ(r.err.find("MPI_ABORT"), std::string::npos) << r.err;
+  r = Mpirun(2, {"sweep", "--help"});
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(count(r.out, "gesim sweep"), count(Gesim({"sweep", "--help"}).out, "gesim sweep"));
+  EXPECT_FALSE(std::filesystem::exists(Path("st/study.csv")));
 }
 
 TEST_F(CliMpiTest, CommandsNotSpreadOverRanksAreRefusedOnce) {

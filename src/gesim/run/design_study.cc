@@ -16,6 +16,7 @@
 #include "gesim/core/atomic_file.h"
 #include "gesim/core/error.h"
 #include "gesim/core/version.h"
+#include "gesim/exec/backend_choice.h"
 #include "gesim/run/run.h"
 #include "gesim/run/settings_override.h"
 #include "gesim/run/simple_run.h"
@@ -71,6 +72,26 @@ std::string Number(double v) {
   return buffer;
 }
 
+// maxIterations takes whole numbers: a variation that gives any other value would fail every
+// such variant at run time, so it is refused before any runs. A Latin hypercube draws values
+// anywhere in FROM..TO.
+void RequireWholeValues(const Variation& v, Design design) {
+  const auto refuse = [&](const std::string& why) {
+    throw ArgumentError("variation '" + v.name + "': " + v.name + " takes whole numbers; " + why,
+                        "variation");
+  };
+  if (design == Design::kLatinHypercube) {
+    refuse("a Latin hypercube draws any value in FROM..TO (use a grid whose values are whole)");
+  }
+  if (v.count < 1) return;  // GridPoints refuses it
+  for (const std::vector<double>& point : GridPoints({v})) {
+    if (point[0] != std::floor(point[0])) {
+      refuse("the grid " + Number(v.from) + ":" + Number(v.to) + ":" + std::to_string(v.count) +
+             " gives " + Number(point[0]));
+    }
+  }
+}
+
 }  // namespace
 
 OutputLimit ParseOutputLimit(const std::string& text) {
@@ -116,6 +137,7 @@ DesignStudy DesignStudy::Prepare(const std::string& file, const std::string& tex
                                 " takes a word, not a range of numbers",
                             "variation");
       }
+      if (v.name == "maxIterations") RequireWholeValues(v, spec.design);
       study.is_setting_.push_back(true);
       continue;
     }
@@ -148,6 +170,11 @@ DesignStudy DesignStudy::Prepare(const std::string& file, const std::string& tex
                             limit.output + "'" +
                             (known.empty() ? " (it has none)" : " (" + known + ")"),
                         "limit");
+  }
+  if (!spec.backends.empty()) {
+    // Refused here, not as a failed row in every variant.
+    const exec::BackendChoice choice = exec::BackendChoice::Parse(spec.backends);
+    choice.Validate(tuning::RunnableModel::Compile(m, file).groups());
   }
   const std::vector<std::vector<double>> points =
       spec.design == Design::kGrid ? GridPoints(spec.variations)
@@ -198,6 +225,12 @@ VariantOutcome DesignStudy::RunVariant(int k, const VariantRunOptions& options) 
     // One variant per thread, and one thread per variant: then the executor's OpenMP nesting
     // level, a process-wide setting each run sets and restores, cannot change a variant's run.
     choices.threads = std::make_pair(1, 1);
+    // The study's backends, else the config's, else dense-small rather than auto, whose choice
+    // for a large group depends on timings: the table is then the same in every run.
+    choices.backends = spec_.backends;
+    if (choices.backends.empty() && checked.model.config.backend.empty()) {
+      choices.backends = {exec::kDefaultBackend};
+    }
     run.configuration = SimpleConfiguration(runnable, choices);
     run.out_dir = options.out_dir;
     run.cancel = options.cancel;
@@ -409,7 +442,17 @@ StudyOutcome RunStudy(const DesignStudy& study, const StudyOptions& options) {
   };
   const int threads = std::clamp(options.threads, 1, std::max(1, total));
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  pool.reserve(static_cast<std::size_t>(threads));
+  try {
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  } catch (...) {
+    // No thread left joinable (its destructor would call std::terminate): the ones started
+    // stop after their variant.
+    stop = true;
+    for (auto& t : pool) t.join();
+    if (!options.trajectories) RemoveFolder(work.string());
+    throw;
+  }
   worker();
   for (auto& t : pool) t.join();
   if (!options.trajectories) RemoveFolder(work.string());

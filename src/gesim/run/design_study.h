@@ -42,6 +42,10 @@ struct StudySpec {
   Design design = Design::kGrid;
   int samples = 0;         // Latin hypercube
   std::uint64_t seed = 1;  // Latin hypercube
+  // Every variant's backend (exec::BackendChoice texts, `gesim sweep --backend`). None: the
+  // model's config backend, else dense-small, never auto: auto chooses a large group's backend
+  // from timings, so variants (and one study run with other threads or ranks) could differ.
+  std::vector<std::string> backends;
 };
 
 struct StudyVariant {
@@ -68,8 +72,10 @@ class DesignStudy {
   // says whether it may be studied; the caller shows its diagnostics), the names (each a
   // numeric setting or a parameter of the file) and makes the design's variants. Throws
   // ArgumentError (reason "variation") for a name that is neither, a setting that takes a word,
+  // a maxIterations variation whose values are not all whole (any Latin hypercube of it),
   // no variation, a synthetic scenario, and what the design's functions throw; (reason "limit")
-  // for a limit on an output the model lacks.
+  // for a limit on an output the model lacks; (reason "backend-choice") for spec.backends that
+  // do not parse or name a group the base model lacks.
   static DesignStudy Prepare(const std::string& file, const std::string& text,
                              const StudySpec& spec);
 
@@ -118,7 +124,7 @@ struct StudyOutcome {
 // Runs every variant over `options.threads` threads and writes the table. Removes an earlier
 // study's DIR/study.csv, DIR/study.json and DIR/variants first, so that nothing stale passes
 // for this study's; a cancelled study writes no table. Throws InputError when DIR cannot be made
-// or written.
+// or written, std::system_error when a thread cannot be started (the started ones joined).
 StudyOutcome RunStudy(const DesignStudy& study, const StudyOptions& options);
 
 // The two ends of RunStudy, for a caller that hands the variants out its own way (over MPI

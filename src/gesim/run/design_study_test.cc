@@ -1,13 +1,16 @@
 #include "gesim/run/design_study.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
+#include <system_error>
 
 #include "gesim/core/argument_error.h"
 #include "gesim/core/atomic_file.h"
@@ -225,6 +228,48 @@ TEST(DesignStudy, AVariantOutsideAnOutputsLimitsFailsWhenItFirstLeavesThem) {
   EXPECT_THROW(ParseOutputLimit("=0:1"), ArgumentError);
 }
 
+// The backends a variant's summary.json records, group by group ("choice" marks auto's).
+std::vector<std::string> VariantBackends(const DesignStudy& study, const std::string& dir) {
+  const VariantOutcome v = study.RunVariant(0, {dir, true, nullptr});
+  EXPECT_TRUE(v.row.assembled) << v.row.reason;
+  const auto summary = nlohmann::json::parse(ReadFile(dir + "/summary.json"));
+  std::vector<std::string> out;
+  for (const auto& b : summary["configuration"]["backends"]) {
+    out.push_back(b["backend"].get<std::string>() + (b.contains("choice") ? " (auto)" : ""));
+  }
+  return out;
+}
+
+TEST(DesignStudy, AVariantRunsDenseSmallUnlessABackendIsNamed) {
+  // Not auto (the default of gesim run), whose choice for a large group rests on timings.
+  StudySpec spec;
+  spec.variations = {{"l", 0.3, 0.3, 1}};
+  const std::vector<std::string> dense = {"dense-small", "dense-small"};
+  EXPECT_EQ(VariantBackends(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec),
+                            FreshTestFolder() + "/none"),
+            dense);
+  // The config's backend, then the study's, choose otherwise.
+  std::string configured = kSliderCrank;
+  configured += "config: {backend: auto}\n";
+  const std::vector<std::string> automatic = {"dense-small (auto)", "dense-small (auto)"};
+  EXPECT_EQ(VariantBackends(DesignStudy::Prepare("centred.yaml", configured, spec),
+                            FreshTestFolder() + "/config"),
+            automatic);
+  spec.backends = {"auto"};
+  EXPECT_EQ(VariantBackends(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec),
+                            FreshTestFolder() + "/named"),
+            automatic);
+  spec.backends = {"rod=auto"};
+  const std::vector<std::string> by_group = {"dense-small", "dense-small (auto)"};
+  EXPECT_EQ(VariantBackends(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec),
+                            FreshTestFolder() + "/group"),
+            by_group);
+  spec.backends = {"valve=auto"};  // no such group: refused before any variant runs
+  EXPECT_THROW(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec), ArgumentError);
+  spec.backends = {"no-such-backend"};
+  EXPECT_THROW(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec), ArgumentError);
+}
+
 TEST(DesignStudy, AnIncoherentVariantIsAFailedRow) {
   StudySpec spec;
   spec.variations = {{"tIncr", -0.01, 0.01, 2}};
@@ -295,6 +340,78 @@ TEST(DesignStudy, RefusesNamesThatAreNeitherParametersNorNumericSettings) {
   EXPECT_THROW(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec), ArgumentError);
   spec.variations = {};
   EXPECT_THROW(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec), ArgumentError);
+}
+
+TEST(DesignStudy, AMaxIterationsVariationMustGiveWholeNumbers) {
+  const auto refusal = [](const StudySpec& spec) -> std::string {
+    try {
+      DesignStudy::Prepare("centred.yaml", kSliderCrank, spec);
+    } catch (const ArgumentError& e) {
+      EXPECT_EQ(e.reason(), "variation");
+      return e.what();
+    }
+    return "";
+  };
+  StudySpec spec;
+  spec.variations = {{"maxIterations", 1, 10, 3}};  // 1, 5.5, 10
+  EXPECT_EQ(refusal(spec).rfind("variation 'maxIterations': ", 0), 0u) << refusal(spec);
+  EXPECT_NE(refusal(spec).find("5.5"), std::string::npos) << refusal(spec);
+  spec.design = Design::kLatinHypercube;
+  spec.samples = 4;
+  spec.variations = {{"maxIterations", 1, 10, 0}};
+  EXPECT_EQ(refusal(spec).rfind("variation 'maxIterations': ", 0), 0u) << refusal(spec);
+  // Whole values are studied, every variant assembling.
+  spec = {};
+  spec.variations = {{"maxIterations", 4, 10, 3}};  // 4, 7, 10
+  const DesignStudy study = DesignStudy::Prepare("centred.yaml", kSliderCrank, spec);
+  ASSERT_EQ(study.variants().size(), 3u);
+  const VariantOutcome v = study.RunVariant(1, {FreshTestFolder() + "/0", false, nullptr});
+  EXPECT_TRUE(v.row.assembled) << v.row.reason;
+}
+
+// The process's current address space, in bytes (VmSize).
+rlim_t AddressSpace() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmSize:") {
+      rlim_t kib = 0;
+      status >> kib;
+      return kib * 1024;
+    }
+    status.ignore(1 << 20, '\n');
+  }
+  return 0;
+}
+
+// Threads that cannot all start (an address-space limit that leaves room for a few 8 MiB
+// stacks): the study stops and joins those that did, then rethrows; before, the joinable ones
+// were destroyed, which calls std::terminate. In a child process, whose limit stays there.
+TEST(DesignStudy, AThreadThatCannotStartStopsTheStudyWithoutTerminate) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "a sanitizer's shadow memory does not run under an address-space limit";
+#endif
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  const DesignStudy study = DesignStudy::Prepare("centred.yaml", kSliderCrank, RodLengths());
+  StudyOptions options;
+  options.out_dir = FreshTestFolder();
+  options.threads = 16;
+  const auto run = [&] {
+    rlimit limit;
+    limit.rlim_cur = AddressSpace() + (48u << 20);
+    limit.rlim_max = RLIM_INFINITY;
+    setrlimit(RLIMIT_AS, &limit);
+    try {
+      RunStudy(study, options);
+    } catch (const std::system_error&) {
+      std::_Exit(3);  // a thread could not start: rethrown, nothing left running
+    } catch (...) {
+      std::_Exit(4);
+    }
+    std::_Exit(5);  // every thread started: the limit did not bite
+  };
+  EXPECT_EXIT(run(), ::testing::ExitedWithCode(3), "");
+  EXPECT_FALSE(std::filesystem::exists(options.out_dir + "/study.csv"));
 }
 
 TEST(DesignStudy, AnIncoherentBaseModelIsReportedNotStudied) {
