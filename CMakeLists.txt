@@ -36,6 +36,14 @@ if(GESIM_WITH_MPI)
                    "over mpirun ranks); install libopenmpi-dev and openmpi-bin (scripts/bootstrap)")
   endif()
 endif()
+# Open MPI's components are dlopen'ed and closed before LeakSanitizer looks, so the memory they
+# keep for the process's life shows as leaks from unknown modules, which no suppression can name:
+# the tests that run gesim under mpirun (and their ranks, which inherit it) skip leak detection
+# under ASan. Every other test still has it.
+set(GESIM_MPI_TEST_ENVIRONMENT "")
+if(GESIM_SANITIZE)
+  set(GESIM_MPI_TEST_ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()
 if(GESIM_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()

@@ -70,12 +70,13 @@ function(gesim_add_library name)
   set_property(GLOBAL APPEND PROPERTY GESIM_LIBRARIES gesim_${name})
 endfunction()
 
-# gesim_add_test(NAME SOURCES ... DEPS ... [LABELS ...]): a GoogleTest executable under ctest.
+# gesim_add_test(NAME SOURCES ... DEPS ... [LABELS ...] [ENVIRONMENT VAR=VALUE ...]): a GoogleTest
+# executable under ctest.
 function(gesim_add_test name)
   if(NOT GESIM_BUILD_TESTS)
     return()
   endif()
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} gesim_options GTest::gtest GTest::gtest_main)
   # Only the sources that read files of the tree get its absolute path: on every other object
@@ -97,7 +98,11 @@ function(gesim_add_test name)
   if(ARG_LABELS)
     set(labels ${ARG_LABELS})
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
+  set(properties LABELS "${labels}")
+  if(ARG_ENVIRONMENT)
+    list(APPEND properties ENVIRONMENT "${ARG_ENVIRONMENT}")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
 # gesim_add_benchmark(NAME SOURCES ... DEPS ...): a Google Benchmark executable (never a test).

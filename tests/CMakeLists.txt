@@ -57,7 +57,8 @@ add_dependencies(cli_sweep_test gesim)
 # gesim sweep under `mpirun -n 3 --oversubscribe` (docs/scaling.md): label mpi; skipped with the
 # reason where mpirun is absent. Only where gesim was built with MPI (gesim/distributed).
 if(TARGET gesim_distributed)
-  gesim_add_test(cli_mpi_test SOURCES cli_mpi_test.cc LABELS mpi)
+  gesim_add_test(cli_mpi_test SOURCES cli_mpi_test.cc LABELS mpi
+                 ENVIRONMENT ${GESIM_MPI_TEST_ENVIRONMENT})
   target_compile_definitions(cli_mpi_test PRIVATE GESIM_CLI="$<TARGET_FILE:gesim>"
                              GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli_mpi_test_tmp")
   add_dependencies(cli_mpi_test gesim)

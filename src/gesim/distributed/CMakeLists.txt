@@ -9,7 +9,8 @@ gesim_add_library(distributed
 gesim_add_test(distributed_test
                SOURCES mpi_launch_test.cc mpi_session_test.cc study_row_message_test.cc
                        distributed_study_test.cc
-               DEPS gesim::distributed MPI::MPI_CXX)
+               DEPS gesim::distributed MPI::MPI_CXX
+               ENVIRONMENT ${GESIM_MPI_TEST_ENVIRONMENT})
 if(TARGET distributed_test)
   target_compile_definitions(distributed_test PRIVATE
                              GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/distributed_test_tmp")
