@@ -388,8 +388,13 @@ rlim_t AddressSpace() {
 // stacks): the study stops and joins those that did, then rethrows; before, the joinable ones
 // were destroyed, which calls std::terminate. In a child process, whose limit stays there.
 TEST(DesignStudy, AThreadThatCannotStartStopsTheStudyWithoutTerminate) {
+  // GCC names its sanitizers by macros, clang (the tsan and fuzz presets) by __has_feature.
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
   GTEST_SKIP() << "a sanitizer's shadow memory does not run under an address-space limit";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+  GTEST_SKIP() << "a sanitizer's shadow memory does not run under an address-space limit";
+#endif
 #endif
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   const DesignStudy study = DesignStudy::Prepare("centred.yaml", kSliderCrank, RodLengths());
