@@ -53,6 +53,8 @@ target_compile_definitions(cli_sweep_test PRIVATE GESIM_CLI="$<TARGET_FILE:gesim
                            GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli_sweep_test_tmp"
                            GESIM_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 add_dependencies(cli_sweep_test gesim)
+# The study's fixture model (gesim/run/study_testing.h, a header: nothing of the library is linked).
+target_include_directories(cli_sweep_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # gesim sweep under `mpirun -n 3 --oversubscribe` (docs/scaling.md): label mpi; skipped with the
 # reason where mpirun is absent. Only where gesim was built with MPI (gesim/distributed).
@@ -62,4 +64,5 @@ if(TARGET gesim_distributed)
   target_compile_definitions(cli_mpi_test PRIVATE GESIM_CLI="$<TARGET_FILE:gesim>"
                              GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli_mpi_test_tmp")
   add_dependencies(cli_mpi_test gesim)
+  target_include_directories(cli_mpi_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 endif()

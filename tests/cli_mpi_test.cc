@@ -9,42 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "gesim/run/study_testing.h"
 #include "shell_support.h"
 
 namespace gesim::testing {
 namespace {
 
-// A centred slider-crank (crank r = 0.1): for rod lengths l < r the rod fails part-way, so the
-// table holds failed rows with their group, time and reason as well as assembled ones.
-constexpr const char* kModel = R"(gesim: 1
-name: centred-slider-crank
-dimension: 2
-parameters:
-  - {name: r, value: 0.1}
-  - {name: l, value: 0.35}
-points:
-  - {name: A, fixed: [0, 0]}
-  - {name: O, fixed: [0, 0]}
-  - {name: B, at: [r, 0]}
-  - {name: C, at: ["r + l", 0]}
-vectors:
-  - {name: ex, fixed: [1, 0]}
-  - {name: ey, fixed: [0, 1]}
-constraints:
-  - {name: crank, kind: distance, points: [A, B], length: r}
-  - {name: rod, kind: distance, points: [B, C], length: l}
-  - {name: slider, kind: dot, a: ey, b: [O, C], value: 0}
-drivers:
-  - {name: crank_angle, kind: angle, a: ex, b: [A, B], law: {type: linear, value: 0, rate: "2*pi"}}
-groups:
-  - {name: crank, unknowns: [B], equations: [crank, crank_angle]}
-  - {name: rod, unknowns: [C], equations: [rod, slider]}
-connections:
-  - {from: crank, to: rod}
-outputs:
-  - {name: piston, kind: coordinate, point: C, axis: x}
-settings: {tEnd: 1, tIncr: 0.005}
-)";
+constexpr const char* kModel = run::fixture::kCentredSliderCrank;  // study_testing.h
 
 bool HaveMpirun() { return std::system("command -v mpirun >/dev/null 2>&1") == 0; }
 

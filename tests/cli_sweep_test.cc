@@ -11,43 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "gesim/run/study_testing.h"
 #include "shell_support.h"
 
 namespace gesim::testing {
 namespace {
 
-// A centred slider-crank (offset 0, crank r = 0.1 turning once a second, rod l): it turns all
-// the way round only when l > r; for l < r the rod cannot reach the slider's line once
-// r sin(2 pi t) > l, first at t* = asin(l / r) / (2 pi).
-constexpr const char* kModel = R"(gesim: 1
-name: centred-slider-crank
-dimension: 2
-parameters:
-  - {name: r, value: 0.1}
-  - {name: l, value: 0.35}
-points:
-  - {name: A, fixed: [0, 0]}
-  - {name: O, fixed: [0, 0]}
-  - {name: B, at: [r, 0]}
-  - {name: C, at: ["r + l", 0]}
-vectors:
-  - {name: ex, fixed: [1, 0]}
-  - {name: ey, fixed: [0, 1]}
-constraints:
-  - {name: crank, kind: distance, points: [A, B], length: r}
-  - {name: rod, kind: distance, points: [B, C], length: l}
-  - {name: slider, kind: dot, a: ey, b: [O, C], value: 0}
-drivers:
-  - {name: crank_angle, kind: angle, a: ex, b: [A, B], law: {type: linear, value: 0, rate: "2*pi"}}
-groups:
-  - {name: crank, unknowns: [B], equations: [crank, crank_angle]}
-  - {name: rod, unknowns: [C], equations: [rod, slider]}
-connections:
-  - {from: crank, to: rod}
-outputs:
-  - {name: piston, kind: coordinate, point: C, axis: x}
-settings: {tEnd: 1, tIncr: 0.005}
-)";
+constexpr const char* kModel = run::fixture::kCentredSliderCrank;  // study_testing.h
 
 // The CSV as rows of fields (no quoted commas in the columns read here but the reason, which is
 // last but two of the fixed ones: fields are split outside quotes).

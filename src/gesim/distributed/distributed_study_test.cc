@@ -14,43 +14,14 @@
 
 #include "gesim/distributed/mpi_launch.h"
 #include "gesim/distributed/study_row_message.h"
+#include "gesim/run/study_testing.h"
 
 namespace gesim::distributed {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A centred slider-crank (crank r = 0.1): for rod lengths l < r the rod fails to reach the
-// slider's line part-way, so the study has both assembled and failed rows.
-constexpr const char* kSliderCrank = R"(gesim: 1
-name: centred-slider-crank
-dimension: 2
-parameters:
-  - {name: r, value: 0.1}
-  - {name: l, value: 0.35}
-points:
-  - {name: A, fixed: [0, 0]}
-  - {name: O, fixed: [0, 0]}
-  - {name: B, at: [r, 0]}
-  - {name: C, at: ["r + l", 0]}
-vectors:
-  - {name: ex, fixed: [1, 0]}
-  - {name: ey, fixed: [0, 1]}
-constraints:
-  - {name: crank, kind: distance, points: [A, B], length: r}
-  - {name: rod, kind: distance, points: [B, C], length: l}
-  - {name: slider, kind: dot, a: ey, b: [O, C], value: 0}
-drivers:
-  - {name: crank_angle, kind: angle, a: ex, b: [A, B], law: {type: linear, value: 0, rate: "2*pi"}}
-groups:
-  - {name: crank, unknowns: [B], equations: [crank, crank_angle]}
-  - {name: rod, unknowns: [C], equations: [rod, slider]}
-connections:
-  - {from: crank, to: rod}
-outputs:
-  - {name: piston, kind: coordinate, point: C, axis: x}
-settings: {tEnd: 1, tIncr: 0.005}
-)";
+constexpr const char* kSliderCrank = run::fixture::kCentredSliderCrank;  // study_testing.h
 
 run::StudySpec RodLengths() {
   run::StudySpec spec;
