@@ -21,6 +21,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # PNG charts (gesim::output)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # trajectory.h5 (gesim::output)
 # MPI (Open MPI's libopenmpi-dev): design studies over the ranks of `mpirun -n K gesim ...`
 # (src/gesim/distributed, docs/scaling.md). Optional: without it gesim runs on one machine.
 option(GESIM_WITH_MPI "Build the MPI module gesim/distributed when MPI is found" ON)

@@ -2,14 +2,17 @@
 // RunStatistics::Observe, ProgressReporter::Update) must not allocate: this binary links
 // gesim_allocation_counter and counts every allocation made while stepping.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "gesim/core/allocation_counter.h"
 #include "gesim/output/progress.h"
 #include "gesim/output/run_statistics.h"
 #include "gesim/output/testing_models.h"
+#include "gesim/output/trajectory_hdf5.h"
 #include "gesim/output/trajectory_recorder.h"
 
 namespace gesim::output {
@@ -61,6 +64,30 @@ TEST(OutputAllocationTest, RecordingInsideTheStepLoopDoesNotAllocate) {
   }
   EXPECT_GE(progress_lines, 1);
   std::fclose(sink);
+}
+
+// Append copies the row into the chunk buffer sized in Begin and hands a full chunk to HDF5;
+// nothing of gesim's allocates on the way. (HDF5 is C: what it mallocs for its bookkeeping
+// once per chunk is not counted here, and is independent of the number of rows.)
+TEST(OutputAllocationTest, Hdf5AppendDoesNotAllocate) {
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("gesim_alloc_test." + std::to_string(::getpid()) + ".h5"))
+                               .string();
+  Hdf5TrajectoryWriter writer(path, 1);
+  TrajectoryHeader header;
+  header.names = {"t", "q:x", "v:x", "a:x"};
+  writer.Begin(header);
+  double row[4] = {0.0, 1.0, 2.0, 3.0};
+  const long before = gesim::testing::AllocationCount();
+  for (int k = 0; k < 10 * Hdf5TrajectoryWriter::kMaxChunkRows + 3; ++k) {
+    row[0] = k * 1e-3;
+    writer.Append(row);
+  }
+  const long after = gesim::testing::AllocationCount();
+  EXPECT_EQ(after - before, 0);
+  EXPECT_EQ(writer.rows(), 10 * Hdf5TrajectoryWriter::kMaxChunkRows + 3);
+  writer.Commit("{}");
+  std::filesystem::remove(path);
 }
 
 }  // namespace
