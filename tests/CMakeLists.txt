@@ -66,3 +66,9 @@ if(TARGET gesim_distributed)
   add_dependencies(cli_mpi_test gesim)
   target_include_directories(cli_mpi_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 endif()
+
+# gesim plot on a trajectory.h5 written with output::Hdf5TrajectoryWriter (docs/trajectory-files.md).
+gesim_add_test(cli_trajectory_hdf5_test SOURCES cli_trajectory_hdf5_test.cc DEPS gesim::output)
+target_compile_definitions(cli_trajectory_hdf5_test PRIVATE GESIM_CLI="$<TARGET_FILE:gesim>"
+                           GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli_trajectory_hdf5_test_tmp")
+add_dependencies(cli_trajectory_hdf5_test gesim)

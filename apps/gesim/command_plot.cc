@@ -14,7 +14,7 @@
 #include "gesim/output/study_plot.h"
 #include "gesim/output/study_table.h"
 #include "gesim/output/svg_plot.h"
-#include "gesim/output/trajectory_csv.h"
+#include "gesim/output/trajectory_file.h"
 #include "usage_error.h"
 
 namespace gesim::cli {
@@ -110,11 +110,13 @@ int PlotStudy(const std::filesystem::path& csv, const std::vector<std::string>& 
 int CommandPlot(const Arguments& arguments) {
   ArgParser parser(
       "gesim plot", "DIR [--y NAME ...] [-o FILE.svg|FILE.png]",
-      "Draws columns of DIR/trajectory.csv (written by 'gesim run') against time as an SVG "
+      "Draws columns of DIR/trajectory.csv or DIR/trajectory.h5 (written by 'gesim run'; the "
+      "newer when both are there) against time as an SVG "
       "or PNG chart. NAME is a column (q:B.x, v:leg1_length, a:B.x) or a bare name, meaning "
       "q:NAME. "
-      "Without --y: the positions of every output of the model. DIR may also be the CSV file "
-      "itself. A folder of 'gesim sweep' (DIR/study.csv) gives the study's chart instead: --y "
+      "Without --y: the positions of every output of the model. DIR may also be the trajectory "
+      "file itself (CSV or HDF5, told apart by its content). A folder of 'gesim sweep' "
+      "(DIR/study.csv) gives the study's chart instead: --y "
       "names its columns (OUTPUT:min, OUTPUT:max, OUTPUT:final, max_residual; default: the "
       "first output's max), drawn against the varied quantity (a line each) or, one of them, "
       "over the two (a heat map), failed variants marked.");
@@ -136,7 +138,10 @@ int CommandPlot(const Arguments& arguments) {
   std::error_code ec;
   const bool is_file = std::filesystem::is_regular_file(input, ec);
   const std::filesystem::path dir = is_file ? input.parent_path() : input;
-  const std::filesystem::path csv = is_file ? input : input / "trajectory.csv";
+  // The trajectory of either format; DIR/trajectory.csv names the missing one in messages.
+  const std::string found = is_file ? input.string() : output::FindTrajectory(input.string());
+  const std::filesystem::path csv =
+      !found.empty() ? std::filesystem::path(found) : input / "trajectory.csv";
   const std::string out = args.Value(
       "output", (dir.empty() ? std::filesystem::path("plot.svg") : dir / "plot.svg").string());
   const bool png = EndsWith(Lower(out), ".png");
@@ -144,8 +149,7 @@ int CommandPlot(const Arguments& arguments) {
     throw UsageError("gesim plot: -o " + out + ": name the chart FILE.svg or FILE.png");
   }
   RequireWritableFilePath(out);  // a device or FIFO is refused before the chart is drawn
-  if (!is_file && !std::filesystem::exists(csv, ec) &&
-      std::filesystem::is_regular_file(dir / "study.csv", ec)) {
+  if (!is_file && found.empty() && std::filesystem::is_regular_file(dir / "study.csv", ec)) {
     output::PlotOptions options;
     SetSize(args, &options);
     options.title = args.Value("title");
@@ -155,7 +159,7 @@ int CommandPlot(const Arguments& arguments) {
     throw InputError(csv.string() + ": no trajectory here; run 'gesim run MODEL --out " +
                      dir.string() + "' first");
   }
-  const output::TrajectoryTable table = output::ReadTrajectoryCsv(csv.string());
+  const output::TrajectoryTable table = output::ReadTrajectory(csv.string());
   const RunInfo info = ReadRunInfo(dir);
 
   const std::vector<std::string> given = args.Values("y");
