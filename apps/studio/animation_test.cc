@@ -1,6 +1,6 @@
 // The mechanism view's animation: the slider at a recorded step shows the trajectory's
 // configuration at that time; play, pause and step; traces; the trajectory chart's cursor;
-// the frame sequence.
+// the frame sequence; a trajectory.h5 read as the CSV is.
 #include <gtest/gtest.h>
 
 #include <QApplication>
@@ -8,8 +8,10 @@
 #include <QChartView>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QFileInfo>
 #include <QImage>
+#include <QLineSeries>
 #include <QSlider>
 #include <QTabWidget>
 #include <cmath>
@@ -19,6 +21,7 @@
 #include "gesim/kinematics/simulation.h"
 #include "gesim/kinematics/system.h"
 #include "gesim/mechanisms/mechanisms.h"
+#include "gesim/output/trajectory_hdf5.h"
 #include "gesim/output/trajectory_recorder.h"
 #include "main_window.h"
 #include "mechanism_painter.h"
@@ -171,6 +174,51 @@ TEST(Animation, TheChartCursorFollowsTheTimeAndAClickOnTheChartMovesIt) {
   ASSERT_TRUE(browser->ClickTrajectoryChart(pixel));
   EXPECT_NEAR(panel->animation()->time(), 0.7, 2e-3);  // within a pixel's worth of time
   EXPECT_NEAR(*browser->trajectory_cursor(), panel->animation()->time(), 1e-12);
+}
+
+// A run that wrote trajectory.h5 is charted and animated as one that wrote trajectory.csv: the
+// same numbers reach the chart and the view.
+TEST(Animation, ATrajectoryH5IsChartedAndAnimatedLikeTheCsv) {
+  EnsureApplication();
+  const model::Model m = mechanisms::MakeMechanism("slider-crank");
+  const output::TrajectoryTable table = SliderCrankRun(m);
+  const QString h5 = TempPath("hdf5-run/trajectory.h5");
+  QDir(TempPath("hdf5-run")).removeRecursively();
+  QDir().mkpath(QFileInfo(h5).absolutePath());
+  {
+    output::Hdf5TrajectoryWriter writer(h5.toStdString());
+    output::TrajectoryHeader header;
+    header.names = table.names;
+    writer.Begin(header);
+    std::vector<double> row(table.names.size());
+    for (std::size_t r = 0; r < table.rows(); ++r) {
+      for (std::size_t c = 0; c < row.size(); ++c) row[c] = table.columns[c][r];
+      writer.Append(row);
+    }
+    writer.Commit("{}");
+  }
+  MainWindow window;
+  window.document()->Reset(m, true);
+  window.ShowResults(QString(), QFileInfo(h5).absolutePath());
+  ASSERT_EQ(window.mechanism()->trajectory().rows(), table.rows());
+  EXPECT_EQ(window.mechanism()->trajectory().columns, table.columns);
+  ResultsBrowser* browser = window.results_browser();
+  EXPECT_EQ(browser->trajectory_column_names().size(),
+            static_cast<qsizetype>(table.names.size() - 1));
+  auto* line = qobject_cast<QLineSeries*>(browser->trajectory_chart()->series().value(0));
+  ASSERT_NE(line, nullptr);
+  ASSERT_EQ(line->count(), static_cast<int>(table.rows()));
+  EXPECT_EQ(line->at(500).y(), table.columns[1][500]);
+
+  // Opened from the panel's button, under any name.
+  const QString renamed = TempPath("hdf5-run/run.bin");
+  QFile::remove(renamed);
+  ASSERT_TRUE(QFile::rename(h5, renamed));
+  MechanismPanel panel;
+  panel.ShowModel(m, true);
+  QString error;
+  ASSERT_TRUE(panel.LoadTrajectory(renamed, &error)) << error.toStdString();
+  EXPECT_EQ(panel.trajectory().columns, table.columns);
 }
 
 TEST(Animation, TheFrameSequenceHasOneImageOfTheRequestedSizePerFrame) {

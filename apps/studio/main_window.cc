@@ -19,6 +19,7 @@
 #include "animation_controller.h"
 #include "element_dialog.h"
 #include "execution_panel.h"
+#include "gesim/output/trajectory_file.h"
 #include "graph_view.h"
 #include "group_tree.h"
 #include "mechanism_panel.h"
@@ -327,8 +328,11 @@ void MainWindow::ShowResults(const QString& database_path, const QString& out_di
   if (!database_path.isEmpty() && !results_browser_->OpenDatabase(database_path, &error)) {
     ShowError(error);
   }
-  const QString trajectory = QDir(out_dir).filePath(QStringLiteral("trajectory.csv"));
-  if (!out_dir.isEmpty() && QFileInfo::exists(trajectory)) {
+  // The run's trajectory.csv or trajectory.h5 (the newer, should an older run have left both).
+  const QString trajectory =
+      out_dir.isEmpty() ? QString()
+                        : QString::fromStdString(output::FindTrajectory(out_dir.toStdString()));
+  if (!trajectory.isEmpty()) {
     if (!results_browser_->ShowTrajectory(trajectory, &error)) ShowError(error);
     // The mechanism view animates the same file (a synthetic scenario writes none).
     if (!mechanism_->LoadTrajectory(trajectory, &error)) ShowError(error);

@@ -17,7 +17,7 @@
 
 #include "animation_controller.h"
 #include "gesim/output/assembled_positions.h"
-#include "gesim/output/trajectory_csv.h"
+#include "gesim/output/trajectory_file.h"
 #include "image_file.h"
 #include "mechanism_view.h"
 
@@ -96,8 +96,9 @@ MechanismPanel::MechanismPanel(QWidget* parent)
   auto* spacer = new QWidget;
   spacer->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
   tools->addWidget(spacer);
-  auto* open = Button(tr("Trajectory\u2026"), "openTrajectoryButton",
-                      tr("Animate a trajectory.csv written by gesim run"));
+  auto* open =
+      Button(tr("Trajectory\u2026"), "openTrajectoryButton",
+             tr("Animate a trajectory (trajectory.csv or trajectory.h5) written by gesim run"));
   connect(open, &QToolButton::clicked, this, [this] {
     const QString path = path_question_(QStringLiteral("csv"));
     QString error;
@@ -186,7 +187,7 @@ MechanismPanel::MechanismPanel(QWidget* parent)
     }
     if (what == QLatin1String("csv")) {
       return QFileDialog::getOpenFileName(this, tr("Open trajectory"), QString(),
-                                          tr("trajectories (*.csv)"));
+                                          tr("trajectories (*.csv *.h5 *.hdf5);;all files (*)"));
     }
     return QFileDialog::getSaveFileName(this, tr("Save view"), QString(), tr("PNG (*.png)"));
   };
@@ -230,14 +231,14 @@ void MechanismPanel::SetTrajectory(output::TrajectoryTable table) {
   UpdateTraces();
 }
 
-bool MechanismPanel::LoadTrajectory(const QString& csv_path, QString* error) {
+bool MechanismPanel::LoadTrajectory(const QString& path, QString* error) {
   try {
-    SetTrajectory(output::ReadTrajectoryCsv(csv_path.toStdString()));
+    SetTrajectory(output::ReadTrajectory(path.toStdString()));  // CSV or HDF5
   } catch (const std::exception& e) {
     if (error) *error = QString::fromStdString(e.what());
     return false;
   }
-  emit Message(tr("Animating %1: %2 recorded steps").arg(csv_path).arg(trajectory_.rows()));
+  emit Message(tr("Animating %1: %2 recorded steps").arg(path).arg(trajectory_.rows()));
   return true;
 }
 

@@ -49,9 +49,10 @@ class MechanismPanel : public QWidget {
   // The assembled configuration (output::AssembledPositions); false with `error` when there is
   // none (the view keeps the file's positions).
   bool ShowAssembled(QString* error);
-  // Animates a trajectory of this model (the run's trajectory.csv); the time goes to its start.
+  // Animates a trajectory of this model (the run's trajectory.csv or trajectory.h5, told apart
+  // by the content); the time goes to its start.
   void SetTrajectory(output::TrajectoryTable table);
-  bool LoadTrajectory(const QString& csv_path, QString* error);
+  bool LoadTrajectory(const QString& path, QString* error);
   void ClearTrajectory();
 
   // Traces the path of a point through the trajectory (a coupler curve); off removes it.

@@ -23,7 +23,7 @@
 
 #include "chart_export.h"
 #include "csv_export.h"
-#include "gesim/output/trajectory_csv.h"
+#include "gesim/output/trajectory_file.h"
 #include "results_table_model.h"
 #include "timing_chart.h"
 #include "trajectory_chart.h"
@@ -399,15 +399,15 @@ void ResultsBrowser::UpdateTimingChart() {
   ReplaceChart(timing_view_, BuildTimingChart(configurations, title));
 }
 
-bool ResultsBrowser::ShowTrajectory(const QString& trajectory_csv, QString* error) {
+bool ResultsBrowser::ShowTrajectory(const QString& trajectory_path, QString* error) {
   try {
-    trajectory_ = output::ReadTrajectoryCsv(trajectory_csv.toStdString());
+    trajectory_ = output::ReadTrajectory(trajectory_path.toStdString());  // CSV or HDF5
   } catch (const std::exception& e) {
     if (error != nullptr) *error = QString::fromStdString(e.what());
     emit Message(QString::fromStdString(e.what()));
     return false;
   }
-  trajectory_path_ = trajectory_csv;
+  trajectory_path_ = trajectory_path;
   const QStringList chosen = DefaultTrajectoryColumns(trajectory_);
   {
     const QSignalBlocker block(trajectory_columns_);
@@ -419,7 +419,7 @@ bool ResultsBrowser::ShowTrajectory(const QString& trajectory_csv, QString* erro
     }
   }
   UpdateTrajectoryChart();
-  emit Message(tr("Trajectory %1: %2 time steps").arg(trajectory_csv).arg(trajectory_.rows()));
+  emit Message(tr("Trajectory %1: %2 time steps").arg(trajectory_path).arg(trajectory_.rows()));
   return true;
 }
 

@@ -53,8 +53,9 @@ class ResultsBrowser : public QWidget {
   bool OpenDatabase(const QString& path, QString* error);
   // Reads the database again (after a run added rows), keeping the filters and selected run.
   void Refresh();
-  // Reads a trajectory.csv and charts its first coordinates against time.
-  bool ShowTrajectory(const QString& trajectory_csv, QString* error);
+  // Reads a trajectory (trajectory.csv or trajectory.h5, told apart by the content) and charts
+  // its first coordinates against time.
+  bool ShowTrajectory(const QString& trajectory_path, QString* error);
   void ClearTrajectory();  // e.g. after a run that wrote none (a synthetic scenario)
 
   QString database_path() const;
