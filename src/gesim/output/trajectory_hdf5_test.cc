@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -286,6 +288,36 @@ TEST_F(TrajectoryHdf5Test, UnwritableFolderIsAnInputErrorNamingThePath) {
   Hdf5TrajectoryWriter onto_folder(Path("folder.h5"));
   EXPECT_NE(ErrorOf([&] { onto_folder.Begin(Header(2)); }).find("a folder"), std::string::npos);
   EXPECT_EQ(Listing().size(), 2u);  // file and folder.h5: no temporary left
+}
+
+// A full disk, as a file size limit: the write that crosses it fails with a clear error naming
+// the file, and Abandon leaves nothing (no partial result, no temporary file).
+TEST_F(TrajectoryHdf5Test, AFullDiskIsAClearErrorAndLeavesNothing) {
+  struct rlimit old {};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
+  void (*old_handler)(int) = std::signal(SIGXFSZ, SIG_IGN);  // EFBIG instead of the signal
+  struct rlimit small = old;
+  small.rlim_cur = 200 * 1024;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string error;
+  {
+    Hdf5TrajectoryWriter writer(Path("trajectory.h5"));
+    const TrajectoryHeader header = Header(10);
+    const std::vector<double> values = Rows(10000, 10);  // 800 kB of numbers
+    error = ErrorOf([&] {
+      writer.Begin(header);
+      for (std::size_t r = 0; r < 10000; ++r) {
+        writer.Append(std::span<const double>(values).subspan(r * 10, 10));
+      }
+      writer.Commit("{}");
+    });
+    writer.Abandon();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_EQ(error.rfind(Path("trajectory.h5") + ": cannot write", 0), 0u) << error;
+  EXPECT_NE(error.find("File too large"), std::string::npos) << error;
+  EXPECT_TRUE(Listing().empty());
 }
 
 TEST_F(TrajectoryHdf5Test, TruncatedFileIsAClearError) {
