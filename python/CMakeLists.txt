@@ -5,8 +5,8 @@ set(GESIM_PYTHON_DIR ${CMAKE_CURRENT_BINARY_DIR})
 
 pybind11_add_module(_gesim MODULE NO_EXTRAS
                     src/module.cc src/errors.cc src/model.cc src/check.cc src/edit.cc
-                    src/run.cc src/scenario.cc src/report.cc)
-target_link_libraries(_gesim PRIVATE gesim::run gesim::mechanisms gesim::synthetic gesim::store
+                    src/run.cc src/scenario.cc src/report.cc src/trajectory.cc)
+target_link_libraries(_gesim PRIVATE gesim::output gesim::run gesim::mechanisms gesim::synthetic gesim::store
                                      gesim::tuning gesim::model gesim::core gesim_options)
 set_target_properties(_gesim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GESIM_PYTHON_DIR}/gesim
                                         CXX_VISIBILITY_PRESET hidden)
@@ -24,6 +24,10 @@ endforeach()
 add_custom_target(gesim_python ALL DEPENDS ${gesim_python_outputs} _gesim)
 
 if(GESIM_BUILD_TESTS)
+  # Writes a trajectory.h5 from a trajectory.csv with gesim's HDF5 writer, for the h5py test.
+  add_executable(trajectory_to_hdf5 tests/trajectory_to_hdf5.cc)
+  target_link_libraries(trajectory_to_hdf5 PRIVATE gesim::output gesim_options)
+  add_dependencies(gesim_python trajectory_to_hdf5)
   # pytest under ctest, one test per file: the module from this build, the CLI beside it for the
   # cross-checks.
   file(GLOB gesim_python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
@@ -34,7 +38,7 @@ if(GESIM_BUILD_TESTS)
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(python_${stem} PROPERTIES
                          LABELS python
-                         ENVIRONMENT "PYTHONPATH=${GESIM_PYTHON_DIR};GESIM_CLI=$<TARGET_FILE:gesim>;GESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1"
+                         ENVIRONMENT "PYTHONPATH=${GESIM_PYTHON_DIR};GESIM_CLI=$<TARGET_FILE:gesim>;GESIM_TRAJECTORY_TO_HDF5=$<TARGET_FILE:trajectory_to_hdf5>;GESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1"
                          TIMEOUT 600)
   endforeach()
 endif()

@@ -31,7 +31,8 @@ from .errors import (ArgumentError, Diagnostic, GesimError, InputError, ModelErr
 __version__ = _gesim.__version__
 
 __all__ = [
-    "load", "loads", "new", "scenario", "mechanisms", "report", "Model", "Result",
+    "load", "loads", "new", "scenario", "mechanisms", "report", "read_trajectory", "Model",
+    "Result",
     "SweepResult", "Diagnostic", "GesimError", "ModelError", "SolveError", "ArgumentError",
     "InputError", "__version__",
 ]
@@ -139,6 +140,36 @@ def report(db: Union[str, os.PathLike], table: int = 5, model: str = "",
         import pandas as pd
         return pd.DataFrame(t["rows"], columns=t["columns"])
     return rows
+
+
+def read_trajectory(path: Union[str, os.PathLike]) -> Result:
+    """Reads a trajectory gesim wrote, trajectory.csv or trajectory.h5 (told apart by the
+    content, not the name), or the newer of the two in a results folder, as the Result of a run
+    gives it: ``columns``, ``table`` (rows x columns), ``t``, ``q``, ``v``, ``a``, ``outputs``
+    ... The summary is the HDF5 file's ``summary`` attribute, else the summary.json beside the
+    file ({} without one); its list of outputs tells outputs from coordinates. Raises
+    InputError naming the file when it is missing, damaged or not a trajectory."""
+    raw = _gesim.read_trajectory(os.fspath(path))
+    summary: Dict[str, Any] = {}
+    text = raw.get("summary_json", "")
+    if not text:
+        beside = os.path.join(os.path.dirname(raw["path"]), "summary.json")
+        if os.path.isfile(beside):
+            with open(beside, encoding="utf-8") as f:
+                text = f.read()
+    if text:
+        try:
+            summary = json.loads(text)
+        except ValueError:
+            summary = {}  # a damaged summary costs the outputs' names, not the numbers
+    fields = {
+        "columns": raw["columns"],
+        "data": raw["data"],
+        "output_names": list(summary.get("outputs", [])) if isinstance(summary, dict) else [],
+        "status": summary.get("status", "") if isinstance(summary, dict) else "",
+        "steps_completed": summary.get("steps_completed", 0) if isinstance(summary, dict) else 0,
+    }
+    return Result(fields, summary if isinstance(summary, dict) else {})
 
 
 def _threads(value) -> List[Tuple[int, int]]:

@@ -39,13 +39,14 @@ run::Overrides SplitOverrides(const pybind11::dict& values, const std::string& a
 run::CheckedModel CheckWithOverrides(const PyModel& m, const run::Overrides& overrides,
                                      bool numeric_check);
 
-void RegisterErrors(pybind11::module_& m);    // errors.cc
-void RegisterModel(pybind11::module_& m);     // model.cc
-void RegisterCheck(pybind11::module_& m);     // check.cc
-void RegisterEdit(pybind11::module_& m);      // edit.cc
-void RegisterRun(pybind11::module_& m);       // run.cc
-void RegisterScenario(pybind11::module_& m);  // scenario.cc (generators, scenarios)
-void RegisterReport(pybind11::module_& m);    // report.cc
+void RegisterErrors(pybind11::module_& m);      // errors.cc
+void RegisterModel(pybind11::module_& m);       // model.cc
+void RegisterCheck(pybind11::module_& m);       // check.cc
+void RegisterEdit(pybind11::module_& m);        // edit.cc
+void RegisterRun(pybind11::module_& m);         // run.cc
+void RegisterScenario(pybind11::module_& m);    // scenario.cc (generators, scenarios)
+void RegisterReport(pybind11::module_& m);      // report.cc
+void RegisterTrajectory(pybind11::module_& m);  // trajectory.cc (trajectory files)
 
 }  // namespace gesim::python
 

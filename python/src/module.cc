@@ -16,4 +16,5 @@ PYBIND11_MODULE(_gesim, m) {
   gesim::python::RegisterRun(m);
   gesim::python::RegisterScenario(m);
   gesim::python::RegisterReport(m);
+  gesim::python::RegisterTrajectory(m);
 }
