@@ -26,3 +26,8 @@ endif()
 # platform (docs/performance.md, "The auto backend").
 gesim_add_benchmark(backend_choice_benchmark SOURCES backend_choice_benchmark.cc
                     DEPS gesim::exec gesim::mechanisms gesim::kinematics gesim::linalg)
+
+# The HDF5 trajectory writer (uncompressed, deflate 1) beside CSV, in MB/s of numbers
+# (docs/performance.md, "Trajectory output").
+gesim_add_benchmark(trajectory_hdf5_benchmark SOURCES trajectory_hdf5_benchmark.cc
+                    DEPS gesim::output gesim::core)
