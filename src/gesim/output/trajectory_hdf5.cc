@@ -29,25 +29,66 @@ std::mutex& Hdf5Mutex() {
   return mutex;
 }
 
-// HDF5 prints its error stack to stderr by default; gesim reports errors itself. Called with
-// the mutex held, before the first HDF5 call of every entry point (the setting is per thread
-// stack in a thread-safe build, global otherwise: setting it each time costs nothing).
-void SilenceHdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+// The first failure's reason since the entry point began (guarded by the mutex). HDF5 clears its
+// error stack on entry to every call, so the reason is taken when the failing call returns, by
+// the handler HDF5 calls then, before a later close can wipe it.
+std::string& FirstReason() {
+  static std::string reason;
+  return reason;
+}
 
-// The innermost message of HDF5's error stack ("unable to open file", "file write failed:
-// ... errno = 28, error message = 'No space left on device'"), then the stack cleared.
-std::string Hdf5Reason() {
-  std::string reason;
+herr_t KeepFirstReason(hid_t stack, void*) {
+  if (!FirstReason().empty()) return 0;
   H5Ewalk2(
-      H5E_DEFAULT, H5E_WALK_UPWARD,
+      stack, H5E_WALK_UPWARD,
       [](unsigned n, const H5E_error2_t* e, void* data) -> herr_t {
         auto* out = static_cast<std::string*>(data);
         if (n == 0 && e->desc != nullptr) *out = e->desc;
         return 0;
       },
-      &reason);
+      &FirstReason());
+  return 0;
+}
+
+// Called with the mutex held before the first HDF5 call of every entry point. HDF5 prints its
+// error stack to stderr by default; gesim keeps the reason and reports it itself. And HDF5 1.10
+// crashes in its exit-time cleanup on a file whose close failed after a write error (a full
+// disk): it is told, before it first initialises, not to run that cleanup. gesim closes every
+// file it opens before it returns, so the cleanup has nothing to do otherwise.
+void SilenceHdf5() {
+  static const bool once = [] {
+    H5dont_atexit();
+    return true;
+  }();
+  (void)once;
+  H5Eset_auto2(H5E_DEFAULT, KeepFirstReason, nullptr);
+  FirstReason().clear();
+}
+
+// The innermost message of the first failure ("unable to open file", "file write failed: ...
+// errno = 28, error message = 'No space left on device'"), then forgotten.
+std::string Hdf5Reason() {
+  std::string reason;
+  reason.swap(FirstReason());
+  // A failed system call's message carries a time stamp, a buffer address and byte counts: of
+  // those only what failed and the system's words for it help a user.
+  const std::string marker = "error message = '";
+  const std::size_t at = reason.find(marker);
+  if (at != std::string::npos) {
+    const std::size_t from = at + marker.size();
+    const std::size_t to = reason.find('\'', from);
+    const std::size_t colon = reason.find(':');
+    reason = (colon != std::string::npos && colon < at ? reason.substr(0, colon) + ": " : "") +
+             reason.substr(from, to == std::string::npos ? std::string::npos : to - from);
+  }
   H5Eclear2(H5E_DEFAULT);
   return reason.empty() ? "HDF5 reports an error" : "HDF5: " + reason;
+}
+
+// After a failure that is expected (an attribute a file need not have): nothing to report.
+void ForgetHdf5Errors() {
+  FirstReason().clear();
+  H5Eclear2(H5E_DEFAULT);
 }
 
 // An HDF5 identifier closed by the given function when it goes out of scope.
@@ -192,11 +233,15 @@ void Hdf5TrajectoryWriter::Begin(const TrajectoryHeader& header) {
     // (a long model text, thousands of column names).
     Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
     Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    Handle dapl(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose);
     const hsize_t chunk[2] = {static_cast<hsize_t>(chunk_rows_), columns_};
     const hsize_t start[2] = {0, columns_};
     const hsize_t max[2] = {H5S_UNLIMITED, columns_};
-    bool ok = fapl.ok() && dcpl.ok() &&
+    // No chunk cache: every chunk is whole when it is written, so keeping it gains nothing, and
+    // written at once a failed write (a full disk) is reported by the Append that wrote it.
+    bool ok = fapl.ok() && dcpl.ok() && dapl.ok() &&
               H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_V18) >= 0 &&
+              H5Pset_chunk_cache(dapl.get(), 0, 0, 1.0) >= 0 &&
               H5Pset_chunk(dcpl.get(), 2, chunk) >= 0 &&
               H5Pset_attr_phase_change(dcpl.get(), 0, 0) >= 0;
     if (ok && compression_level_ > 0) {
@@ -213,7 +258,7 @@ void Hdf5TrajectoryWriter::Begin(const TrajectoryHeader& header) {
       ok = space.ok();
       if (ok) {
         dataset_ = H5Dcreate2(file_, "trajectory", H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
-                              dcpl.get(), H5P_DEFAULT);
+                              dcpl.get(), dapl.get());
         ok = dataset_ >= 0;
       }
     }
@@ -289,16 +334,16 @@ void Hdf5TrajectoryWriter::Commit(const std::string& summary_json) {
   {
     std::lock_guard lock(Hdf5Mutex());
     SilenceHdf5();
-    bool ok = WriteStringAttribute(dataset_, "summary", summary_json) &&
-              H5Fflush(file_, H5F_SCOPE_GLOBAL) >= 0;
-    if (!ok) failure = Hdf5Reason();
-    // Closed before the rename: the file is whole on the disk only once HDF5 lets go of it.
-    const herr_t closed_space = H5Sclose(chunk_space_);
-    const herr_t closed_dataset = H5Dclose(dataset_);
-    const herr_t closed_file = H5Fclose(file_);
-    chunk_space_ = dataset_ = file_ = -1;
-    if (failure.empty() && (closed_space < 0 || closed_dataset < 0 || closed_file < 0)) {
+    if (!WriteStringAttribute(dataset_, "summary", summary_json) ||
+        H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) {
       failure = Hdf5Reason();
+    } else {
+      // Closed before the rename: the file is whole on the disk only once HDF5 lets go of it.
+      const herr_t closed_space = H5Sclose(chunk_space_);
+      const herr_t closed_dataset = H5Dclose(dataset_);
+      const herr_t closed_file = H5Fclose(file_);
+      chunk_space_ = dataset_ = file_ = -1;
+      if (closed_space < 0 || closed_dataset < 0 || closed_file < 0) failure = Hdf5Reason();
     }
   }
   if (failure.empty()) {
@@ -327,10 +372,19 @@ void Hdf5TrajectoryWriter::CloseHandles() noexcept {
   if (chunk_space_ < 0 && dataset_ < 0 && file_ < 0) return;
   std::lock_guard lock(Hdf5Mutex());
   SilenceHdf5();
+  // What is abandoned is never read: emptied first, the file gives its disk space back even when
+  // HDF5, after a failed write, cannot close it and keeps its descriptor; and the close has
+  // less to fail on.
+  void* handle = nullptr;
+  if (file_ >= 0 && H5Fget_vfd_handle(file_, H5P_DEFAULT, &handle) >= 0 && handle != nullptr) {
+    if (::ftruncate(*static_cast<int*>(handle), 0) != 0) {
+      // Best effort: the file is unlinked next in any case.
+    }
+  }
   if (chunk_space_ >= 0) H5Sclose(chunk_space_);
   if (dataset_ >= 0) H5Dclose(dataset_);
   if (file_ >= 0) H5Fclose(file_);
-  H5Eclear2(H5E_DEFAULT);
+  ForgetHdf5Errors();
   chunk_space_ = dataset_ = file_ = -1;
 }
 
@@ -363,7 +417,7 @@ hid_t OpenForReading(const std::string& path) {
   if (!S_ISREG(st.st_mode)) FailRead(path, "not a regular file");
   const htri_t is_hdf5 = H5Fis_hdf5(path.c_str());
   if (is_hdf5 == 0) {
-    H5Eclear2(H5E_DEFAULT);
+    ForgetHdf5Errors();
     FailRead(path, "not an HDF5 file (no HDF5 signature); is this a trajectory.h5 a run wrote?");
   }
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -415,7 +469,7 @@ struct OpenTrajectory {
 
 OpenTrajectory OpenDataset(hid_t file, const std::string& path) {
   if (H5Lexists(file, "trajectory", H5P_DEFAULT) <= 0) {
-    H5Eclear2(H5E_DEFAULT);
+    ForgetHdf5Errors();
     FailRead(path, "no dataset /trajectory; is this a trajectory.h5 a run wrote?");
   }
   OpenTrajectory t;
@@ -428,7 +482,7 @@ OpenTrajectory OpenDataset(hid_t file, const std::string& path) {
       H5Sget_simple_extent_ndims(space.get()) != 2 ||
       H5Sget_simple_extent_dims(space.get(), dims, nullptr) != 2) {
     H5Dclose(t.dataset);
-    H5Eclear2(H5E_DEFAULT);
+    ForgetHdf5Errors();
     FailRead(path, "/trajectory is not a 2-D dataset of floating-point numbers (rows x columns)");
   }
   t.rows = dims[0];
@@ -452,7 +506,7 @@ Hdf5TrajectoryAttributes ReadAttributes(hid_t dataset, hsize_t columns, const st
   }
   a.format_version = version;
   if (!ReadStrings(dataset, "columns", &a.header.names)) {
-    H5Eclear2(H5E_DEFAULT);
+    ForgetHdf5Errors();
     FailRead(path, "/trajectory has no string attribute 'columns' naming its columns");
   }
   if (a.header.names.size() != columns) {
@@ -481,7 +535,7 @@ Hdf5TrajectoryAttributes ReadAttributes(hid_t dataset, hsize_t columns, const st
   if (ReadStrings(dataset, "model_name", &one) && !one.empty()) a.header.model_name = one.front();
   if (ReadStrings(dataset, "model", &one) && !one.empty()) a.header.model_text = one.front();
   if (ReadStrings(dataset, "summary", &one) && !one.empty()) a.summary_json = one.front();
-  H5Eclear2(H5E_DEFAULT);
+  ForgetHdf5Errors();
   return a;
 }
 

@@ -9,7 +9,9 @@
 // inside the library at once. Every HDF5 call gesim makes (these writers and readers) takes one
 // process-wide mutex; a writer takes it in Begin, Commit and Abandon and, in the step loop, once
 // per chunk of rows it hands to HDF5 (never per row). Code outside gesim that calls HDF5 in the
-// same process while a writer runs must not.
+// same process while a writer runs must not. gesim also turns off HDF5's exit-time cleanup
+// (H5dont_atexit, before HDF5 first initialises): HDF5 1.10 crashes in it on a file it could not
+// close after a write error, and gesim closes every file it opens before it returns.
 #ifndef GESIM_OUTPUT_TRAJECTORY_HDF5_H_
 #define GESIM_OUTPUT_TRAJECTORY_HDF5_H_
 

@@ -300,14 +300,15 @@ TEST_F(TrajectoryHdf5Test, AFullDiskIsAClearErrorAndLeavesNothing) {
   small.rlim_cur = 200 * 1024;
   ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
   std::string error;
+  std::size_t appended = 0;
+  const TrajectoryHeader header = Header(10);
+  const std::vector<double> values = Rows(10000, 10);  // 800 kB of numbers
   {
     Hdf5TrajectoryWriter writer(Path("trajectory.h5"));
-    const TrajectoryHeader header = Header(10);
-    const std::vector<double> values = Rows(10000, 10);  // 800 kB of numbers
     error = ErrorOf([&] {
       writer.Begin(header);
-      for (std::size_t r = 0; r < 10000; ++r) {
-        writer.Append(std::span<const double>(values).subspan(r * 10, 10));
+      for (; appended < 10000; ++appended) {
+        writer.Append(std::span<const double>(values).subspan(appended * 10, 10));
       }
       writer.Commit("{}");
     });
@@ -317,7 +318,12 @@ TEST_F(TrajectoryHdf5Test, AFullDiskIsAClearErrorAndLeavesNothing) {
   std::signal(SIGXFSZ, old_handler);
   EXPECT_EQ(error.rfind(Path("trajectory.h5") + ": cannot write", 0), 0u) << error;
   EXPECT_NE(error.find("File too large"), std::string::npos) << error;
+  EXPECT_LT(appended, 10000u);  // the Append that crossed the limit said so, not the Commit
   EXPECT_TRUE(Listing().empty());
+  // HDF5 is still usable in this process (the studio's case), and the process's exit is
+  // clean (HDF5's own exit-time cleanup would crash on the file it could not close).
+  const TrajectoryTable back = ReadTrajectoryHdf5(Write(Path("after.h5"), header, values));
+  EXPECT_EQ(back.rows(), 10000u);
 }
 
 TEST_F(TrajectoryHdf5Test, TruncatedFileIsAClearError) {
