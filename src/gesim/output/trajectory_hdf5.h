@@ -31,8 +31,8 @@ inline constexpr int kTrajectoryHdf5FormatVersion = 1;
 
 class Hdf5TrajectoryWriter final : public TrajectorySink {
  public:
-  // At most this many rows per chunk (fewer when a row is wide: a chunk stays near 1 MiB, the
-  // size of HDF5's default chunk cache).
+  // At most this many rows per chunk (fewer when a row is wide: a chunk stays near 1 MiB, as
+  // HDF5 advises, since a reader of a few rows reads, and decompresses, whole chunks).
   static constexpr int kMaxChunkRows = 1024;
 
   // `compression_level` 0 writes the rows as they are; 1..9 is deflate's level (with HDF5's
