@@ -165,7 +165,11 @@ INSTANTIATE_TEST_SUITE_P(Shapes, TrajectoryHdf5RoundTrip,
                          ::testing::Values(Shape{0, 0}, Shape{1, 0}, Shape{kChunk - 1, 0},
                                            Shape{kChunk, 0}, Shape{kChunk + 1, 0},
                                            Shape{2 * kChunk + 517, 0}, Shape{0, 1},
-                                           Shape{2 * kChunk + 517, 1}, Shape{3001, 9}));
+                                           Shape{2 * kChunk + 517, 1}, Shape{3001, 9}),
+                         [](const ::testing::TestParamInfo<Shape>& shape) {
+                           return "rows" + std::to_string(shape.param.rows) + "_deflate" +
+                                  std::to_string(shape.param.level);
+                         });
 
 TEST_F(TrajectoryHdf5Test, AttributesRoundTrip) {
   TrajectoryHeader header = Header(4);
