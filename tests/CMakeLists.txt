@@ -60,6 +60,7 @@ target_include_directories(cli_sweep_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # reason where mpirun is absent. Only where gesim was built with MPI (gesim/distributed).
 if(TARGET gesim_distributed)
   gesim_add_test(cli_mpi_test SOURCES cli_mpi_test.cc LABELS mpi
+                 DEPS gesim::tuning gesim::store  # reads the sweeps' databases
                  ENVIRONMENT ${GESIM_MPI_TEST_ENVIRONMENT})
   target_compile_definitions(cli_mpi_test PRIVATE GESIM_CLI="$<TARGET_FILE:gesim>"
                              GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli_mpi_test_tmp")

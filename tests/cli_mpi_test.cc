@@ -6,10 +6,14 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "gesim/run/study_testing.h"
+#include "gesim/store/database.h"
+#include "gesim/tuning/machine_fingerprint.h"
 #include "shell_support.h"
 
 namespace gesim::testing {
@@ -29,18 +33,9 @@ class CliMpiTest : public CliFolderTest {
 
   // `mpirun -n K gesim ARGS` in the test's folder; root may run it (containers, CI).
   CliResult Mpirun(int ranks, const std::vector<std::string>& args, int timeout_s = 300) const {
-    std::string command = "cd " + Quote(dir_.string()) + " && timeout -s KILL " +
-                          std::to_string(timeout_s) + " mpirun -n " + std::to_string(ranks) +
-                          " --oversubscribe --allow-run-as-root " + Quote(GESIM_CLI);
-    for (const auto& a : args) command += " " + Quote(a);
-    command += " >stdout.txt 2>stderr.txt </dev/null";
-    const int status = std::system(command.c_str());
-    CliResult r;
-    r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.signalled = !WIFEXITED(status) || r.rc > 128;
-    r.out = Slurp(dir_ / "stdout.txt");
-    r.err = Slurp(dir_ / "stderr.txt");
-    return r;
+    return RunCommand(
+        "</dev/null mpirun -n " + std::to_string(ranks) + " --oversubscribe --allow-run-as-root",
+        args, timeout_s);
   }
 };
 
@@ -176,12 +171,173 @@ TEST_F(CliMpiTest, AUsageErrorOrAnIncoherentModelIsReportedOnceWithItsExitCode) 
 }
 
 TEST_F(CliMpiTest, CommandsNotSpreadOverRanksAreRefusedOnce) {
-  const CliResult r = Mpirun(2, {"run", "crank.yaml", "--out", "run"});
+  for (const std::string mode : {"simple", "autotuning"}) {
+    const CliResult r = Mpirun(2, {"run", "crank.yaml", "--mode", mode, "--out", "run"});
+    EXPECT_EQ(r.rc, 2) << r.err;
+    EXPECT_NE(r.err.find("under mpirun only 'gesim sweep' and 'gesim run --mode normal|training' "
+                         "run over the ranks; run 'gesim run' in " +
+                         mode + " mode without mpirun"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(r.err.find("usage error"), r.err.rfind("usage error")) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(Path("run")));
+    EXPECT_FALSE(std::filesystem::exists(Path("gesim.db")));
+  }
+  const CliResult r = Mpirun(2, {"check", "crank.yaml"});
   EXPECT_EQ(r.rc, 2) << r.err;
-  EXPECT_NE(r.err.find("under mpirun only 'gesim sweep' runs over the ranks"), std::string::npos)
-      << r.err;
-  EXPECT_EQ(r.err.find("usage error"), r.err.rfind("usage error")) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(Path("run")));
+  EXPECT_NE(r.err.find("run 'gesim check' without mpirun"), std::string::npos) << r.err;
+}
+
+// The rows of a sweep's database that do not depend on timing: mode, configuration, repetition,
+// steps, status and failure, one entry per stored run (a multiset: duplicates would show).
+using Row = std::tuple<std::string, std::string, int, int, bool, std::string>;
+std::multiset<Row> Rows(const std::filesystem::path& database) {
+  const store::Database db =
+      store::Database::OpenForReading(database.string(), tuning::ThisMachineFingerprint());
+  std::multiset<Row> rows;
+  for (const auto& r : db.Runs({})) {
+    rows.insert({r.key.mode, r.key.configuration, r.key.repetition, r.steps, r.ok, r.failure});
+  }
+  return rows;
+}
+
+std::set<Row> Distinct(const std::multiset<Row>& rows) { return {rows.begin(), rows.end()}; }
+
+int Count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) {
+    ++n;
+  }
+  return n;
+}
+
+// Two thread pairs x two backends x two repetitions: eight runs, of a mechanism.
+const std::vector<std::string> kNormal = {
+    "run", "crank.yaml", "--mode",      "normal",    "--threads",  "1x1",           "--threads",
+    "2x1", "--backend",  "dense-small", "--backend", "sparse-klu", "--repetitions", "2"};
+
+TEST_F(CliMpiTest, ANormalSweepOverThreeRanksStoresTheSerialRows) {
+  std::vector<std::string> serial = kNormal;
+  serial.insert(serial.end(), {"--db", "serial.db"});
+  const CliResult one = Gesim(serial);
+  ASSERT_EQ(one.rc, 0) << one.err;
+  std::vector<std::string> ranks = kNormal;
+  ranks.insert(ranks.end(), {"--db", "ranks.db"});
+  const CliResult three = Mpirun(3, ranks);
+  ASSERT_EQ(three.rc, 0) << three.err;
+  const std::multiset<Row> rows = Rows(Path("serial.db"));
+  ASSERT_EQ(rows.size(), 8u);
+  EXPECT_EQ(Distinct(rows).size(), 8u);
+  EXPECT_EQ(Rows(Path("ranks.db")), rows);
+  // Rank 0 alone reports: one closing line and one table, as the serial sweep.
+  EXPECT_EQ(Count(three.err, "normal: 8 runs now, 0 stored already, 0 failed, of 8"), 1)
+      << three.err;
+  EXPECT_EQ(Count(three.err, "normal ["), 8) << three.err;
+  EXPECT_EQ(Count(three.out, "best: "), 1) << three.out;
+  // The same sweep again stores nothing: every run is found.
+  const CliResult again = Mpirun(3, ranks);
+  ASSERT_EQ(again.rc, 0) << again.err;
+  EXPECT_NE(again.err.find("normal: 0 runs now, 8 stored already"), std::string::npos) << again.err;
+  EXPECT_EQ(Rows(Path("ranks.db")), rows);
+}
+
+// The training jobs' keys from the JSON progress lines.
+std::set<std::string> JobKeys(const std::string& jsonl) {
+  std::set<std::string> keys;
+  const std::string field = "\"job\":\"";
+  for (std::size_t at = jsonl.find(field); at != std::string::npos;
+       at = jsonl.find(field, at + 1)) {
+    const std::size_t from = at + field.size();
+    keys.insert(jsonl.substr(from, jsonl.find('"', from) - from));
+  }
+  return keys;
+}
+
+// Samples without their times: routine, size, backend, implicit threads, concurrency, calls.
+std::multiset<std::tuple<std::string, int, std::string, int, int, int>> Samples(
+    const std::filesystem::path& database) {
+  const store::Database db =
+      store::Database::OpenForReading(database.string(), tuning::ThisMachineFingerprint());
+  std::multiset<std::tuple<std::string, int, std::string, int, int, int>> samples;
+  for (const auto& s : db.TrainingSamples(true)) {
+    samples.insert({s.routine, s.size, s.backend, s.implicit_threads, s.concurrent, s.calls});
+  }
+  return samples;
+}
+
+TEST_F(CliMpiTest, ATrainingOverThreeRanksStoresTheSerialJobsAndSamples) {
+  const std::vector<std::string> training = {
+      "run", "crank.yaml", "--mode",      "training",  "--threads",  "1x1",        "--threads",
+      "2x1", "--backend",  "dense-small", "--backend", "sparse-klu", "--progress", "jsonl"};
+  std::vector<std::string> serial = training;
+  serial.insert(serial.end(), {"--db", "serial.db"});
+  const CliResult one = Gesim(serial);
+  ASSERT_EQ(one.rc, 0) << one.err;
+  std::vector<std::string> ranks = training;
+  ranks.insert(ranks.end(), {"--db", "ranks.db"});
+  const CliResult three = Mpirun(3, ranks);
+  ASSERT_EQ(three.rc, 0) << three.err;
+  const std::set<std::string> keys = JobKeys(one.err);
+  EXPECT_EQ(keys.size(), 4u) << one.err;
+  EXPECT_EQ(JobKeys(three.err), keys) << three.err;
+  EXPECT_EQ(Count(three.err, "\"event\":\"job\""), 4) << three.err;
+  const auto samples = Samples(Path("serial.db"));
+  EXPECT_FALSE(samples.empty());
+  EXPECT_EQ(Samples(Path("ranks.db")), samples);
+  EXPECT_NE(three.out.find("4 jobs planned, 4 timed now"), std::string::npos) << three.out;
+  const CliResult again = Mpirun(3, ranks);
+  ASSERT_EQ(again.rc, 0) << again.err;
+  EXPECT_NE(again.out.find("4 jobs planned, 0 timed now (0 samples), 4 stored already"),
+            std::string::npos)
+      << again.out;
+  EXPECT_EQ(Samples(Path("ranks.db")), samples);
+}
+
+// SIGKILL to rank 1 while the sweep runs (mpirun then ends the job): what rank 0 stored stays,
+// once each, and the same command resumes to exactly the full set.
+TEST_F(CliMpiTest, ASweepKilledOnOneRankResumesToExactlyTheFullSet) {
+  std::string model = kModel;
+  model.replace(model.find("tEnd: 1"), 7, "tEnd: 20");  // 4000 steps a run
+  Write("long.yaml", model);
+  const std::string args =
+      " run long.yaml --mode normal --threads 1x1 --backend dense-small --backend sparse-klu "
+      "--repetitions 12 --db runs.db";
+  const std::string script =
+      "cd " + Quote(dir_.string()) + " && (timeout -s KILL 200 mpirun -n 3 --oversubscribe " +
+      "--allow-run-as-root " + Quote(GESIM_CLI) + args +
+      " >out.txt 2>err.txt </dev/null & pid=$!; "
+      "for i in $(seq 2000); do grep -q 'normal \\[3/' err.txt 2>/dev/null && break; "
+      "sleep 0.05; done; "
+      "for m in $(pgrep -P $pid); do for p in $(pgrep -P $m); do "
+      "tr '\\0' '\\n' </proc/$p/environ 2>/dev/null | grep -qx OMPI_COMM_WORLD_RANK=1 && "
+      "kill -KILL $p && echo $p >rank1.txt; done; done; "
+      "wait $pid; echo $? >rc.txt)";
+  ASSERT_EQ(std::system(script.c_str()), 0);
+  const std::string err = Slurp(Path("err.txt"));
+  ASSERT_FALSE(Slurp(Path("rank1.txt")).empty()) << "rank 1 not found\n" << err;
+  EXPECT_NE(Slurp(Path("rc.txt")), "0\n") << err;
+  const std::multiset<Row> stored = Rows(Path("runs.db"));
+  EXPECT_GE(stored.size(), 3u) << err;
+  EXPECT_LT(stored.size(), 24u) << err;  // killed before the end
+  EXPECT_EQ(Distinct(stored).size(), stored.size());
+
+  const CliResult resumed = RunCommand(
+      "</dev/null mpirun -n 3 --oversubscribe --allow-run-as-root",
+      {"run", "long.yaml", "--mode", "normal", "--threads", "1x1", "--backend", "dense-small",
+       "--backend", "sparse-klu", "--repetitions", "12", "--db", "runs.db"},
+      300);
+  ASSERT_EQ(resumed.rc, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find(std::to_string(24 - stored.size()) + " runs now, " +
+                             std::to_string(stored.size()) + " stored already"),
+            std::string::npos)
+      << resumed.err;
+  const std::multiset<Row> full = Rows(Path("runs.db"));
+  EXPECT_EQ(full.size(), 24u);
+  EXPECT_EQ(Distinct(full).size(), 24u);
+  for (const Row& row : stored) EXPECT_EQ(full.count(row), 1u);
+  std::set<std::pair<std::string, int>> jobs;
+  for (const Row& row : full) jobs.insert({std::get<1>(row), std::get<2>(row)});
+  EXPECT_EQ(jobs.size(), 24u);  // 2 configurations x 12 repetitions, each once
 }
 
 }  // namespace

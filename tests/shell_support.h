@@ -50,11 +50,15 @@ class CliFolderTest : public ::testing::Test {
     std::filesystem::create_directories(dir_);
   }
 
-  // Runs gesim with `args` in the test's folder; `timeout_s` ends a command that would block
-  // forever, so that a regression fails the test instead of hanging it.
-  CliResult Gesim(const std::vector<std::string>& args, int timeout_s = 600) const {
+  // Runs `prefix` (a launcher and its options, with any redirection of stdin: "</dev/null
+  // mpirun -n 3"; "" for none) then gesim with `args` in the test's folder, stdout and stderr to
+  // stdout.txt and stderr.txt there; `timeout_s` ends a command that would block forever, so
+  // that a regression fails the test instead of hanging it.
+  CliResult RunCommand(const std::string& prefix, const std::vector<std::string>& args,
+                       int timeout_s) const {
     std::string command = "cd " + Quote(dir_.string()) + " && timeout -s KILL " +
-                          std::to_string(timeout_s) + " " + Quote(GESIM_CLI);
+                          std::to_string(timeout_s) + " " + prefix + (prefix.empty() ? "" : " ") +
+                          Quote(GESIM_CLI);
     for (const auto& a : args) command += " " + Quote(a);
     command += " >stdout.txt 2>stderr.txt";
     const int status = std::system(command.c_str());
@@ -65,6 +69,11 @@ class CliFolderTest : public ::testing::Test {
     r.out = Slurp(dir_ / "stdout.txt");
     r.err = Slurp(dir_ / "stderr.txt");
     return r;
+  }
+
+  // Runs gesim with `args` in the test's folder (RunCommand without a launcher).
+  CliResult Gesim(const std::vector<std::string>& args, int timeout_s = 600) const {
+    return RunCommand("", args, timeout_s);
   }
 
   std::filesystem::path Path(const std::string& name) const { return dir_ / name; }

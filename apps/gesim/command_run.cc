@@ -25,6 +25,9 @@
 #include "model_input.h"
 #include "run_modes.h"
 #include "usage_error.h"
+#ifdef GESIM_HAVE_MPI
+#include "gesim/distributed/mpi_session.h"
+#endif
 
 namespace gesim::cli {
 
@@ -199,6 +202,20 @@ int CommandRun(const Arguments& arguments) {
   } catch (const ArgumentError& e) {
     throw UsageError(std::string("gesim run: ") + e.what());  // an unknown mode in the config
   }
+#ifdef GESIM_HAVE_MPI
+  // Under mpirun only the sweeps are spread over the ranks (run_sweeps.cc); any other mode would
+  // run whole on every rank into the same files.
+  if (distributed::MpiSession* mpi = distributed::MpiSession::Current();
+      mpi != nullptr && mpi->distributed() && plan.mode != run::Mode::kNormal &&
+      plan.mode != run::Mode::kTraining) {
+    mpi->MarkPeersReleased();  // no rank waits for another
+    if (mpi->rank() != 0) return kExitUsage;
+    throw UsageError(
+        "under mpirun only 'gesim sweep' and 'gesim run --mode normal|training' run over the "
+        "ranks; run 'gesim run' in " +
+        std::string(run::ModeName(plan.mode)) + " mode without mpirun (docs/scaling.md)");
+  }
+#endif
   if (args.Has("passes")) {
     if (plan.mode != run::Mode::kTraining) {
       throw UsageError("gesim run: --passes is for --mode training");

@@ -144,13 +144,15 @@ int main(int argc, char** argv) {
 #endif
   const std::vector<std::string> args(argv + 1, argv + argc);
 #ifdef GESIM_HAVE_MPI
-  // Only design studies are spread over ranks so far; any other command would run whole on every
-  // rank, each writing the same files.
-  if (mpi->distributed() && (args.empty() || args.front() != "sweep")) {
+  // Only design studies and the normal and training sweeps are spread over ranks; any other
+  // command would run whole on every rank, each writing the same files. `gesim run` checks its
+  // mode itself (command_run.cc).
+  if (mpi->distributed() && (args.empty() || (args.front() != "sweep" && args.front() != "run"))) {
     if (mpi->rank() == 0) {
       std::fprintf(stderr,
-                   "gesim: usage error: under mpirun only 'gesim sweep' runs over the ranks; run "
-                   "'gesim %s' without mpirun (docs/scaling.md)\n",
+                   "gesim: usage error: under mpirun only 'gesim sweep' and 'gesim run --mode "
+                   "normal|training' run over the ranks; run 'gesim %s' without mpirun "
+                   "(docs/scaling.md)\n",
                    args.empty() ? "" : args.front().c_str());
     }
     mpi->MarkPeersReleased();  // no rank waits for another

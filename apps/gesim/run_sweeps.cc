@@ -16,6 +16,10 @@
 #include "gesim/tuning/table.h"
 #include "gesim/tuning/training_mode.h"
 #include "interrupt.h"
+#ifdef GESIM_HAVE_MPI
+#include "gesim/distributed/distributed_sweep.h"
+#include "gesim/distributed/mpi_session.h"
+#endif
 #include "run_modes.h"
 #include "usage_error.h"
 
@@ -34,6 +38,27 @@ void Event(output::ProgressStyle style, const nlohmann::ordered_json& event,
   }
 }
 
+// The sweep, over the ranks under mpirun (gesim/distributed/distributed_sweep.h), else here.
+run::RunOutcome Execute(const tuning::RunnableModel& model, const run::PreparedRun& prepared,
+                        const run::RunObserver& observer) {
+#ifdef GESIM_HAVE_MPI
+  if (distributed::MpiSession* mpi = distributed::MpiSession::Current()) {
+    return distributed::ExecuteRunOverRanks(*mpi, model, prepared, observer);
+  }
+#endif
+  return run::ExecuteRun(model, prepared, observer);
+}
+
+// Under mpirun, a rank other than 0 runs its part of the sweep silently: rank 0 reports.
+bool Reports() {
+#ifdef GESIM_HAVE_MPI
+  const distributed::MpiSession* mpi = distributed::MpiSession::Current();
+  return mpi == nullptr || mpi->rank() == 0;
+#else
+  return true;
+#endif
+}
+
 int Interrupted(const run::RunPlan& plan, const std::string& what) {
   std::fprintf(stderr, "%s: interrupted; %s is in %s: run the same command again to resume\n",
                plan.file.c_str(), what.c_str(), plan.database.c_str());
@@ -47,6 +72,10 @@ int RunNormal(const tuning::RunnableModel& model, const run::PreparedRun& prepar
   const run::RunPlan& plan = prepared.plan;
   run::RunObserver observer;
   observer.cancel = &InterruptFlag();
+  if (!Reports()) {
+    Execute(model, prepared, observer);
+    return kExitOk;
+  }
   observer.on_run = [&](const tuning::SweepProgress& p) {
     char seconds[64] = "";
     if (p.run != nullptr) {
@@ -76,7 +105,7 @@ int RunNormal(const tuning::RunnableModel& model, const run::PreparedRun& prepar
   for (const auto& note : prepared.space.notes) {
     Event(style, {{"event", "note"}, {"note", note}}, "note: " + note);
   }
-  const tuning::SweepOutcome outcome = run::ExecuteRun(model, prepared, observer).normal;
+  const tuning::SweepOutcome outcome = Execute(model, prepared, observer).normal;
   Event(style,
         {{"event", "done"},
          {"mode", "normal"},
@@ -115,6 +144,10 @@ int RunTraining(const tuning::RunnableModel& model, const run::PreparedRun& prep
   const run::RunPlan& plan = prepared.plan;
   run::RunObserver observer;
   observer.cancel = &InterruptFlag();
+  if (!Reports()) {
+    Execute(model, prepared, observer);
+    return kExitOk;
+  }
   observer.on_job = [&](int done, int planned, const tuning::TrainingJob& job, bool skipped) {
     Event(style,
           {{"event", "job"},
@@ -126,7 +159,7 @@ int RunTraining(const tuning::RunnableModel& model, const run::PreparedRun& prep
           "training [" + std::to_string(done) + "/" + std::to_string(planned) + "] " + job.key +
               (skipped ? ": stored already, skipped" : ""));
   };
-  const tuning::TrainingOutcome outcome = run::ExecuteRun(model, prepared, observer).training;
+  const tuning::TrainingOutcome outcome = Execute(model, prepared, observer).training;
   for (const auto& note : outcome.notes) {
     Event(style, {{"event", "note"}, {"note", note}}, "note: " + note);
   }

@@ -95,6 +95,24 @@ PreparedRun PrepareRun(const tuning::RunnableModel& model, const RunPlan& plan) 
   return run;
 }
 
+tuning::SweepOptions NormalSweepOptions(const PreparedRun& run, const RunObserver& observer) {
+  tuning::SweepOptions options;
+  options.repetitions = run.plan.repetitions;
+  options.allow_oversubscription = run.plan.choices.allow_oversubscription;
+  options.cancel = observer.cancel;
+  options.progress = observer.on_run;
+  return options;
+}
+
+tuning::TrainingOptions TrainingRunOptions(const PreparedRun& run, const RunObserver& observer) {
+  tuning::TrainingOptions options;
+  options.repetitions = run.plan.repetitions;
+  options.passes = run.plan.training_passes;
+  options.cancel = observer.cancel;
+  options.progress = observer.on_job;
+  return options;
+}
+
 RunOutcome ExecuteRun(const tuning::RunnableModel& model, const PreparedRun& run,
                       const RunObserver& observer) {
   const RunPlan& plan = run.plan;
@@ -122,23 +140,13 @@ RunOutcome ExecuteRun(const tuning::RunnableModel& model, const PreparedRun& run
   store::Database db = store::Database::Open(plan.database, tuning::ThisMachineFingerprint());
   switch (plan.mode) {
     case Mode::kNormal: {
-      tuning::SweepOptions options;
-      options.repetitions = plan.repetitions;
-      options.allow_oversubscription = plan.choices.allow_oversubscription;
-      options.cancel = observer.cancel;
-      options.progress = observer.on_run;
-      out.normal = tuning::RunNormalSweep(model, run.space, db, options);
+      out.normal = tuning::RunNormalSweep(model, run.space, db, NormalSweepOptions(run, observer));
       out.cancelled = out.normal.cancelled;
       out.ok = !out.cancelled && out.normal.best.has_value();
       break;
     }
     case Mode::kTraining: {
-      tuning::TrainingOptions options;
-      options.repetitions = plan.repetitions;
-      options.passes = plan.training_passes;
-      options.cancel = observer.cancel;
-      options.progress = observer.on_job;
-      out.training = tuning::RunTraining(model, run.space, db, options);
+      out.training = tuning::RunTraining(model, run.space, db, TrainingRunOptions(run, observer));
       out.cancelled = out.training.cancelled;
       out.ok = !out.cancelled;
       break;

@@ -131,6 +131,11 @@ struct RunOutcome {
 RunOutcome ExecuteRun(const tuning::RunnableModel& model, const PreparedRun& run,
                       const RunObserver& observer);
 
+// The sweeps' options as ExecuteRun gives them, for a caller that runs the sweep's jobs itself
+// (over MPI ranks: gesim/distributed/distributed_sweep.h).
+tuning::SweepOptions NormalSweepOptions(const PreparedRun& run, const RunObserver& observer);
+tuning::TrainingOptions TrainingRunOptions(const PreparedRun& run, const RunObserver& observer);
+
 }  // namespace gesim::run
 
 #endif  // GESIM_RUN_RUN_H_

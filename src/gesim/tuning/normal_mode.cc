@@ -1,5 +1,7 @@
 #include "gesim/tuning/normal_mode.h"
 
+#include <algorithm>
+
 #include "gesim/core/argument_error.h"
 #include "gesim/core/clock.h"
 #include "gesim/core/error.h"
@@ -16,12 +18,11 @@ std::optional<store::RunRecord> BestRun(const std::vector<store::RunRecord>& run
   return best;
 }
 
-SweepOutcome RunNormalSweep(const RunnableModel& model, const ConfigurationSpace& space,
-                            store::Database& database, const SweepOptions& options) {
-  const auto start = SteadyClock::now();
+SweepPlan PlanNormalSweep(const RunnableModel& model, const ConfigurationSpace& space,
+                          const SweepOptions& options) {
   const int repetitions = std::max(1, options.repetitions);
-  const int steps = options.steps < 0 ? model.step_count() : options.steps;
-  SweepOutcome outcome;
+  SweepPlan plan;
+  plan.steps = options.steps < 0 ? model.step_count() : options.steps;
   model::Scripts scripts;  // the space as enumerated identifies the sweep
   scripts.max_threads = space.max_threads;
   scripts.threads = space.thread_pairs;
@@ -35,64 +36,87 @@ SweepOutcome RunNormalSweep(const RunnableModel& model, const ConfigurationSpace
       scripts.backends.push_back(c.backend);
     }
   }
-  outcome.sweep = SweepId("normal", model.record().hash, scripts, repetitions, steps);
-  outcome.planned = static_cast<int>(space.configurations.size()) * repetitions;
+  plan.sweep = SweepId("normal", model.record().hash, scripts, repetitions, plan.steps);
+  for (int rep = 0; rep < repetitions; ++rep) {
+    for (std::size_t c = 0; c < space.configurations.size(); ++c) {
+      SweepJob job;
+      job.configuration = static_cast<int>(c);
+      job.repetition = rep;
+      job.key.model_hash = model.record().hash;
+      job.key.mode = "normal";
+      job.key.configuration = space.configurations[c].Key();
+      job.key.repetition = rep;
+      job.key.sweep = plan.sweep;
+      plan.jobs.push_back(std::move(job));
+    }
+  }
+  return plan;
+}
+
+std::optional<store::RunRecord> RunSweepJob(const RunnableModel& model,
+                                            const ConfigurationSpace& space, const SweepPlan& plan,
+                                            const SweepJob& job, const SweepOptions& options) {
+  const exec::Configuration& configuration =
+      space.configurations.at(static_cast<std::size_t>(job.configuration));
+  const int rep = job.repetition;
+  try {
+    const auto workload = model.MakeWorkload();
+    exec::ExecutionOptions run;
+    run.configuration = configuration;
+    run.allow_oversubscription = options.allow_oversubscription;
+    run.steps = plan.steps;
+    run.cancel = options.cancel;
+    run.progress = options.step_progress;
+    const exec::ExecutionResult result = exec::Execute(*workload, run);
+    if (result.cancelled) return std::nullopt;
+    return MakeRunRecord(model, result, "normal", plan.sweep, rep);
+  } catch (const ArgumentError& e) {
+    return MakeRefusedRunRecord(model, configuration, "normal", plan.sweep, rep, e.what());
+  } catch (const InputError& e) {  // a backend that cannot serve a group
+    return MakeRefusedRunRecord(model, configuration, "normal", plan.sweep, rep, e.what());
+  } catch (const NumericalError& e) {
+    return MakeRefusedRunRecord(model, configuration, "normal", plan.sweep, rep, e.what());
+  }
+}
+
+SweepOutcome RunNormalSweep(const RunnableModel& model, const ConfigurationSpace& space,
+                            store::Database& database, const SweepOptions& options) {
+  const auto start = SteadyClock::now();
+  SweepOutcome outcome;
+  const SweepPlan plan = PlanNormalSweep(model, space, options);
+  outcome.sweep = plan.sweep;
+  outcome.planned = static_cast<int>(plan.jobs.size());
   database.StoreModel(model.record());
 
   SweepProgress progress;
   progress.planned = outcome.planned;
-  for (int rep = 0; rep < repetitions && !outcome.cancelled; ++rep) {
-    for (const auto& configuration : space.configurations) {
-      if (options.cancel != nullptr && options.cancel->load()) {
-        outcome.cancelled = true;
-        break;
-      }
-      store::RunKey key;
-      key.model_hash = model.record().hash;
-      key.mode = "normal";
-      key.configuration = configuration.Key();
-      key.repetition = rep;
-      key.sweep = outcome.sweep;
-      progress.configuration = &configuration;
-      progress.repetition = rep;
-      progress.run = nullptr;
-      if (database.HasRun(key)) {
-        ++outcome.skipped;
-        ++progress.done;
-        progress.skipped = true;
-        if (options.progress) options.progress(progress);
-        continue;
-      }
-      store::RunRecord record;
-      try {
-        const auto workload = model.MakeWorkload();
-        exec::ExecutionOptions run;
-        run.configuration = configuration;
-        run.allow_oversubscription = options.allow_oversubscription;
-        run.steps = steps;
-        run.cancel = options.cancel;
-        run.progress = options.step_progress;
-        const exec::ExecutionResult result = exec::Execute(*workload, run);
-        if (result.cancelled) {
-          outcome.cancelled = true;
-          break;
-        }
-        record = MakeRunRecord(model, result, "normal", outcome.sweep, rep);
-      } catch (const ArgumentError& e) {
-        record = MakeRefusedRunRecord(model, configuration, "normal", outcome.sweep, rep, e.what());
-      } catch (const InputError& e) {  // a backend that cannot serve a group
-        record = MakeRefusedRunRecord(model, configuration, "normal", outcome.sweep, rep, e.what());
-      } catch (const NumericalError& e) {
-        record = MakeRefusedRunRecord(model, configuration, "normal", outcome.sweep, rep, e.what());
-      }
-      record.id = database.InsertRun(record);
-      ++outcome.ran;
-      if (!record.ok) ++outcome.failed;
-      ++progress.done;
-      progress.skipped = false;
-      progress.run = &record;
-      if (options.progress) options.progress(progress);
+  for (const SweepJob& job : plan.jobs) {
+    if (options.cancel != nullptr && options.cancel->load()) {
+      outcome.cancelled = true;
+      break;
     }
+    progress.configuration = &space.configurations[static_cast<std::size_t>(job.configuration)];
+    progress.repetition = job.repetition;
+    progress.run = nullptr;
+    if (database.HasRun(job.key)) {
+      ++outcome.skipped;
+      ++progress.done;
+      progress.skipped = true;
+      if (options.progress) options.progress(progress);
+      continue;
+    }
+    std::optional<store::RunRecord> record = RunSweepJob(model, space, plan, job, options);
+    if (!record) {
+      outcome.cancelled = true;
+      break;
+    }
+    record->id = database.InsertRun(*record);
+    ++outcome.ran;
+    if (!record->ok) ++outcome.failed;
+    ++progress.done;
+    progress.skipped = false;
+    progress.run = &*record;
+    if (options.progress) options.progress(progress);
   }
   store::RunFilter filter;
   filter.sweep = outcome.sweep;

@@ -54,6 +54,33 @@ struct SweepOutcome {
 SweepOutcome RunNormalSweep(const RunnableModel& model, const ConfigurationSpace& space,
                             store::Database& database, const SweepOptions& options);
 
+// The parts RunNormalSweep is made of, for a caller that hands the jobs out elsewhere (over MPI
+// ranks: gesim/distributed/distributed_sweep.h) and stores them itself.
+//
+// One run of a sweep: a configuration of the space (by index) at one repetition, and its key.
+struct SweepJob {
+  int configuration = 0;
+  int repetition = 0;
+  store::RunKey key;
+};
+
+// The sweep's id, its steps per run and its jobs in the order RunNormalSweep runs them
+// (repetitions the outer loop).
+struct SweepPlan {
+  std::string sweep;
+  int steps = 0;
+  std::vector<SweepJob> jobs;
+};
+SweepPlan PlanNormalSweep(const RunnableModel& model, const ConfigurationSpace& space,
+                          const SweepOptions& options);
+
+// Runs one job and returns its record, timed on this machine; a configuration that cannot run
+// here or a backend that refuses a group gives a failed record (stored, so that a resumed sweep
+// does not try it again). std::nullopt when options.cancel stopped the run (nothing to store).
+std::optional<store::RunRecord> RunSweepJob(const RunnableModel& model,
+                                            const ConfigurationSpace& space, const SweepPlan& plan,
+                                            const SweepJob& job, const SweepOptions& options);
+
 // The lowest-time ok run of `runs`, if any.
 std::optional<store::RunRecord> BestRun(const std::vector<store::RunRecord>& runs);
 

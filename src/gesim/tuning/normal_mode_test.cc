@@ -97,6 +97,43 @@ TEST(NormalMode, AnInterruptedSweepResumesToTheFullSetExactlyOnce) {
   EXPECT_EQ(db.Runs({}).size(), 8u);
 }
 
+// The parts a distributed sweep is built of: the jobs run in any order (here backwards) and stored
+// by the caller make the sweep RunNormalSweep makes, which then finds every one stored.
+TEST(NormalMode, JobsRunInAnyOrderAndStoredByTheCallerAreTheSweep) {
+  const std::string folder = FreshTestFolder();
+  const model::Model m = TinyScenario();
+  const RunnableModel model = RunnableModel::Compile(m, folder + "/tiny.yaml");
+  const ConfigurationSpace space = TwoByTwo(m);
+  SweepOptions options;
+  options.repetitions = 2;
+  const SweepPlan plan = PlanNormalSweep(model, space, options);
+  ASSERT_EQ(plan.jobs.size(), 8u);
+  EXPECT_EQ(plan.steps, 4);
+  // Repetitions are the outer loop.
+  EXPECT_EQ(plan.jobs[3].repetition, 0);
+  EXPECT_EQ(plan.jobs[4].repetition, 1);
+  EXPECT_EQ(plan.jobs[4].configuration, 0);
+  store::Database db = store::Database::Open(folder + "/gesim.db", ThisMachineFingerprint());
+  db.StoreModel(model.record());
+  for (auto job = plan.jobs.rbegin(); job != plan.jobs.rend(); ++job) {
+    const std::optional<store::RunRecord> record = RunSweepJob(model, space, plan, *job, options);
+    ASSERT_TRUE(record.has_value());
+    EXPECT_EQ(record->key.configuration, job->key.configuration);
+    EXPECT_EQ(record->key.repetition, job->key.repetition);
+    EXPECT_EQ(record->key.sweep, plan.sweep);
+    db.InsertRun(*record);
+  }
+  const SweepOutcome outcome = RunNormalSweep(model, space, db, options);
+  EXPECT_EQ(outcome.sweep, plan.sweep);
+  EXPECT_EQ(outcome.skipped, 8);
+  EXPECT_EQ(outcome.ran, 0);
+  EXPECT_EQ(Keys(outcome.runs).size(), 8u);
+
+  std::atomic<bool> cancel{true};
+  options.cancel = &cancel;
+  EXPECT_FALSE(RunSweepJob(model, space, plan, plan.jobs[0], options).has_value());
+}
+
 TEST(NormalMode, BestRunIgnoresFailures) {
   std::vector<store::RunRecord> runs(3);
   runs[0].wall_seconds = 2.0;

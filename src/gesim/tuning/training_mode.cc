@@ -91,6 +91,93 @@ std::vector<TrainingJob> PlanTraining(const RunnableModel& model, const Configur
   return jobs;
 }
 
+std::optional<std::string> TooSlowNote(const RunnableModel& model, const TrainingJob& job,
+                                       const CostModel& guard, const TrainingOptions& options) {
+  if (job.mechanism) return std::nullopt;
+  // A call predicted from the smaller sizes timed so far.
+  double predicted = 0.0;
+  RoutineQuery q;
+  q.backend = job.backend;
+  q.pattern = job.pattern;
+  q.size = job.size;
+  q.sparsity = job.sparsity;
+  q.implicit_threads = job.implicit_threads;
+  q.concurrent = job.concurrent;
+  for (Routine r : model.synthetic_system()->routines()) {
+    q.routine = ToString(r);
+    predicted += guard.Predict(q).value_or(0.0);
+  }
+  if (predicted <= options.max_call_seconds) return std::nullopt;
+  return job.key + ": left out, predicted " + std::to_string(predicted) + " s per call (above " +
+         std::to_string(options.max_call_seconds) + " s)";
+}
+
+TrainingJobResult RunTrainingJob(const RunnableModel& model, const TrainingJob& job,
+                                 const TrainingOptions& options) {
+  TrainingJobResult out;
+  if (!job.mechanism) {
+    KernelTiming timing;
+    timing.size = job.size;
+    timing.sparsity = job.sparsity;
+    synthetic::ParsePattern(job.pattern, &timing.pattern);
+    timing.routines = model.synthetic_system()->routines();
+    timing.backend = job.backend;
+    timing.implicit_threads = job.implicit_threads;
+    timing.concurrent = job.concurrent;
+    timing.repetitions = options.repetitions;
+    timing.min_seconds = options.min_seconds;
+    try {
+      out.samples = TimeKernel(timing);
+    } catch (const NumericalError& e) {
+      out.note = job.key + ": " + e.what();
+    }
+    return out;
+  }
+  const WorkloadShape shape = model.Shape(-1);
+  const exec::BackendChoice choice = exec::BackendChoice::Parse({job.configuration.backend});
+  const auto calls =
+      GroupCalls(shape, job.configuration, choice.Assign(model.groups()), GpuBackends());
+  exec::ExecutionResult result;
+  try {
+    const auto workload = model.MakeWorkload();
+    exec::ExecutionOptions run;
+    run.configuration = job.configuration;
+    run.steps = job.steps;
+    run.cancel = options.cancel;
+    result = exec::Execute(*workload, run);
+  } catch (const ArgumentError& e) {
+    result.ok = false;
+    result.failure = e.what();
+  }
+  if (result.cancelled) {
+    out.cancelled = true;
+    return out;
+  }
+  if (!result.ok || result.steps < 1) {
+    out.note = job.key + ": " + result.failure;
+    return out;
+  }
+  const auto& groups = model.groups();
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const RoutineTimes& times = result.group_times[g];
+    for (int k = 0; k < kRoutineCount; ++k) {
+      if (times.calls[static_cast<std::size_t>(k)] == 0) continue;
+      store::TrainingSample s;
+      s.routine = ToString(static_cast<Routine>(k));
+      s.size = groups[g].size;
+      s.sparsity = groups[g].sparsity;
+      s.pattern = model.SamplePattern();
+      s.backend = result.backends[g];
+      s.implicit_threads = job.configuration.implicit_threads;
+      s.concurrent = calls[g].front().query.concurrent;
+      s.seconds = times.seconds[static_cast<std::size_t>(k)] / result.steps;
+      s.calls = result.steps;
+      out.samples.push_back(std::move(s));
+    }
+  }
+  return out;
+}
+
 TrainingOutcome RunTraining(const RunnableModel& model, const ConfigurationSpace& space,
                             store::Database& database, const TrainingOptions& options) {
   const auto start = SteadyClock::now();
@@ -100,8 +187,6 @@ TrainingOutcome RunTraining(const RunnableModel& model, const ConfigurationSpace
   database.StoreModel(model.record());
   std::vector<store::TrainingSample> known = database.TrainingSamples(false);
   CostModel guard = CostModel::Fit(known);
-  const WorkloadShape shape = model.Shape(-1);
-  const std::vector<std::string> gpu = GpuBackends();
 
   int done = 0;
   for (const TrainingJob& job : jobs) {
@@ -115,91 +200,23 @@ TrainingOutcome RunTraining(const RunnableModel& model, const ConfigurationSpace
       if (options.progress) options.progress(done, outcome.planned, job, true);
       continue;
     }
-    std::vector<store::TrainingSample> samples;
-    if (!job.mechanism) {
-      KernelTiming timing;
-      timing.size = job.size;
-      timing.sparsity = job.sparsity;
-      synthetic::ParsePattern(job.pattern, &timing.pattern);
-      timing.routines = model.synthetic_system()->routines();
-      timing.backend = job.backend;
-      timing.implicit_threads = job.implicit_threads;
-      timing.concurrent = job.concurrent;
-      timing.repetitions = options.repetitions;
-      timing.min_seconds = options.min_seconds;
-      // The slow-job guard: a call predicted from the smaller sizes timed so far.
-      double predicted = 0.0;
-      RoutineQuery q;
-      q.backend = job.backend;
-      q.pattern = job.pattern;
-      q.size = job.size;
-      q.sparsity = job.sparsity;
-      q.implicit_threads = job.implicit_threads;
-      q.concurrent = job.concurrent;
-      for (Routine r : timing.routines) {
-        q.routine = ToString(r);
-        predicted += guard.Predict(q).value_or(0.0);
-      }
-      if (predicted > options.max_call_seconds) {
-        ++outcome.too_slow;
-        outcome.notes.push_back(job.key + ": left out, predicted " + std::to_string(predicted) +
-                                " s per call (above " + std::to_string(options.max_call_seconds) +
-                                " s)");
-        if (options.progress) options.progress(done, outcome.planned, job, false);
-        continue;
-      }
-      try {
-        samples = TimeKernel(timing);
-      } catch (const NumericalError& e) {
-        outcome.notes.push_back(job.key + ": " + e.what());
-      }
-    } else {
-      const exec::BackendChoice choice = exec::BackendChoice::Parse({job.configuration.backend});
-      const auto calls = GroupCalls(shape, job.configuration, choice.Assign(model.groups()), gpu);
-      exec::ExecutionResult result;
-      try {
-        const auto workload = model.MakeWorkload();
-        exec::ExecutionOptions run;
-        run.configuration = job.configuration;
-        run.steps = job.steps;
-        run.cancel = options.cancel;
-        result = exec::Execute(*workload, run);
-      } catch (const ArgumentError& e) {
-        result.ok = false;
-        result.failure = e.what();
-      }
-      if (result.cancelled) {
-        outcome.cancelled = true;
-        break;
-      }
-      if (!result.ok || result.steps < 1) {
-        outcome.notes.push_back(job.key + ": " + result.failure);
-      } else {
-        const auto& groups = model.groups();
-        for (std::size_t g = 0; g < groups.size(); ++g) {
-          const RoutineTimes& times = result.group_times[g];
-          for (int k = 0; k < kRoutineCount; ++k) {
-            if (times.calls[static_cast<std::size_t>(k)] == 0) continue;
-            store::TrainingSample s;
-            s.routine = ToString(static_cast<Routine>(k));
-            s.size = groups[g].size;
-            s.sparsity = groups[g].sparsity;
-            s.pattern = model.SamplePattern();
-            s.backend = result.backends[g];
-            s.implicit_threads = job.configuration.implicit_threads;
-            s.concurrent = calls[g].front().query.concurrent;
-            s.seconds = times.seconds[static_cast<std::size_t>(k)] / result.steps;
-            s.calls = result.steps;
-            samples.push_back(std::move(s));
-          }
-        }
-      }
+    if (std::optional<std::string> note = TooSlowNote(model, job, guard, options)) {
+      ++outcome.too_slow;
+      outcome.notes.push_back(std::move(*note));
+      if (options.progress) options.progress(done, outcome.planned, job, false);
+      continue;
     }
-    if (!samples.empty()) {
-      database.InsertTrainingSamples(job.key, samples);
+    TrainingJobResult result = RunTrainingJob(model, job, options);
+    if (result.cancelled) {
+      outcome.cancelled = true;
+      break;
+    }
+    if (!result.note.empty()) outcome.notes.push_back(std::move(result.note));
+    if (!result.samples.empty()) {
+      database.InsertTrainingSamples(job.key, result.samples);
       ++outcome.ran;
-      outcome.samples += static_cast<int>(samples.size());
-      known.insert(known.end(), samples.begin(), samples.end());
+      outcome.samples += static_cast<int>(result.samples.size());
+      known.insert(known.end(), result.samples.begin(), result.samples.end());
       guard = CostModel::Fit(known);
     }
     if (options.progress) options.progress(done, outcome.planned, job, false);

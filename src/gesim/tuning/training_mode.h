@@ -20,12 +20,14 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "gesim/exec/configuration.h"
 #include "gesim/store/database.h"
 #include "gesim/tuning/configuration_space.h"
+#include "gesim/tuning/cost_model.h"
 #include "gesim/tuning/runnable_model.h"
 
 namespace gesim::tuning {
@@ -77,6 +79,25 @@ std::vector<TrainingJob> PlanTraining(const RunnableModel& model, const Configur
 
 TrainingOutcome RunTraining(const RunnableModel& model, const ConfigurationSpace& space,
                             store::Database& database, const TrainingOptions& options);
+
+// The parts RunTraining is made of, for a caller that hands the jobs out elsewhere (over MPI
+// ranks: gesim/distributed/distributed_sweep.h) and stores them itself.
+//
+// The slow-job guard: for a synthetic job predicted by `guard` (fitted on the samples so far)
+// to take longer than options.max_call_seconds per call, the note saying it is left out; else
+// std::nullopt (always for a mechanism job).
+std::optional<std::string> TooSlowNote(const RunnableModel& model, const TrainingJob& job,
+                                       const CostModel& guard, const TrainingOptions& options);
+
+// One job timed on this machine: its samples (none when it failed: then `note` says why), or
+// cancelled by options.cancel (nothing to store).
+struct TrainingJobResult {
+  std::vector<store::TrainingSample> samples;
+  std::string note;  // "" or "KEY: why no samples"
+  bool cancelled = false;
+};
+TrainingJobResult RunTrainingJob(const RunnableModel& model, const TrainingJob& job,
+                                 const TrainingOptions& options);
 
 // GPU backend names of the registry (the groups that share the G GPU threads).
 std::vector<std::string> GpuBackends();

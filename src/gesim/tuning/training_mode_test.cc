@@ -98,6 +98,41 @@ TEST(TrainingMode, StoresOneTransactionPerJobAndResumes) {
   EXPECT_EQ(RunTraining(model, space, db, options).ran, 0);
 }
 
+// The parts a distributed training is built of: each job timed on its own and stored by the
+// caller under its key is what RunTraining then finds stored; the guard leaves out a job
+// predicted slower than the limit and only that.
+TEST(TrainingMode, JobsTimedOneByOneAndStoredByTheCallerAreTheTraining) {
+  const std::string folder = FreshTestFolder();
+  const model::Model m = TinyScenario(2, 8, 6);
+  const RunnableModel model = RunnableModel::Compile(m, folder + "/tiny.yaml");
+  const ConfigurationSpace space = TwoByTwo(m);
+  store::Database db = store::Database::Open(folder + "/gesim.db", ThisMachineFingerprint());
+  TrainingOptions options;
+  options.repetitions = 2;
+  options.min_seconds = 0.0;
+  const std::vector<TrainingJob> jobs = PlanTraining(model, space, options);
+  ASSERT_EQ(jobs.size(), 6u);
+  std::vector<store::TrainingSample> known;
+  for (const TrainingJob& job : jobs) {
+    const TrainingJobResult result = RunTrainingJob(model, job, options);
+    EXPECT_FALSE(result.cancelled);
+    EXPECT_EQ(result.note, "");
+    EXPECT_EQ(result.samples.size(), 5u) << job.key;
+    db.InsertTrainingSamples(job.key, result.samples);
+    known.insert(known.end(), result.samples.begin(), result.samples.end());
+  }
+  const TrainingOutcome outcome = RunTraining(model, space, db, options);
+  EXPECT_EQ(outcome.skipped, 6);
+  EXPECT_EQ(outcome.ran, 0);
+
+  const CostModel guard = CostModel::Fit(known);
+  EXPECT_FALSE(TooSlowNote(model, jobs.front(), guard, options).has_value());
+  options.max_call_seconds = 0.0;  // every timed point is slower than nothing
+  const std::optional<std::string> note = TooSlowNote(model, jobs.front(), guard, options);
+  ASSERT_TRUE(note.has_value());
+  EXPECT_EQ(note->rfind(jobs.front().key + ": left out, predicted ", 0), 0u) << *note;
+}
+
 TEST(TrainingMode, AMechanismTrainsOnItsGroupsThroughTheExecutor) {
   const std::string folder = FreshTestFolder();
   model::Model m = mechanisms::MakeMechanism("four-bar", {{"t-end", "0.01"}});
