@@ -82,11 +82,25 @@ struct Gather {
   std::vector<output::StudyRow> rows;
 };
 
+// The study with rank 0's backend choice on every rank: each rank prepared the study itself,
+// and auto's choice for a large group rests on timings that may differ from rank to rank.
+run::DesignStudy WithRankZerosBackends(const run::DesignStudy& study) {
+  std::string text = study.backends().empty() ? std::string() : study.backends().front();
+  int size = static_cast<int>(text.size());
+  PMPI_Bcast(&size, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  text.resize(static_cast<std::size_t>(size));
+  PMPI_Bcast(text.data(), size, MPI_CHAR, 0, MPI_COMM_WORLD);
+  run::DesignStudy shared = study;
+  shared.UseBackends(text.empty() ? std::vector<std::string>() : std::vector<std::string>{text});
+  return shared;
+}
+
 }  // namespace
 
-run::StudyOutcome RunStudyOverRanks(MpiSession& session, const run::DesignStudy& study,
+run::StudyOutcome RunStudyOverRanks(MpiSession& session, const run::DesignStudy& given,
                                     const run::StudyOptions& options) {
-  if (!session.distributed()) return run::RunStudy(study, options);
+  if (!session.distributed()) return run::RunStudy(given, options);
+  const run::DesignStudy study = WithRankZerosBackends(given);
   if (session.rank() != 0) return Worker(session, study, options);
 
   run::StudyOutcome outcome;

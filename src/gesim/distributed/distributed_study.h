@@ -20,8 +20,9 @@ namespace gesim::distributed {
 // Every rank of `session` calls it with the same study (prepared from the same file and spec)
 // and options. On rank 0 it returns what RunStudy returns (options.on_variant is called there,
 // one row at a time); on the other ranks an empty outcome: only rank 0's means anything. Each
-// rank runs one variant at a time (options.threads is for RunStudy). With one rank it is
-// RunStudy. Throws on rank 0 what RunStudy throws, and gesim::Error naming the rank for a
+// rank runs one variant at a time (options.threads is for RunStudy), with rank 0's
+// study.backends() (broadcast first: auto's resolution may differ between ranks). With one rank it
+// is RunStudy. Throws on rank 0 what RunStudy throws, and gesim::Error naming the rank for a
 // variant that threw on another rank (after every rank stopped). Marks the session's peers
 // released once every rank was told to stop.
 run::StudyOutcome RunStudyOverRanks(MpiSession& session, const run::DesignStudy& study,

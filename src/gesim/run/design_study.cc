@@ -17,6 +17,7 @@
 #include "gesim/core/error.h"
 #include "gesim/core/version.h"
 #include "gesim/exec/backend_choice.h"
+#include "gesim/linalg/auto_solver.h"
 #include "gesim/run/run.h"
 #include "gesim/run/settings_override.h"
 #include "gesim/run/simple_run.h"
@@ -113,6 +114,53 @@ OutputLimit ParseOutputLimit(const std::string& text) {
   return limit;
 }
 
+namespace {
+
+// DesignStudy::backends(): `texts` (else the config's, else auto) with every group auto would
+// choose for resolved on one step of the base model `m`. Throws ArgumentError (reason
+// "backend-choice") for texts that do not parse or name a group `m` lacks.
+std::vector<std::string> ResolveBackends(const model::Model& m, const std::string& file,
+                                         std::vector<std::string> texts) {
+  if (texts.empty() && !m.config.backend.empty()) texts = {m.config.backend};
+  if (texts.empty()) texts = {linalg::kAutoBackend};
+  const exec::BackendChoice choice = exec::BackendChoice::Parse(texts);
+  const tuning::RunnableModel runnable = tuning::RunnableModel::Compile(m, file);
+  const auto& groups = runnable.groups();
+  choice.Validate(groups);
+  std::vector<std::string> assigned = choice.Assign(groups);
+  if (std::find(assigned.begin(), assigned.end(), linalg::kAutoBackend) != assigned.end()) {
+    // One step of the base model, as `gesim run` would start it: auto chooses at the initial
+    // assembly's first factorisation.
+    model::Model one = m;
+    one.settings.t_end = one.settings.t_incr;
+    std::vector<std::string> chosen;
+    try {
+      const tuning::RunnableModel first = tuning::RunnableModel::Compile(one, file);
+      SimpleChoices choices;
+      choices.threads = std::make_pair(1, 1);
+      choices.backends = texts;
+      SimpleRunOptions run;
+      run.configuration = SimpleConfiguration(first, choices);
+      run.write_files = false;
+      chosen = RunSimple(first, run).result.chosen_backends;
+    } catch (const Error&) {  // the base cannot run: the variants say why; auto's fallback
+    }
+    for (std::size_t g = 0; g < assigned.size(); ++g) {
+      if (assigned[g] != linalg::kAutoBackend) continue;
+      const bool known =
+          g < chosen.size() && !chosen[g].empty() && chosen[g] != linalg::kAutoBackend;
+      assigned[g] = known ? chosen[g] : exec::kDefaultBackend;
+    }
+  }
+  std::string text;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    text += (text.empty() ? "" : ",") + groups[g].name + "=" + assigned[g];
+  }
+  return {text};
+}
+
+}  // namespace
+
 DesignStudy DesignStudy::Prepare(const std::string& file, const std::string& text,
                                  const StudySpec& spec) {
   DesignStudy study;
@@ -171,11 +219,8 @@ DesignStudy DesignStudy::Prepare(const std::string& file, const std::string& tex
                             (known.empty() ? " (it has none)" : " (" + known + ")"),
                         "limit");
   }
-  if (!spec.backends.empty()) {
-    // Refused here, not as a failed row in every variant.
-    const exec::BackendChoice choice = exec::BackendChoice::Parse(spec.backends);
-    choice.Validate(tuning::RunnableModel::Compile(m, file).groups());
-  }
+  // Refused here, not as a failed row in every variant.
+  study.backends_ = ResolveBackends(m, file, spec.backends);
   const std::vector<std::vector<double>> points =
       spec.design == Design::kGrid ? GridPoints(spec.variations)
                                    : LatinHypercubePoints(spec.variations, spec.samples, spec.seed);
@@ -225,12 +270,9 @@ VariantOutcome DesignStudy::RunVariant(int k, const VariantRunOptions& options) 
     // One variant per thread, and one thread per variant: then the executor's OpenMP nesting
     // level, a process-wide setting each run sets and restores, cannot change a variant's run.
     choices.threads = std::make_pair(1, 1);
-    // The study's backends, else the config's, else dense-small rather than auto, whose choice
-    // for a large group depends on timings: the table is then the same in every run.
-    choices.backends = spec_.backends;
-    if (choices.backends.empty() && checked.model.config.backend.empty()) {
-      choices.backends = {exec::kDefaultBackend};
-    }
+    // The study's choice, auto's resolved once on the base model: the table is then the same
+    // in every run, on any number of threads or ranks.
+    choices.backends = backends_;
     run.configuration = SimpleConfiguration(runnable, choices);
     run.out_dir = options.out_dir;
     run.cancel = options.cancel;

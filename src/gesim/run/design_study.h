@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gesim/output/study_table.h"
@@ -43,8 +44,10 @@ struct StudySpec {
   int samples = 0;         // Latin hypercube
   std::uint64_t seed = 1;  // Latin hypercube
   // Every variant's backend (exec::BackendChoice texts, `gesim sweep --backend`). None: the
-  // model's config backend, else dense-small, never auto: auto chooses a large group's backend
-  // from timings, so variants (and one study run with other threads or ranks) could differ.
+  // model's config backend, else auto. Whatever auto chooses is chosen once, on the base model
+  // (DesignStudy::backends()), and every variant runs that choice: auto times a large group's
+  // candidates, so letting each variant choose could make variants (and one study run with
+  // other threads or ranks) differ.
   std::vector<std::string> backends;
 };
 
@@ -85,6 +88,14 @@ class DesignStudy {
   const StudySpec& spec() const { return spec_; }
   const std::vector<std::string>& outputs() const { return outputs_; }
   const std::vector<StudyVariant>& variants() const { return variants_; }
+  // The backend every variant runs, one exec::BackendChoice text naming each group of the base
+  // model ("crank=dense-small,rod=sparse-klu"): spec.backends (else the config's, else auto)
+  // with each group auto would choose for resolved by one step of the base model, as a direct
+  // `gesim run` of it chooses (dense-small for a group auto cannot calibrate). Empty for a
+  // study whose base model is incoherent.
+  const std::vector<std::string>& backends() const { return backends_; }
+  // Replaces backends() (a choice made elsewhere: rank 0's, for every rank of an MPI job).
+  void UseBackends(std::vector<std::string> backends) { backends_ = std::move(backends); }
 
   // Runs variant `k` (its values over the base model's parameters and settings, one explicit and
   // one implicit thread). A variant that is incoherent, fails to compile or fails a step is a
@@ -101,6 +112,7 @@ class DesignStudy {
   std::vector<bool> is_setting_;  // per variation
   std::vector<std::string> outputs_;
   std::vector<StudyVariant> variants_;
+  std::vector<std::string> backends_;
 };
 
 struct StudyOptions {

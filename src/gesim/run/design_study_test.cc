@@ -16,6 +16,7 @@
 #include "gesim/core/atomic_file.h"
 #include "gesim/core/error.h"
 #include "gesim/output/trajectory_csv.h"
+#include "gesim/run/simple_run.h"
 #include "gesim/run/study_testing.h"
 #include "gesim/tuning/tuning_test_support.h"
 
@@ -209,30 +210,38 @@ std::vector<std::string> VariantBackends(const DesignStudy& study, const std::st
   return out;
 }
 
-TEST(DesignStudy, AVariantRunsDenseSmallUnlessABackendIsNamed) {
-  // Not auto (the default of gesim run), whose choice for a large group rests on timings.
+TEST(DesignStudy, AutoIsResolvedOnceOnTheBaseModelAndEveryVariantRunsItsChoice) {
   StudySpec spec;
   spec.variations = {{"l", 0.3, 0.3, 1}};
-  const std::vector<std::string> dense = {"dense-small", "dense-small"};
-  EXPECT_EQ(VariantBackends(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec),
-                            FreshTestFolder() + "/none"),
-            dense);
-  // The config's backend, then the study's, choose otherwise.
+  // What a direct run of the base model with auto (gesim run's default) chooses, group by group.
+  const tuning::RunnableModel base = tuning::RunnableModel::Compile(
+      CheckModelText(kSliderCrank, "centred.yaml").model, "centred.yaml");
+  SimpleRunOptions direct;
+  direct.configuration = SimpleConfiguration(base, {});
+  direct.write_files = false;
+  const std::vector<std::string> chosen = RunSimple(base, direct).result.chosen_backends;
+  ASSERT_EQ(chosen.size(), 2u);
+  const std::string resolved = "crank=" + chosen[0] + ",rod=" + chosen[1];
+  const DesignStudy none = DesignStudy::Prepare("centred.yaml", kSliderCrank, spec);
+  EXPECT_EQ(none.backends(), std::vector<std::string>{resolved});
+  // The variants run the resolved backends, not auto (summary.json marks auto's "choice").
+  EXPECT_EQ(VariantBackends(none, FreshTestFolder() + "/none"), chosen);
   std::string configured = kSliderCrank;
   configured += "config: {backend: auto}\n";
-  const std::vector<std::string> automatic = {"dense-small (auto)", "dense-small (auto)"};
-  EXPECT_EQ(VariantBackends(DesignStudy::Prepare("centred.yaml", configured, spec),
-                            FreshTestFolder() + "/config"),
-            automatic);
+  EXPECT_EQ(DesignStudy::Prepare("centred.yaml", configured, spec).backends(),
+            std::vector<std::string>{resolved});
   spec.backends = {"auto"};
-  EXPECT_EQ(VariantBackends(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec),
-                            FreshTestFolder() + "/named"),
-            automatic);
-  spec.backends = {"rod=auto"};
-  const std::vector<std::string> by_group = {"dense-small", "dense-small (auto)"};
-  EXPECT_EQ(VariantBackends(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec),
-                            FreshTestFolder() + "/group"),
-            by_group);
+  EXPECT_EQ(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec).backends(),
+            std::vector<std::string>{resolved});
+  // A named backend stays; auto for one group is resolved for that group only.
+  spec.backends = {"sparse-klu"};
+  const DesignStudy klu = DesignStudy::Prepare("centred.yaml", kSliderCrank, spec);
+  EXPECT_EQ(klu.backends(), std::vector<std::string>{"crank=sparse-klu,rod=sparse-klu"});
+  EXPECT_EQ(VariantBackends(klu, FreshTestFolder() + "/klu"),
+            (std::vector<std::string>{"sparse-klu", "sparse-klu"}));
+  spec.backends = {"crank=sparse-klu,rod=auto"};
+  EXPECT_EQ(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec).backends(),
+            std::vector<std::string>{"crank=sparse-klu,rod=" + chosen[1]});
   spec.backends = {"valve=auto"};  // no such group: refused before any variant runs
   EXPECT_THROW(DesignStudy::Prepare("centred.yaml", kSliderCrank, spec), ArgumentError);
   spec.backends = {"no-such-backend"};
