@@ -167,21 +167,28 @@ TEST_F(CliSweepTest, TrajectoriesAreKeptPerVariantWhenAsked) {
   EXPECT_FALSE(std::filesystem::exists(Path("st/variants")));
 }
 
-TEST_F(CliSweepTest, VariantsRunDenseSmallUnlessABackendIsNamed) {
-  // Not auto (gesim run's default), whose choice for a large group rests on timings: the table
-  // stays the same in every run. --backend, as gesim run's, chooses otherwise.
-  ASSERT_EQ(
-      Gesim({"sweep", "crank.yaml", "--vary", "l=0.3:0.3:1", "--trajectories", "--out", "st"}).rc,
-      0);
-  std::string summary = Slurp(Path("st/variants/0/summary.json"));
-  EXPECT_NE(summary.find("\"backend\": \"dense-small\""), std::string::npos) << summary;
-  EXPECT_EQ(summary.find("\"choice\""), std::string::npos) << summary;  // auto's record
-  ASSERT_EQ(Gesim({"sweep", "crank.yaml", "--vary", "l=0.3:0.3:1", "--backend", "auto",
+TEST_F(CliSweepTest, VariantsRunTheBackendsChosenOnceForTheStudy) {
+  // auto (the default, as gesim run's) is resolved once on the base model and every variant runs
+  // its choice by name: no variant records a choice of its own (auto's "choice"), so the table
+  // does not rest on each variant's timings. The crank's groups are small: auto's dense-small.
+  for (const std::vector<std::string>& backend :
+       {std::vector<std::string>{}, std::vector<std::string>{"--backend", "auto"}}) {
+    std::vector<std::string> args = {"sweep",          "crank.yaml", "--vary", "l=0.3:0.3:1",
+                                     "--trajectories", "--out",      "st"};
+    args.insert(args.end(), backend.begin(), backend.end());
+    ASSERT_EQ(Gesim(args).rc, 0);
+    const std::string summary = Slurp(Path("st/variants/0/summary.json"));
+    EXPECT_NE(summary.find("\"backend\": \"dense-small\""), std::string::npos) << summary;
+    EXPECT_EQ(summary.find("\"choice\""), std::string::npos) << summary;
+  }
+  // A named backend is every variant's.
+  ASSERT_EQ(Gesim({"sweep", "crank.yaml", "--vary", "l=0.3:0.3:1", "--backend", "sparse-klu",
                    "--trajectories", "--out", "st"})
                 .rc,
             0);
-  summary = Slurp(Path("st/variants/0/summary.json"));
-  EXPECT_NE(summary.find("\"choice\""), std::string::npos) << summary;
+  const std::string summary = Slurp(Path("st/variants/0/summary.json"));
+  EXPECT_NE(summary.find("\"backend\": \"sparse-klu\""), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("\"backend\": \"dense-small\""), std::string::npos) << summary;
 }
 
 TEST_F(CliSweepTest, PlotDrawsALineOrAHeatMapWithTheFailuresMarked) {
