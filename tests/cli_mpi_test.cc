@@ -188,6 +188,38 @@ TEST_F(CliMpiTest, CommandsNotSpreadOverRanksAreRefusedOnce) {
   EXPECT_NE(r.err.find("run 'gesim check' without mpirun"), std::string::npos) << r.err;
 }
 
+int Count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) {
+    ++n;
+  }
+  return n;
+}
+
+// As gesim sweep's: a failure before the sweep starts is reported once, with its exit code,
+// without MPI_Abort, and nothing is stored.
+TEST_F(CliMpiTest, ASetUpFailureOfASweepIsReportedOnceWithItsExitCode) {
+  CliResult r = Mpirun(3, {"run", "missing.yaml", "--mode", "normal", "--db", "runs.db"});
+  EXPECT_EQ(r.rc, 1) << r.err;
+  EXPECT_EQ(Count(r.err, "missing.yaml"), 1) << r.err;
+  EXPECT_EQ(r.err.find("MPI_ABORT"), std::string::npos) << r.err;
+  r = Mpirun(3, {"run", "crank.yaml", "--mode", "normal", "--threads", "2y1", "--db", "runs.db"});
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_EQ(Count(r.err, "--threads takes EXPLICITxIMPLICIT"), 1) << r.err;
+  EXPECT_EQ(r.err.find("MPI_ABORT"), std::string::npos) << r.err;
+  std::string broken = kModel;
+  broken.replace(broken.find("points: [A, B], length: r}"), 26, "points: [A, Q], length: r}");
+  Write("broken.yaml", broken);
+  r = Mpirun(3, {"run", "broken.yaml", "--mode", "training", "--db", "runs.db"});
+  EXPECT_EQ(r.rc, 3) << r.err;
+  EXPECT_EQ(Count(r.err, "incoherent model; nothing was run"), 1) << r.err;
+  EXPECT_EQ(r.err.find("MPI_ABORT"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(Path("runs.db")));
+  r = Mpirun(2, {"run", "--help"});
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(Count(r.out, "gesim run"), Count(Gesim({"run", "--help"}).out, "gesim run"));
+}
+
 // The rows of a sweep's database that do not depend on timing: mode, configuration, repetition,
 // steps, status and failure, one entry per stored run (a multiset: duplicates would show).
 using Row = std::tuple<std::string, std::string, int, int, bool, std::string>;
@@ -202,14 +234,6 @@ std::multiset<Row> Rows(const std::filesystem::path& database) {
 }
 
 std::set<Row> Distinct(const std::multiset<Row>& rows) { return {rows.begin(), rows.end()}; }
-
-int Count(const std::string& text, const std::string& what) {
-  int n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) {
-    ++n;
-  }
-  return n;
-}
 
 // Two thread pairs x two backends x two repetitions: eight runs, of a mechanism.
 const std::vector<std::string> kNormal = {

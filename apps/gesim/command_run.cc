@@ -2,6 +2,7 @@
 // the options (the command line over the model's config section) and runs the mode
 // through the library's run facade (gesim/run/run.h); run_modes.h prints what each mode did.
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -10,6 +11,7 @@
 
 #include "args.h"
 #include "commands.h"
+#include "exit_code_of.h"
 #include "exit_codes.h"
 #include "gesim/core/argument_error.h"
 #include "gesim/core/clock.h"
@@ -43,9 +45,21 @@ std::pair<int, int> ParseThreads(const std::string& text) {
           ParseInt("--threads", text.substr(x + 1), 1)};
 }
 
-}  // namespace
+#ifdef GESIM_HAVE_MPI
+using distributed::MpiSession;
+#else
+struct MpiSession {};  // no MPI in this build: always one process
+#endif
 
-int CommandRun(const Arguments& arguments) {
+// The command on this process; `mpi` is the job when it has several ranks (nullptr otherwise):
+// then every rank sets up the same run, rank 0 alone prints what the set-up found, and once it
+// is done `*agreed` is set and the ranks agree whether it succeeded on every one of them.
+int RunOnThisRank(const Arguments& arguments, MpiSession* mpi, bool* agreed) {
+#ifdef GESIM_HAVE_MPI
+  const bool lead = mpi == nullptr || mpi->rank() == 0;
+#else
+  const bool lead = true;
+#endif
   ArgParser parser(
       "gesim run", "FILE [--mode MODE] [--out DIR] [--set KEY=VALUE ...] [options]",
       "Reads and checks a model, then runs it in one of four modes (the model's config section "
@@ -121,7 +135,7 @@ int CommandRun(const Arguments& arguments) {
           "3 incoherent model");
   const Args args = parser.Parse(arguments);
   if (args.help) {
-    std::fputs(parser.Help().c_str(), stdout);
+    if (lead) std::fputs(parser.Help().c_str(), stdout);
     return kExitOk;
   }
   run::RunChoices choices;
@@ -158,7 +172,9 @@ int CommandRun(const Arguments& arguments) {
   // Read and check.
   const auto start = SteadyClock::now();
   CheckedModel checked = ReadAndCheck(file, overrides);
-  if (style == output::ProgressStyle::kJsonl) {
+  if (!lead) {
+    // Rank 0 shows the findings, every rank's alike.
+  } else if (style == output::ProgressStyle::kJsonl) {
     // The stream stays one JSON object per line: the check's findings are events too.
     for (const Diagnostic& d : checked.diagnostics) {
       const nlohmann::ordered_json event = {
@@ -177,8 +193,10 @@ int CommandRun(const Arguments& arguments) {
     PrintDiagnostics(checked.diagnostics, file);
   }
   if (!checked.coherent()) {
-    std::fprintf(stderr, "%s: incoherent model; nothing was run (see 'gesim check %s')\n",
-                 file.c_str(), file.c_str());
+    if (lead) {
+      std::fprintf(stderr, "%s: incoherent model; nothing was run (see 'gesim check %s')\n",
+                   file.c_str(), file.c_str());
+    }
     return kExitIncoherent;
   }
   model::Model& m = checked.model;
@@ -202,20 +220,14 @@ int CommandRun(const Arguments& arguments) {
   } catch (const ArgumentError& e) {
     throw UsageError(std::string("gesim run: ") + e.what());  // an unknown mode in the config
   }
-#ifdef GESIM_HAVE_MPI
   // Under mpirun only the sweeps are spread over the ranks (run_sweeps.cc); any other mode would
   // run whole on every rank into the same files.
-  if (distributed::MpiSession* mpi = distributed::MpiSession::Current();
-      mpi != nullptr && mpi->distributed() && plan.mode != run::Mode::kNormal &&
-      plan.mode != run::Mode::kTraining) {
-    mpi->MarkPeersReleased();  // no rank waits for another
-    if (mpi->rank() != 0) return kExitUsage;
+  if (mpi != nullptr && plan.mode != run::Mode::kNormal && plan.mode != run::Mode::kTraining) {
     throw UsageError(
         "under mpirun only 'gesim sweep' and 'gesim run --mode normal|training' run over the "
         "ranks; run 'gesim run' in " +
         std::string(run::ModeName(plan.mode)) + " mode without mpirun (docs/scaling.md)");
   }
-#endif
   if (args.Has("passes")) {
     if (plan.mode != run::Mode::kTraining) {
       throw UsageError("gesim run: --passes is for --mode training");
@@ -239,6 +251,16 @@ int CommandRun(const Arguments& arguments) {
   }
   prepared.check_seconds = check_seconds;
   prepared.compile_seconds = compile_seconds;
+  *agreed = true;
+#ifdef GESIM_HAVE_MPI
+  if (mpi != nullptr) {
+    // Set up here; the sweep starts only if every rank set it up (CommandRun).
+    if (mpi->MinOverRanks(mpi->size()) < mpi->size()) {
+      mpi->MarkPeersReleased();
+      return mpi->MaxOverRanks(kExitOk);
+    }
+  }
+#endif
   switch (plan.mode) {
     case run::Mode::kSimple:
       return RunSimple(runnable, prepared, style);
@@ -250,6 +272,38 @@ int CommandRun(const Arguments& arguments) {
       return RunAutotuning(runnable, prepared, style);
   }
   return kExitUsage;
+}
+
+}  // namespace
+
+int CommandRun(const Arguments& arguments) {
+#ifdef GESIM_HAVE_MPI
+  MpiSession* mpi = MpiSession::Current();
+  if (mpi != nullptr && mpi->distributed()) {
+    // As gesim sweep's set-up (command_sweep.cc): no rank has sent a message yet, so a set-up
+    // that fails (on every rank alike, or on some) is reported once, by the first rank it failed
+    // on, and every rank returns its exit code rather than aborting the job.
+    bool agreed = false;
+    int code = kExitOk;
+    std::exception_ptr failure;
+    try {
+      code = RunOnThisRank(arguments, mpi, &agreed);
+    } catch (...) {
+      if (agreed) throw;
+      failure = std::current_exception();
+      code = ExitCodeOf(failure);
+    }
+    if (agreed) return code;
+    const int first = mpi->MinOverRanks(code != kExitOk ? mpi->rank() : mpi->size());
+    if (first == mpi->size()) return code;  // every rank ended alike without failing (--help)
+    code = mpi->MaxOverRanks(mpi->rank() == first ? code : kExitOk);
+    mpi->MarkPeersReleased();
+    if (mpi->rank() == first && failure) std::rethrow_exception(failure);
+    return code;
+  }
+#endif
+  bool agreed = false;
+  return RunOnThisRank(arguments, nullptr, &agreed);
 }
 
 }  // namespace gesim::cli

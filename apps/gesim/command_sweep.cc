@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "args.h"
+#include "exit_code_of.h"
 #include "exit_codes.h"
 #include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
@@ -183,22 +184,6 @@ Sweep SetUp(const Arguments& arguments, bool lead) {
   sweep.options.out_dir = out;
   sweep.options.trajectories = args.Has("trajectories");
   return sweep;
-}
-
-// The exit code main() gives the exception (main.cc's DispatchAndReport), for a rank that
-// leaves the report to another.
-int ExitCodeOf(const std::exception_ptr& failure) {
-  try {
-    std::rethrow_exception(failure);
-  } catch (const UsageError&) {
-    return kExitUsage;
-  } catch (const ArgumentError&) {
-    return kExitUsage;
-  } catch (const ModelError&) {
-    return kExitIncoherent;
-  } catch (...) {
-    return kExitFailure;
-  }
 }
 
 }  // namespace
