@@ -4,7 +4,7 @@
 gesim_add_library(distributed
                   SOURCES mpi_launch.cc mpi_session.cc study_row_message.cc distributed_study.cc
                           sweep_report_message.cc distributed_sweep.cc
-                  DEPS gesim::run gesim::tuning gesim::store gesim::output gesim::core
+                  DEPS gesim::run gesim::output gesim::core
                   PRIVATE_DEPS MPI::MPI_CXX)
 
 gesim_add_test(distributed_test
