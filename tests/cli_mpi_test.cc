@@ -364,5 +364,60 @@ TEST_F(CliMpiTest, ASweepKilledOnOneRankResumesToExactlyTheFullSet) {
   EXPECT_EQ(jobs.size(), 24u);  // 2 configurations x 12 repetitions, each once
 }
 
+// Ranks on two kinds of machines (this one pretending, through GESIM_TEST_RANK_CPU, that ranks 1
+// and 2 run on another CPU): each run is stored under the machine that timed it, the sweep is
+// the serial one over both, a second run finds every job stored whichever machine ran it, and
+// autotuning here refuses samples that only the other machine made, naming it.
+TEST_F(CliMpiTest, RanksOnAnotherKindOfMachineAreRecordedAsThatMachine) {
+  std::vector<std::string> serial = kNormal;
+  serial.insert(serial.end(), {"--db", "serial.db"});
+  ASSERT_EQ(Gesim(serial).rc, 0);
+  std::vector<std::string> args = kNormal;
+  args.insert(args.end(), {"--db", "two.db"});
+  // An MPMD job: rank 0 as it is, ranks 1 and 2 through env(1) with the other CPU's name.
+  std::string first =
+      "</dev/null mpirun --oversubscribe --allow-run-as-root -n 1 " + Quote(GESIM_CLI);
+  for (const auto& a : args) first += " " + Quote(a);
+  first += " : -n 2 env GESIM_TEST_RANK_CPU='Other CPU'";
+  const CliResult two = RunCommand(first, args, 300);
+  ASSERT_EQ(two.rc, 0) << two.err;
+  const store::Database db =
+      store::Database::OpenForReading(Path("two.db").string(), tuning::ThisMachineFingerprint());
+  const std::vector<store::RunRecord> here = db.Runs({});
+  const std::vector<store::RunRecord> all = db.Runs({.this_machine_only = false});
+  EXPECT_EQ(all.size(), 8u);
+  EXPECT_GE(here.size(), 1u);              // rank 0's own jobs
+  EXPECT_LE(here.size(), all.size() - 2);  // ranks 1 and 2 took one job each at least
+  const std::vector<store::MachineFingerprint> foreign = db.ForeignMachines();
+  ASSERT_EQ(foreign.size(), 1u);
+  EXPECT_EQ(foreign[0].cpu_model, "Other CPU");
+  std::multiset<Row> rows;
+  for (const auto& r : all) {
+    rows.insert({r.key.mode, r.key.configuration, r.key.repetition, r.steps, r.ok, r.failure});
+  }
+  EXPECT_EQ(rows, Rows(Path("serial.db")));
+  const CliResult again = RunCommand(first, args, 300);
+  ASSERT_EQ(again.rc, 0) << again.err;
+  EXPECT_NE(again.err.find("normal: 0 runs now, 8 stored already"), std::string::npos) << again.err;
+
+  // Samples of the other machine only: autotuning here refuses them unless allowed.
+  const CliResult trained = RunCommand(
+      "</dev/null mpirun -n 3 --oversubscribe --allow-run-as-root env "
+      "GESIM_TEST_RANK_CPU='Other CPU'",
+      {"run", "crank.yaml", "--mode", "training", "--threads", "1x1", "--db", "other.db"}, 300);
+  ASSERT_EQ(trained.rc, 0) << trained.err;
+  CliResult r =
+      Gesim({"run", "crank.yaml", "--mode", "autotuning", "--threads", "1x1", "--db", "other.db"});
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_NE(r.err.find("the training samples come only from other machines ('Other CPU'"),
+            std::string::npos)
+      << r.err;
+  r = Gesim({"run", "crank.yaml", "--mode", "autotuning", "--threads", "1x1", "--db", "other.db",
+             "--allow-foreign"});
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.err.find("predicting from other machines' training samples"), std::string::npos)
+      << r.err;
+}
+
 }  // namespace
 }  // namespace gesim::testing

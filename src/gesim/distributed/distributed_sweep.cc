@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <exception>
 #include <map>
 #include <memory>
@@ -61,6 +62,20 @@ bool Receive(bool wait, std::string* bytes, int* from) {
             MPI_STATUS_IGNORE);
   *from = status.MPI_SOURCE;
   return true;
+}
+
+// The machine this rank's jobs are recorded under: ThisMachineFingerprint(), or for the tests of
+// ranks on different kinds of machines (one machine pretending to be two), that with the CPU
+// named by GESIM_TEST_RANK_CPU, a variable no user sets.
+const store::MachineFingerprint& RankMachine() {
+  static const store::MachineFingerprint machine = [] {
+    store::MachineFingerprint m = tuning::ThisMachineFingerprint();
+    if (const char* cpu = std::getenv("GESIM_TEST_RANK_CPU"); cpu != nullptr && *cpu != '\0') {
+      m.cpu_model = cpu;
+    }
+    return m;
+  }();
+  return machine;
 }
 
 std::string Describe(const store::MachineFingerprint& m) {
@@ -259,7 +274,7 @@ class TrainingJobs : public Jobs {
 // A rank other than 0: says it is ready (with its plan's id), runs what it is given, reports,
 // until told to stop.
 void Worker(MpiSession& session, const Jobs& jobs) {
-  const store::MachineFingerprint& machine = tuning::ThisMachineFingerprint();
+  const store::MachineFingerprint& machine = RankMachine();
   SweepReport hello;
   hello.machine = machine;
   hello.text = jobs.PlanId();
@@ -314,7 +329,7 @@ run::RunOutcome Lead(MpiSession& session, const tuning::RunnableModel& model,
 
   // Every other rank first says it is ready, with its machine and its plan.
   std::vector<store::MachineFingerprint> machines(static_cast<std::size_t>(session.size()));
-  machines[0] = tuning::ThisMachineFingerprint();
+  machines[0] = RankMachine();
   std::string refusal;
   const std::string plan_id = jobs.PlanId();
   for (int n = 1; n < session.size(); ++n) {
@@ -417,7 +432,7 @@ run::RunOutcome Lead(MpiSession& session, const tuning::RunnableModel& model,
   }
 
   std::thread local([&] {
-    const store::MachineFingerprint& machine = tuning::ThisMachineFingerprint();
+    const store::MachineFingerprint& machine = RankMachine();
     while (true) {
       int k;
       {
