@@ -364,6 +364,44 @@ TEST_F(CliMpiTest, ASweepKilledOnOneRankResumesToExactlyTheFullSet) {
   EXPECT_EQ(jobs.size(), 24u);  // 2 configurations x 12 repetitions, each once
 }
 
+// SIGTERM to the job (mpirun passes it on) while the sweep runs: no new job is handed out, the
+// ones under way stop and are not stored, every rank exits, rank 0 says how to resume (exit 1);
+// the same command then stores exactly the rest.
+TEST_F(CliMpiTest, ATerminatedSweepStoresNoUnfinishedRunAndResumes) {
+  std::string model = kModel;
+  model.replace(model.find("tEnd: 1"), 7, "tEnd: 20");
+  Write("long.yaml", model);
+  const std::vector<std::string> args = {
+      "run",         "long.yaml", "--mode",     "normal",        "--threads", "1x1",  "--backend",
+      "dense-small", "--backend", "sparse-klu", "--repetitions", "12",        "--db", "runs.db"};
+  std::string command;
+  for (const auto& a : args) command += " " + Quote(a);
+  const std::string script =
+      "cd " + Quote(dir_.string()) + " && (timeout -s KILL 200 mpirun -n 3 --oversubscribe " +
+      "--allow-run-as-root " + Quote(GESIM_CLI) + command +
+      " >out.txt 2>err.txt </dev/null & pid=$!; "
+      "for i in $(seq 2000); do grep -q 'normal \\[2/' err.txt 2>/dev/null && break; "
+      "sleep 0.05; done; kill -TERM $pid; wait $pid; echo $? >rc.txt)";
+  ASSERT_EQ(std::system(script.c_str()), 0);
+  const std::string err = Slurp(Path("err.txt"));
+  EXPECT_EQ(Slurp(Path("rc.txt")), "1\n") << err;
+  EXPECT_NE(err.find("long.yaml: interrupted; every finished run is in runs.db: run the same "
+                     "command again to resume"),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(err.find("MPI_ABORT"), std::string::npos) << err;
+  const std::multiset<Row> stored = Rows(Path("runs.db"));
+  EXPECT_GE(stored.size(), 2u) << err;
+  EXPECT_LT(stored.size(), 24u) << err;
+  EXPECT_EQ(Distinct(stored).size(), stored.size());
+  for (const Row& row : stored) EXPECT_TRUE(std::get<4>(row)) << std::get<5>(row);  // none cut
+  const CliResult resumed = Mpirun(3, args);
+  ASSERT_EQ(resumed.rc, 0) << resumed.err;
+  const std::multiset<Row> full = Rows(Path("runs.db"));
+  EXPECT_EQ(full.size(), 24u);
+  EXPECT_EQ(Distinct(full).size(), 24u);
+}
+
 // Ranks on two kinds of machines (this one pretending, through GESIM_TEST_RANK_CPU, that ranks 1
 // and 2 run on another CPU): each run is stored under the machine that timed it, the sweep is
 // the serial one over both, a second run finds every job stored whichever machine ran it, and

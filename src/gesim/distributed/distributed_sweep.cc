@@ -345,8 +345,9 @@ run::RunOutcome Lead(MpiSession& session, const tuning::RunnableModel& model,
         refusal = "rank " + std::to_string(from) + " (" + Describe(hello.machine) +
                   ") plans other jobs (" + hello.text + ") than rank 0 (" + Describe(machines[0]) +
                   ": " + plan_id +
-                  "); run the ranks on machines of one kind, or name the threads and backends "
-                  "to try (--threads, --backend) so that every rank plans the same";
+                  "); run the ranks on machines of one kind, or fix the space in the model's "
+                  "scripts section (maxThreads, threads, backends) so that every rank plans the "
+                  "same";
       }
     } catch (const Error& e) {
       if (refusal.empty()) refusal = "rank " + std::to_string(from) + ": " + e.what();
