@@ -4,6 +4,8 @@
 // resumes where it stopped and a finished one adds nothing. The best (lowest time) is reported.
 // Repetitions are the outer loop: a slow drift of the machine then spreads over every
 // configuration instead of favouring the ones measured first.
+// Over MPI ranks the same jobs are handed out by gesim/distributed/distributed_sweep.h, from
+// the parts below (PlanNormalSweep, RunSweepJob).
 #ifndef GESIM_TUNING_NORMAL_MODE_H_
 #define GESIM_TUNING_NORMAL_MODE_H_
 
