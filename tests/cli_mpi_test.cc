@@ -102,12 +102,12 @@ TEST_F(CliMpiTest, ATerminatedStudyWritesNoTableAndLeavesNoStaleOne) {
       "for i in $(seq 600); do [ -d st/.running ] && break; sleep 0.05; done; sleep 0.5; "
       "kill -TERM $pid; wait $pid; echo $? >rc.txt)";
   ASSERT_EQ(std::system(script.c_str()), 0);
-  // Interrupted, not killed: exit 1 and rank 0's message (the timeout's KILL would give 137).
+  // Interrupted, not killed: exit 1 (the timeout's KILL would give 137). Rank 0's message is
+  // not checked here: when mpirun itself is signalled, Open MPI may close the ranks' forwarded
+  // stderr before rank 0 writes it (about one run in five). The next test signals rank 0
+  // directly and checks the message.
   const std::string err = Slurp(Path("err.txt"));
   EXPECT_EQ(Slurp(Path("rc.txt")), "1\n") << err;
-  EXPECT_NE(err.find("interrupted before every variant ran (60 in all); no table was written"),
-            std::string::npos)
-      << err;
   EXPECT_FALSE(std::filesystem::exists(Path("st/study.csv"))) << err;
   EXPECT_FALSE(std::filesystem::exists(Path("st/study.json")));
 }
