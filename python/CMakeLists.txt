@@ -5,7 +5,7 @@ set(GESIM_PYTHON_DIR ${CMAKE_CURRENT_BINARY_DIR})
 
 pybind11_add_module(_gesim MODULE NO_EXTRAS
                     src/module.cc src/errors.cc src/model.cc src/check.cc src/edit.cc
-                    src/run.cc src/scenario.cc src/report.cc)
+                    src/run.cc src/sweep.cc src/scenario.cc src/report.cc)
 target_link_libraries(_gesim PRIVATE gesim::run gesim::mechanisms gesim::synthetic gesim::store
                                      gesim::tuning gesim::model gesim::core gesim_options)
 set_target_properties(_gesim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GESIM_PYTHON_DIR}/gesim

@@ -2,6 +2,22 @@
 # library (so the tests drive the same code as the executable); main.cc only parses the command
 # line. Without Qt 6 Widgets at configure time the folder is skipped, and the rest of gesim
 # builds as before.
+
+# The run worker uses no Qt: its own library, so that its test builds (and runs under
+# ThreadSanitizer, the tsan preset) where Qt is absent.
+add_library(gesim_studio_run_worker STATIC run_worker.cc)
+target_include_directories(gesim_studio_run_worker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gesim_studio_run_worker PUBLIC gesim::run gesim::tuning gesim::model
+                                                     gesim::core
+                                              PRIVATE gesim_options)
+gesim_add_test(studio_run_worker_test SOURCES run_worker_test.cc
+               DEPS gesim_studio_run_worker gesim::mechanisms gesim::synthetic gesim::store
+               LABELS threads)
+if(TARGET studio_run_worker_test)
+  target_compile_definitions(studio_run_worker_test PRIVATE
+                             GESIM_STUDIO_RUN_WORKER_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/run_worker_test_tmp")
+endif()
+
 find_package(Qt6 COMPONENTS Widgets QUIET)
 if(NOT Qt6_FOUND)
   message(STATUS "gesim: Qt 6 Widgets not found: gesim-studio is not built")
@@ -32,8 +48,8 @@ target_sources(gesim_studio_widgets PRIVATE camera.cc mechanism_scene.cc mechani
                                             mechanism_panel.cc chart_export.cc image_file.cc)
 target_link_libraries(gesim_studio_widgets PUBLIC Qt6::Svg)
 # Execution: runs on a worker thread through the run facade (docs/studio.md, "Execution").
-target_sources(gesim_studio_widgets PRIVATE run_worker.cc execution_panel.cc)
-target_link_libraries(gesim_studio_widgets PUBLIC gesim::run gesim::tuning)
+target_sources(gesim_studio_widgets PRIVATE execution_panel.cc)
+target_link_libraries(gesim_studio_widgets PUBLIC gesim_studio_run_worker gesim::run gesim::tuning)
 set_target_properties(gesim_studio_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(gesim_studio_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gesim_studio_widgets

@@ -20,6 +20,8 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
+import tempfile
 import threading
 from typing import Any, Callable, Dict, Iterable, List, Optional, Sequence, Tuple, Union
 
@@ -99,16 +101,49 @@ def new(name: str, **options: Any) -> "Model":
     texts = {key.replace("_", "-"): _option_text(value) for key, value in options.items()}
     try:
         return Model(_gesim.make_mechanism(name, texts), [])
-    except (ArgumentError, ModelError) as e:
-        # The library names options as `gesim new` spells them; Python spells them with "_".
+    except ArgumentError as e:
+        if not e.quantity:
+            raise  # an unknown mechanism: nothing to respell
+        raise _option_error(name, e, options) from None
+    except ModelError as e:
+        # A geometry that cannot be assembled: the generator's own text, which may name
+        # options ("widen leg-min/leg-max").
         specs = mechanisms().get(name, {}).get("options", {})
+        raise ModelError(_python_spelling(str(e), specs), e.diagnostics) from None
+
+
+def _python_spelling(text: str, specs: Dict[str, Any]) -> str:
+    """`text` with each of a generator's options (`specs`, Python names) that the library
+    mentions in its spelling ("leg-min", "--leg-min") in Python's ("leg_min"). Whole names only,
+    so that "t-end" inside another word, or a mechanism's name, stays."""
+    for key in sorted(specs, key=len, reverse=True):
+        dashed = key.replace("_", "-")
+        if dashed != key:
+            text = re.sub(r"(?<![\w-])(?:--)?" + re.escape(dashed) + r"(?![\w-])", key, text)
+    return text
+
+
+def _option_error(name: str, e: ArgumentError, options: Dict[str, Any]) -> ArgumentError:
+    """The library's refusal of an option of `gesim.new(name, **options)` in Python's words: the
+    option at fault is the library's e.quantity (ArgumentError::argument()), in the spelling the
+    caller used."""
+    specs = mechanisms().get(name, {}).get("options", {})
+    given = next((k for k in options if k.replace("_", "-") == e.quantity),
+                 e.quantity.replace("-", "_"))
+    if e.reason == "unknown-parameter":
+        message = (f"{name}: unknown option {given!r}; the options of {name} are "
+                   f"{', '.join(specs)}")
+    else:
+        # "NAME: bad value 'V' for OPTION (what it is): why" -- what follows the option's
+        # description is the rule it broke, which may name other options.
         message = str(e)
-        for key in sorted(set(specs) | set(options), key=len, reverse=True):
-            message = message.replace("--" + key.replace("_", "-"), key)
-            message = message.replace(key.replace("_", "-"), key)
-        if isinstance(e, ArgumentError):
-            raise ArgumentError(message, e.reason, e.argument or "options") from None
-        raise ModelError(message, e.diagnostics) from None
+        description = specs.get(given, (None, ""))[1]
+        head = f" for {e.quantity} ({description}): "
+        at = message.rfind(head)
+        if at >= 0:
+            message = (message[:at] + f" for {given} ({description}): " +
+                       _python_spelling(message[at + len(head):], specs))
+    return ArgumentError(message, e.reason, given, e.quantity)
 
 
 def scenario(**options: Any) -> "Model":
@@ -166,6 +201,58 @@ def _threads(value) -> List[Tuple[int, int]]:
                                 argument="threads")
         out.append(pair)
     return out
+
+
+def _is_number(value) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def _number_text(value, argument: str, name: str) -> str:
+    # repr: the shortest text that reads back as the same double, so that the library's parse
+    # gives the values `gesim sweep --vary` would for the same digits.
+    if not _is_number(value) or not math.isfinite(value):
+        raise ArgumentError(f"{argument}[{name!r}]: {value!r} is not a finite number",
+                            argument=argument)
+    return repr(value) if isinstance(value, float) else str(int(value))
+
+
+def _check_count(value, argument: str, least: int) -> None:
+    if not isinstance(value, int) or isinstance(value, bool) or value < least:
+        raise ArgumentError(f"{argument} must be an integer >= {least}, not {value!r}",
+                            argument=argument)
+
+
+def _named_ranges(value, argument: str, empty_ok: bool = False, sizes=(2, 3)):
+    """The (name, tuple) items of a dict argument of Model.sweep (vary, limits)."""
+    if not isinstance(value, dict) or (not value and not empty_ok):
+        raise ArgumentError(f"{argument} must be a non-empty dict name -> range, e.g. "
+                            f"{{\"L1\": (0.5, 1.5, 11)}}, not {value!r}", argument=argument)
+    items = []
+    for name, item in value.items():
+        if not isinstance(name, str) or not name or "=" in name:
+            raise ArgumentError(f"{argument}: {name!r} is not a name", argument=argument)
+        if not isinstance(item, (tuple, list)) or len(item) not in sizes:
+            shape = "(min, max)" if sizes == (2,) else "(from, to, count) or (from, to)"
+            raise ArgumentError(f"{argument}[{name!r}] takes {shape}, not {item!r}",
+                                argument=argument)
+        items.append((name, tuple(item)))
+    return items
+
+
+def _variation_text(name: str, value: Tuple, design: str) -> str:
+    """vary's (from, to[, count]) as gesim sweep's NAME=FROM:TO[:COUNT], which the library
+    parses and checks."""
+    text = f"{name}={_number_text(value[0], 'vary', name)}:{_number_text(value[1], 'vary', name)}"
+    if len(value) == 3:
+        count = value[2]
+        if not isinstance(count, int) or isinstance(count, bool):
+            raise ArgumentError(f"vary[{name!r}]: the count must be an integer, not {count!r}",
+                                argument="vary")
+        text += f":{count}"
+    elif design == "grid":
+        raise ArgumentError(f"vary[{name!r}]: a grid needs a count (from, to, count), or use "
+                            f"design=\"lhs\"", argument="vary")
+    return text
 
 
 def _backends(value) -> List[str]:
@@ -345,6 +432,90 @@ class Model:
                              residual=stop.get("residual", math.nan), kind=stop.get("kind", ""),
                              result=result)
         return result
+
+    def sweep(self, vary: Dict[str, Sequence[float]], design: str = "grid",
+              samples: Optional[int] = None, seed: Optional[int] = None, threads: int = 1,
+              out: Union[str, os.PathLike, None] = None,
+              backend: Union[str, Sequence[str], None] = None,
+              limits: Optional[Dict[str, Sequence[float]]] = None, trajectories: bool = False,
+              progress: Optional[Callable[[int, int, None], Any]] = None,
+              as_dataframe: bool = False):
+        """A design study, as ``gesim sweep`` runs it (docs/design-studies.md): every variant of
+        this mechanism model over a design of experiments of its parameters and numeric
+        settings, each checked, compiled and run in simple mode (no database).
+
+        * `vary`: quantity -> (from, to, count), a parameter or a numeric setting by its
+          file-format name (tEnd, tIncr, absoluteTolerance, relativeTolerance,
+          residualTolerance, maxIterations): ``{"L1": (0.5, 1.5, 11)}``; with
+          ``design="lhs"`` (from, to) (a count is ignored).
+        * `design`: "grid" (every combination of the values, the last quantity varying
+          fastest) or "lhs" (a Latin hypercube of `samples` points drawn with `seed`, 1 when
+          None: the same seed gives the same points on every machine).
+        * `limits`: output -> (min, max), a range the output must stay in (a variant that
+          leaves it fails with kind "limit" at the first time it does).
+        * `backend`: every variant's backend ("dense-small", "sparse-klu", a per-group choice or
+          a list of such entries); None: the model's config backend, else dense-small (never
+          auto, so that the table is the same in every study).
+        * `threads`: variants run at once, one per thread; the table is the same whatever it is.
+        * `out`: write the table to OUT/study.csv and OUT/study.json (an earlier study's there,
+          and OUT/variants, are removed first), with each variant's summary.json and
+          trajectory.csv in OUT/variants/K when `trajectories`; else nothing is written.
+        * `progress(done, total, None)`: called on this thread, with the GIL held, as variants
+          end; an exception it raises cancels the study and propagates.
+
+        Returns the table, one row per variant in the design's order, each a dict of study.csv's
+        columns: variant, the varied quantities, status ("assembled" or "failed"), group, time,
+        step, kind, reason (the first failure; "" or None when assembled), max_residual and
+        OUTPUT:min, OUTPUT:max, OUTPUT:final for each output (None where the CSV is empty);
+        with ``as_dataframe=True`` a pandas DataFrame of those columns. A failed variant is a
+        row, not an exception. Raises :class:`ModelError` (incoherent base model),
+        :class:`ArgumentError` (a bad argument, named), :class:`InputError` (`out` cannot be
+        written), and KeyboardInterrupt on Ctrl-C (the study stops between steps and writes no
+        table). The GIL is released while the variants run.
+        """
+        if design not in ("grid", "lhs"):
+            raise ArgumentError(f"design must be \"grid\" or \"lhs\", not {design!r}",
+                                argument="design")
+        variations = [_variation_text(name, value, design) for name, value in
+                      _named_ranges(vary, "vary")]
+        limit_texts = [f"{name}={_number_text(value[0], 'limits', name)}:"
+                       f"{_number_text(value[1], 'limits', name)}"
+                       for name, value in _named_ranges(limits or {}, "limits", empty_ok=True,
+                                                        sizes=(2,))]
+        if design == "lhs":
+            if samples is None:
+                raise ArgumentError("design=\"lhs\" needs samples=N", argument="samples")
+            _check_count(samples, "samples", 1)
+            if seed is not None:
+                _check_count(seed, "seed", 0)
+        elif samples is not None or seed is not None:
+            raise ArgumentError("samples and seed are for design=\"lhs\"",
+                                argument="samples" if samples is not None else "seed")
+        _check_count(threads, "threads", 1)
+        if progress is not None and not callable(progress):
+            raise ArgumentError("progress must be callable (done, total, None)",
+                                argument="progress")
+        if trajectories and out is None:
+            raise ArgumentError("trajectories=True needs out= (the folder they go to)",
+                                argument="trajectories")
+        on_main = threading.current_thread() is threading.main_thread()
+        arguments = (variations, limit_texts, design, samples or 0,
+                     1 if seed is None else seed, _backends(backend), threads)
+        if out is not None:
+            raw = self._m.sweep(*arguments, os.fspath(out), bool(trajectories), progress,
+                                on_main)
+        else:
+            # The variants' working folders need a place: a temporary one, removed after.
+            with tempfile.TemporaryDirectory(prefix="gesim-sweep-") as work:
+                raw = self._m.sweep(*arguments, work, False, progress, on_main)
+        if not raw["coherent"]:
+            raise ModelError._from_diagnostics(raw["diagnostics"])
+        if raw["cancelled"]:
+            raise KeyboardInterrupt("the study was cancelled; no table was written")
+        if as_dataframe:
+            import pandas as pd
+            return pd.DataFrame(raw["rows"], columns=raw["columns"])
+        return [dict(zip(raw["columns"], row)) for row in raw["rows"]]
 
     # -- editing ------------------------------------------------------------------------
     def _add(self, section: str, fields: Dict[str, Any], group: str = "") -> str:

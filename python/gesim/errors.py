@@ -111,12 +111,15 @@ class SolveError(GesimError):
 
 class ArgumentError(GesimError, ValueError):
     """An invalid argument: ``argument`` names the Python argument ("" when the message says
-    all), ``reason`` is the library's code for it ("backend-choice", "simple-threads", ...)."""
+    all), ``reason`` is the library's code for it ("backend-choice", "simple-threads", ...) and
+    ``quantity`` the library's name of the quantity at fault where it gives one (a generator's
+    option as ``gesim new`` spells it, "t-end"; else "")."""
 
-    def __init__(self, message: str, reason: str = "", argument: str = ""):
+    def __init__(self, message: str, reason: str = "", argument: str = "", quantity: str = ""):
         super().__init__(message)
         self.reason = reason
         self.argument = argument
+        self.quantity = quantity
 
 
 class InputError(GesimError, OSError):
@@ -130,12 +133,18 @@ _REASON_ARGUMENT = {
     "unknown-mode": "mode",
     "foreign-samples": "allow_foreign",
     "no-training-samples": "mode",
-    "unknown-parameter": "options",
-    "bad-parameter-value": "options",
+    "variation": "vary",
+    "limit": "limits",
 }
 
+# The reasons whose quantity is a generator's option: gesim.new() words them itself, with the
+# option in Python spelling (the library gives its name as ArgumentError::argument()).
+_OPTION_REASONS = ("unknown-parameter", "bad-parameter-value")
 
-def _argument_error(message: str, reason: str) -> ArgumentError:
+
+def _argument_error(message: str, reason: str, quantity: str = "") -> ArgumentError:
+    if reason in _OPTION_REASONS:
+        return ArgumentError(message, reason, quantity.replace("-", "_"), quantity)
     argument = _REASON_ARGUMENT.get(reason, "")
     advice = {
         "foreign-samples": " (pass allow_foreign=True to use them)",
@@ -143,4 +152,4 @@ def _argument_error(message: str, reason: str) -> ArgumentError:
     }.get(reason, "")
     text = f"{argument}: {message}{advice}" if argument and reason != "foreign-samples" \
         else message + advice
-    return ArgumentError(text, reason, argument)
+    return ArgumentError(text, reason, argument, quantity)

@@ -35,6 +35,8 @@ class SolveError(GesimError):
 class ArgumentError(GesimError, ValueError):
     reason: str
     argument: str
-    def __init__(self, message: str, reason: str = ..., argument: str = ...) -> None: ...
+    quantity: str
+    def __init__(self, message: str, reason: str = ..., argument: str = ...,
+                 quantity: str = ...) -> None: ...
 
 class InputError(GesimError, OSError): ...

@@ -44,6 +44,7 @@ void RegisterModel(pybind11::module_& m);     // model.cc
 void RegisterCheck(pybind11::module_& m);     // check.cc
 void RegisterEdit(pybind11::module_& m);      // edit.cc
 void RegisterRun(pybind11::module_& m);       // run.cc
+void RegisterSweep(pybind11::module_& m);     // sweep.cc (design studies)
 void RegisterScenario(pybind11::module_& m);  // scenario.cc (generators, scenarios)
 void RegisterReport(pybind11::module_& m);    // report.cc
 

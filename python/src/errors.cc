@@ -1,6 +1,6 @@
 // The library's exceptions as gesim.errors' Python classes (python/gesim/errors.py): the
 // translator builds the Python exception from the C++ one's fields, so that a ModelError carries
-// its diagnostic and an ArgumentError its reason.
+// its diagnostic and an ArgumentError its reason and the quantity it is about.
 #include <pybind11/pybind11.h>
 
 #include <exception>
@@ -36,8 +36,9 @@ void RegisterErrors(py::module_& m) {
             ErrorClass("ModelError")
                 .attr("_from_library")(e.file(), e.line(), e.element(), std::string(e.what())));
     } catch (const ArgumentError& e) {
-      Raise("ArgumentError", py::module_::import("gesim.errors")
-                                 .attr("_argument_error")(std::string(e.what()), e.reason()));
+      Raise("ArgumentError",
+            py::module_::import("gesim.errors")
+                .attr("_argument_error")(std::string(e.what()), e.reason(), e.argument()));
     } catch (const InputError& e) {
       std::string text = e.what();
       const std::string advice = run::kOutFolderAdvice;

@@ -14,6 +14,7 @@ PYBIND11_MODULE(_gesim, m) {
   gesim::python::RegisterCheck(m);
   gesim::python::RegisterEdit(m);
   gesim::python::RegisterRun(m);
+  gesim::python::RegisterSweep(m);
   gesim::python::RegisterScenario(m);
   gesim::python::RegisterReport(m);
 }

@@ -13,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -97,6 +98,13 @@ class PythonObserver {
   SteadyClock::time_point last_check_ = SteadyClock::now();
   std::optional<py::error_already_set> pending_;
 };
+
+// What a mode's outcome says, as fields of the dict Model.run returns: every mode's block is one
+// list of names and values.
+using Fields = std::initializer_list<std::pair<const char*, py::object>>;
+void Put(py::dict& out, Fields fields) {
+  for (const auto& [key, value] : fields) out[key] = value;
+}
 
 py::dict Failure(const run::SimpleRunFailure& f) {
   py::dict d;
@@ -260,70 +268,68 @@ py::dict Run(const PyModel& self, const RunArguments& a) {
   switch (plan.mode) {
     case run::Mode::kSimple: {
       const run::SimpleRunOutcome& s = outcome.simple;
-      out["status"] = s.status;
-      out["failure"] = s.failure;
-      out["steps_planned"] = s.steps_planned;
-      out["steps_completed"] = s.steps_completed;
-      out["failures"] = s.failures;
-      out["summary_path"] = s.summary_path;
-      out["summary_json"] = s.summary_json;
-      out["trajectory_path"] = s.trajectory_path;
-      out["stored"] = s.stored;
-      out["configuration"] = s.result.configuration.Key();
-      out["wall_seconds"] = s.result.wall_seconds;
-      out["columns"] = trajectory.names;
-      out["output_names"] = [&] {
-        std::vector<std::string> names;
-        for (const auto& o : m.outputs) names.push_back(o.name);
-        return names;
-      }();
+      std::vector<std::string> output_names;
+      for (const auto& o : m.outputs) output_names.push_back(o.name);
+      Put(out, {{"status", py::cast(s.status)},
+                {"failure", py::cast(s.failure)},
+                {"steps_planned", py::cast(s.steps_planned)},
+                {"steps_completed", py::cast(s.steps_completed)},
+                {"failures", py::cast(s.failures)},
+                {"summary_path", py::cast(s.summary_path)},
+                {"summary_json", py::cast(s.summary_json)},
+                {"trajectory_path", py::cast(s.trajectory_path)},
+                {"stored", py::cast(s.stored)},
+                {"configuration", py::cast(s.result.configuration.Key())},
+                {"wall_seconds", py::cast(s.result.wall_seconds)},
+                {"columns", py::cast(trajectory.names)},
+                {"output_names", py::cast(output_names)}});
       if (!runnable->synthetic()) out["data"] = ToArray(trajectory);
       break;
     }
     case run::Mode::kNormal: {
       const tuning::SweepOutcome& n = outcome.normal;
-      out["planned"] = n.planned;
-      out["ran"] = n.ran;
-      out["skipped"] = n.skipped;
-      out["failed"] = n.failed;
-      out["seconds"] = n.seconds;
       py::list runs;
       for (const auto& r : n.runs) runs.append(Record(r));
-      out["runs"] = runs;
-      out["best"] = n.best ? py::object(Record(*n.best)) : py::object(py::none());
+      Put(out, {{"planned", py::cast(n.planned)},
+                {"ran", py::cast(n.ran)},
+                {"skipped", py::cast(n.skipped)},
+                {"failed", py::cast(n.failed)},
+                {"seconds", py::cast(n.seconds)},
+                {"runs", runs},
+                {"best", n.best ? py::object(Record(*n.best)) : py::object(py::none())}});
       break;
     }
     case run::Mode::kTraining: {
       const tuning::TrainingOutcome& t = outcome.training;
-      out["planned"] = t.planned;
-      out["ran"] = t.ran;
-      out["skipped"] = t.skipped;
-      out["too_slow"] = t.too_slow;
-      out["samples"] = t.samples;
-      out["seconds"] = t.seconds;
-      out["notes"] = t.notes;
+      Put(out, {{"planned", py::cast(t.planned)},
+                {"ran", py::cast(t.ran)},
+                {"skipped", py::cast(t.skipped)},
+                {"too_slow", py::cast(t.too_slow)},
+                {"samples", py::cast(t.samples)},
+                {"seconds", py::cast(t.seconds)},
+                {"notes", py::cast(t.notes)}});
       break;
     }
     case run::Mode::kAutotuning: {
       const tuning::AutotuneOutcome& at = outcome.autotuning;
-      out["chosen"] = at.chosen.configuration.Key();
-      out["predicted_seconds"] = at.chosen.seconds;
-      out["samples"] = at.samples;
-      out["used_foreign"] = at.used_foreign;
-      out["ran"] = at.ran;
-      out["wall_seconds"] = at.result.wall_seconds;
-      out["failure"] = at.result.failure;
-      out["record"] = Record(at.record);
       py::list predictions;
       for (const auto& p : at.predictions) {
         py::dict d;
-        d["configuration"] = p.configuration.Key();
-        d["ok"] = p.ok;
-        d["seconds"] = p.seconds;
-        d["missing"] = p.missing;
+        Put(d, {{"configuration", py::cast(p.configuration.Key())},
+                {"ok", py::cast(p.ok)},
+                {"seconds", py::cast(p.seconds)},
+                {"missing", py::cast(p.missing)}});
         predictions.append(d);
       }
-      out["predictions"] = predictions;
+      Put(out, {{"chosen", py::cast(at.chosen.configuration.Key())},
+                {"predicted_seconds", py::cast(at.chosen.seconds)},
+                {"samples", py::cast(at.samples)},
+                {"used_foreign", py::cast(at.used_foreign)},
+                {"ran", py::cast(at.ran)},
+                {"wall_seconds", py::cast(at.result.wall_seconds)},
+                {"failure", py::cast(at.result.failure)},
+                {"record", Record(at.record)},
+                {"predictions", predictions}});
       break;
     }
   }

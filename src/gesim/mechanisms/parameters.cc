@@ -43,7 +43,7 @@ Parameters::Parameters(const MechanismInfo& info,
       for (const ParameterSpec& spec : info_.parameters) allowed.push_back(spec.name);
       throw ArgumentError(info_.name + ": unknown parameter '" + name + "'; the parameters of " +
                               info_.name + " are " + Join(allowed, ", "),
-                          "unknown-parameter");
+                          "unknown-parameter", name);
     }
     values_[name] = value;
   }
@@ -65,7 +65,7 @@ void Parameters::Fail(const std::string& name, const std::string& what) const {
   }
   throw ArgumentError(
       info_.name + ": bad value '" + Text(name) + "' for " + name + unit + ": " + what,
-      "bad-parameter-value");
+      "bad-parameter-value", name);
 }
 
 double Parameters::Number(const std::string& name) const {

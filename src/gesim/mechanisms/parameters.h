@@ -1,6 +1,7 @@
 // The command-line parameters of one built-in mechanism: the declared specs with the user's
 // overrides, parsed and range-checked on request. Every error is an ArgumentError that names the
-// mechanism, the parameter and what is allowed.
+// mechanism, the parameter and what is allowed; its argument() is that parameter, as declared (a
+// bad value) or as given (an unknown name).
 #ifndef GESIM_MECHANISMS_PARAMETERS_H_
 #define GESIM_MECHANISMS_PARAMETERS_H_
 

@@ -106,5 +106,31 @@ TEST(Parameters, TimeSettingsMustBePositiveAndOrdered) {
   EXPECT_EQ(Parameters(Info(), {{"t-end", "2"}, {"t-incr", "0.5"}}).TIncr(), 0.5);
 }
 
+// The quantity at fault as a field, so that a front end spells it its own way without reading
+// the message: the name the caller gave for an unknown one, the declared name for a bad value.
+TEST(Parameters, ErrorsCarryTheParameterTheyAreAbout) {
+  const auto argument_of = [](auto&& use) -> std::string {
+    try {
+      use();
+    } catch (const ArgumentError& e) {
+      return e.reason() + ":" + e.argument();
+    }
+    return "(no ArgumentError)";
+  };
+  EXPECT_EQ(argument_of([] { Parameters(Info(), {{"lenght", "1"}}); }), "unknown-parameter:lenght");
+  EXPECT_EQ(argument_of([] {
+              Parameters(Info(), {{"length", "-1"}}).Positive("length");
+            }),
+            "bad-parameter-value:length");
+  EXPECT_EQ(argument_of([] {
+              Parameters(Info(), {{"t-incr", "5"}}).TIncr();
+            }),
+            "bad-parameter-value:t-incr");
+  EXPECT_EQ(argument_of([] {
+              Parameters(Info(), {{"mode", "medium"}}).Choice("mode", {"fast"});
+            }),
+            "bad-parameter-value:mode");
+}
+
 }  // namespace
 }  // namespace gesim::mechanisms
