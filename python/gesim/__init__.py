@@ -141,8 +141,8 @@ def _option_error(name: str, e: ArgumentError, options: Dict[str, Any]) -> Argum
         head = f" for {e.quantity} ({description}): "
         at = message.rfind(head)
         if at >= 0:
-            message = (message[:at] + f" for {given} ({description}): " +
-                       _python_spelling(message[at + len(head):], specs))
+            ours = f" for {given} ({_python_spelling(description, specs)}): "
+            message = message[:at] + ours + _python_spelling(message[at + len(head):], specs)
     return ArgumentError(message, e.reason, given, e.quantity)
 
 

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "bindings.h"
+#include "gesim/core/argument_error.h"
 #include "gesim/output/study_table.h"
 #include "gesim/run/design_of_experiments.h"
 #include "gesim/run/design_study.h"

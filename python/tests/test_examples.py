@@ -23,7 +23,8 @@ def run_example(name, *args, cwd):
 
 def test_every_example_has_a_test():
     assert sorted(p.name for p in EXAMPLES.glob("*.py")) == [
-        "autotuning_session.py", "four_bar_coupler_curve.py", "stewart_workspace.py"]
+        "autotuning_session.py", "four_bar_coupler_curve.py", "stewart_design_study.py",
+        "stewart_workspace.py"]
 
 
 def test_four_bar_coupler_curve(tmp_path):
@@ -51,3 +52,17 @@ def test_autotuning_session(tmp_path):
     assert "autotuning chose E=1 I=1" in out
     assert "table 5: model=scenario" in out
     assert (tmp_path / "a.db").exists()
+
+
+def test_stewart_design_study(tmp_path):
+    out = run_example("stewart_design_study.py", 3, tmp_path / "study", cwd=tmp_path)
+    assembled = int(out.split("assembled: ")[1].split()[0])
+    # No motion keeps every leg within its limits; 0.4 m of heave with 30 deg of roll does not.
+    assert 1 <= assembled < 9
+    grid = out.splitlines()[2:5]
+    assert grid[0].split()[1] != "-" and grid[2].split()[-1] == "-"
+    assert "limit at t = " in out
+    # OUT holds the study's table: one row per variant of the 3 x 3 grid.
+    csv_text = (tmp_path / "study" / "study.csv").read_text()
+    assert csv_text.splitlines()[0].startswith("variant,heave_amp,roll_amp,status,")
+    assert len(csv_text.splitlines()) == 1 + 9

@@ -71,6 +71,23 @@ def test_unknown_generator_and_option_raise_argument_error():
         gesim.new("four-bar", crank="long")
     assert "crank" in str(e.value) and "long" in str(e.value)
     assert isinstance(e.value, ValueError)
+    # The option at fault is the library's ArgumentError::argument(), said in Python's spelling
+    # in the message and in `argument`; `quantity` keeps gesim new's.
+    with pytest.raises(gesim.ArgumentError) as e:
+        gesim.new("four-bar", crank_law="x")
+    assert (e.value.argument, e.value.quantity) == ("crank_law", "crank-law")
+    assert "for crank_law (" in str(e.value) and "crank-law" not in str(e.value)
+    with pytest.raises(gesim.ArgumentError) as e:
+        gesim.new("stewart", piston_length=0.9)  # leg_min must exceed it
+    assert (e.value.argument, e.value.quantity) == ("leg_min", "leg-min")
+    assert "piston_length 0.9" in str(e.value) and "-length" not in str(e.value)
+    with pytest.raises(gesim.ArgumentError) as e:
+        gesim.new("n-four-bar", n=0)  # the option "n" is not respelled inside "n-four-bar"
+    assert e.value.argument == "n" and str(e.value).startswith("n-four-bar: bad value '0' for n")
+    with pytest.raises(gesim.ArgumentError) as e:
+        gesim.new("four-bar", crank_lenght=1)
+    assert (e.value.argument, e.value.quantity) == ("crank_lenght", "crank-lenght")
+    assert "crank_law" in str(e.value)  # the options listed in Python's spelling
     with pytest.raises(gesim.ArgumentError, match="sparsity"):
         gesim.scenario(sparsity=100)
     with pytest.raises(gesim.ArgumentError, match="numSG"):

@@ -195,8 +195,8 @@ def test_progress_counts_the_variants_and_raising_cancels(model_file, tmp_path):
 def test_sigint_interrupts_a_variant_mid_run(model_file, tmp_path):
     if threading.current_thread() is not threading.main_thread():
         pytest.skip("signals reach the main thread only")
-    # One variant of 2e6 steps (seconds), interrupted after 0.2 s: the study stops within the
-    # variant, between two steps, and writes no table.
+    # Three variants of 2e6 steps (seconds each) on one thread, interrupted after 0.2 s: the
+    # study stops within the first variant and writes no table.
     m = gesim.loads(SLIDER_CRANK.replace("settings: {tEnd: 1, tIncr: 0.005}",
                                          "settings: {tEnd: 200, tIncr: 0.0001, "
                                          "trajectory: outputs}"))
@@ -205,12 +205,12 @@ def test_sigint_interrupts_a_variant_mid_run(model_file, tmp_path):
     timer.start()
     try:
         with pytest.raises(KeyboardInterrupt):
-            m.sweep(vary={"l": (0.3, 0.3, 1)}, out=tmp_path / "s")
+            m.sweep(vary={"l": (0.3, 0.35, 3)}, out=tmp_path / "s")
     finally:
         timer.cancel()
     elapsed = time.monotonic() - start
     assert not (tmp_path / "s" / "study.csv").exists()
-    # The variant alone takes seconds; stopping at its next step takes far less.
+    # A variant alone takes seconds; stopping at its next step takes far less.
     full = time.monotonic()
     m.sweep(vary={"tEnd": (2, 2, 1)})  # a hundredth of it
     hundredth = time.monotonic() - full
