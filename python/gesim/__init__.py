@@ -4,7 +4,8 @@ Models come from a file (:func:`load`), YAML text (:func:`loads`), a built-in ge
 (:func:`new`, the generators of ``gesim new``) or the source paper's synthetic scenario
 (:func:`scenario`); they are checked (:meth:`Model.check`), edited element by element with
 keyword arguments (:meth:`Model.add_point`, :meth:`Model.add_constraint`, ...), saved
-(:meth:`Model.save`) and run (:meth:`Model.run`), which returns the trajectory as NumPy arrays.
+(:meth:`Model.save`) and run (:meth:`Model.run`), which returns the trajectory as NumPy arrays;
+:meth:`Model.sweep` runs a design study over its parameters (``gesim sweep``).
 The library underneath is the one ``gesim`` and gesim-studio use (docs/python.md).
 
 Example::
