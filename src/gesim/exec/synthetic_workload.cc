@@ -92,4 +92,8 @@ std::vector<double> SyntheticWorkload::State() const {
   return run_ ? run_->State() : std::vector<double>{};
 }
 
+std::span<const double> SyntheticWorkload::Solution(int group) const {
+  return run_ ? run_->Solution(group) : std::span<const double>{};
+}
+
 }  // namespace gesim::exec

@@ -7,6 +7,7 @@
 #define GESIM_EXEC_SYNTHETIC_WORKLOAD_H_
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,9 @@ class SyntheticWorkload final : public Workload {
   // Every group's checksum (a digest of its solution x and result C).
   std::vector<double> State() const override;
   std::vector<std::string> ChosenBackends() const override;
+  // Group g's last solution x (after Prepare; empty before): what distributed levels send to
+  // the ranks that own g's successors.
+  std::span<const double> Solution(int group) const;
 
   const synthetic::SyntheticSystem& system() const { return system_; }
   // The solver name each group got in Prepare (for summaries).

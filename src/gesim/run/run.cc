@@ -114,6 +114,7 @@ RunOutcome ExecuteRun(const tuning::RunnableModel& model, const PreparedRun& run
     options.on_failure = observer.on_failure;
     options.on_end = observer.on_end;
     options.write_files = plan.choices.write_files;
+    options.synthetic_executor = observer.synthetic_executor;
     out.simple = RunSimple(model, options);
     out.cancelled = out.simple.cancelled;
     out.ok = out.simple.ok();

@@ -108,6 +108,9 @@ struct RunObserver {
   std::function<void(int done, int planned, const tuning::TrainingJob& job, bool skipped)> on_job;
   // Autotuning: the steps of the autotuned run.
   std::function<void(int step, int steps)> on_autotune_step;
+  // Simple mode, a synthetic scenario: runs the steps instead of exec::Execute (distributed
+  // levels, SimpleRunOptions::synthetic_executor).
+  SyntheticExecutor synthetic_executor;
 };
 
 // The outcome of the executed mode (only the one of PreparedRun::plan.mode is filled).

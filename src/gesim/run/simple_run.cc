@@ -172,7 +172,9 @@ SimpleRunOutcome RunMechanism(const tuning::RunnableModel& model, const SimpleRu
 // summary.json of a synthetic run: the scenario, per group its matrices, backend and routine
 // timings, the configuration and the machine (docs/cli.md).
 std::string SyntheticSummary(const tuning::RunnableModel& model, const SimpleRunOptions& options,
-                             const exec::ExecutionResult& r, const std::string& status) {
+                             const exec::ExecutionResult& r, const std::string& status,
+                             const std::vector<double>& checksums,
+                             const std::string& distribution_json) {
   using nlohmann::ordered_json;
   const synthetic::SyntheticSystem& system = *model.synthetic_system();
   const model::Scenario& s = system.scenario();
@@ -200,7 +202,9 @@ std::string SyntheticSummary(const tuning::RunnableModel& model, const SimpleRun
                       {"predecessors", predecessors},
                       {"backend", g < r.backends.size() ? r.backends[g] : ""},
                       {"wall_s", g < r.group_wall_seconds.size() ? r.group_wall_seconds[g] : 0.0},
-                      {"routines", routines}});
+                      {"routines", routines},
+                      // A digest of the group's final x and C: equal runs give equal bits.
+                      {"checksum", g < checksums.size() ? ordered_json(checksums[g]) : nullptr}});
   }
   ordered_json backends = ordered_json::array();
   for (std::size_t g = 0; g < nodes.size() && g < r.backends.size(); ++g) {
@@ -209,7 +213,7 @@ std::string SyntheticSummary(const tuning::RunnableModel& model, const SimpleRun
   const double per_step = r.steps > 0 ? r.wall_seconds / r.steps : 0.0;
   ordered_json routines = ordered_json::array();
   for (const auto& name : s.routines) routines.push_back(name);
-  const ordered_json out = {
+  ordered_json out = {
       {"gesim", {{"version", kVersion}, {"build_type", GESIM_BUILD_TYPE}}},
       {"status", status},
       {"model", {{"name", model.name()}, {"file", model.file()}, {"synthetic", true}}},
@@ -246,6 +250,7 @@ std::string SyntheticSummary(const tuning::RunnableModel& model, const SimpleRun
         {"backends", backends}}},
       {"machine", output::MachineJson()},
       {"trajectory", nullptr}};
+  if (!distribution_json.empty()) out["distribution"] = ordered_json::parse(distribution_json);
   // A path that is not UTF-8 (as the user named the file) becomes U+FFFD instead of an
   // exception that would leave no summary; the model's own text is UTF-8 (checked on reading).
   return out.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
@@ -268,7 +273,14 @@ SimpleRunOutcome RunSynthetic(const tuning::RunnableModel& model, const SimpleRu
   exec_options.after_step = [&](int step) {
     if (options.on_step) options.on_step(step, step * t_incr);
   };
-  const exec::ExecutionResult result = exec::Execute(*workload, exec_options);
+  SyntheticExecution execution;
+  if (options.synthetic_executor) {
+    execution = options.synthetic_executor(*workload, exec_options);
+  } else {
+    execution.result = exec::Execute(*workload, exec_options);
+  }
+  if (execution.checksums.empty()) execution.checksums = workload->State();
+  const exec::ExecutionResult& result = execution.result;
   const std::string status = result.ok && !result.cancelled ? "ok" : "stopped";
   if (!result.ok && options.on_failure) {
     SimpleRunFailure f;
@@ -279,7 +291,9 @@ SimpleRunOutcome RunSynthetic(const tuning::RunnableModel& model, const SimpleRu
     options.on_failure(f);
   }
   SimpleRunOutcome outcome;
-  outcome.summary_json = SyntheticSummary(model, options, result, status);
+  outcome.summary_json = SyntheticSummary(model, options, result, status, execution.checksums,
+                                          execution.distribution_json);
+  outcome.note = execution.note;
   if (options.write_files) WriteFileAtomically(summary_path, outcome.summary_json);
   outcome.status = status;
   outcome.cancelled = result.cancelled;

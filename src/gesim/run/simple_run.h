@@ -38,6 +38,19 @@ struct SimpleRunFailure {
   std::string message;
 };
 
+// What runs a synthetic scenario's steps in place of exec::Execute (distributed levels:
+// gesim/distributed/distributed_levels.h): the executor's result, every group's checksum
+// (GroupKernel::Checksum, in group order; empty: the workload's own State()), summary.json's
+// "distribution" object as JSON text ("" : none) and a sentence for the user ("" : none).
+struct SyntheticExecution {
+  exec::ExecutionResult result;
+  std::vector<double> checksums;
+  std::string distribution_json;
+  std::string note;
+};
+using SyntheticExecutor =
+    std::function<SyntheticExecution(exec::Workload&, const exec::ExecutionOptions&)>;
+
 struct SimpleRunOptions {
   exec::Configuration configuration;
   bool allow_oversubscription = false;
@@ -62,6 +75,8 @@ struct SimpleRunOptions {
   // in the outcome, the rows through on_end (a front end that keeps them in memory: the Python
   // module).
   bool write_files = true;
+  // A synthetic scenario: runs its steps instead of exec::Execute when set.
+  SyntheticExecutor synthetic_executor;
 };
 
 struct SimpleRunOutcome {
@@ -79,6 +94,7 @@ struct SimpleRunOutcome {
   std::string trajectory_path;  // DIR/trajectory.csv; "" when none was written
   bool stored = false;          // in `database`
   std::string summary_json;     // summary.json's text (also when write_files is false)
+  std::string note;             // SyntheticExecution::note of a synthetic_executor's run
   bool ok() const { return status == "ok" || status == "failures"; }
 };
 

@@ -128,4 +128,8 @@ std::vector<double> SyntheticRun::State() const {
   return state;
 }
 
+std::span<const double> SyntheticRun::Solution(int group) const {
+  return impl_->kernels.at(static_cast<size_t>(group)).solution();
+}
+
 }  // namespace gesim::synthetic

@@ -139,6 +139,9 @@ class SyntheticRun {
   std::string FailureMessage() const;
   int step() const;
   std::vector<double> State() const;  // every group's checksum
+  // Group g's last solution x (size n): what a successor on another rank is sent
+  // (distributed levels).
+  std::span<const double> Solution(int group) const;
 
  private:
   struct Impl;
