@@ -66,3 +66,15 @@ if(TARGET gesim_distributed)
   add_dependencies(cli_mpi_test gesim)
   target_include_directories(cli_mpi_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 endif()
+
+# gesim run --distribute levels under `mpirun -n 3 --oversubscribe` (docs/scaling.md): label
+# mpi; skipped with the reason where mpirun is absent.
+if(TARGET gesim_distributed)
+  gesim_add_test(cli_mpi_levels_test SOURCES cli_mpi_levels_test.cc LABELS mpi
+                 DEPS nlohmann_json::nlohmann_json
+                 ENVIRONMENT ${GESIM_MPI_TEST_ENVIRONMENT})
+  target_compile_definitions(cli_mpi_levels_test PRIVATE GESIM_CLI="$<TARGET_FILE:gesim>"
+                             GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli_mpi_levels_test_tmp")
+  add_dependencies(cli_mpi_levels_test gesim)
+  target_include_directories(cli_mpi_levels_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+endif()

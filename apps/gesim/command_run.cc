@@ -25,6 +25,10 @@
 #include "model_input.h"
 #include "run_modes.h"
 #include "usage_error.h"
+#ifdef GESIM_HAVE_MPI
+#include "gesim/distributed/distributed_levels.h"
+#include "gesim/distributed/mpi_session.h"
+#endif
 
 namespace gesim::cli {
 
@@ -100,6 +104,11 @@ int CommandRun(const Arguments& arguments) {
       .Option("db", 0, "FILE",
               "results database (default: the config's database, else gesim.db beside the "
               "model file; simple mode stores only when one is given)")
+      .Option("distribute", 0, "levels|levels-always",
+              "simple mode, a synthetic scenario, under mpirun: each level's groups spread over "
+              "the ranks when the predicted gain pays (levels; else rank 0 runs it alone and "
+              "says why) or always (levels-always); without mpirun or on one rank the run is "
+              "as without this option (docs/scaling.md)")
       .Flag("allow-foreign", 0,
             "autotuning: use training samples of other machines when this one has none")
       .Flag("allow-oversubscription", 0, "let E x I exceed the logical cores")
@@ -145,6 +154,11 @@ int CommandRun(const Arguments& arguments) {
       !exec::ParseGpuInterface(args.Value("gpu-interface"), &interface)) {
     throw UsageError("gesim run: --gpu-interface must be device or host-solve, not '" +
                      args.Value("gpu-interface") + "'");
+  }
+  const std::string distribute = args.Value("distribute");
+  if (args.Has("distribute") && distribute != "levels" && distribute != "levels-always") {
+    throw UsageError("gesim run: --distribute takes levels or levels-always, not '" + distribute +
+                     "'");
   }
   const std::string file = args.positional.front();
 
@@ -222,9 +236,43 @@ int CommandRun(const Arguments& arguments) {
   }
   prepared.check_seconds = check_seconds;
   prepared.compile_seconds = compile_seconds;
+#ifdef GESIM_HAVE_MPI
+  distributed::MpiSession* session = distributed::MpiSession::Current();
+#endif
+  if (!distribute.empty() && (plan.mode != run::Mode::kSimple || !runnable.synthetic())) {
+#ifdef GESIM_HAVE_MPI
+    // Refused alike on every rank before any message: rank 0 alone says so.
+    if (session != nullptr && session->distributed()) {
+      session->MarkPeersReleased();
+      if (session->rank() != 0) return kExitUsage;
+    }
+#endif
+    if (plan.mode != run::Mode::kSimple) {
+      throw UsageError("gesim run: --distribute levels is for --mode simple");
+    }
+    throw UsageError("gesim run: --distribute levels is for synthetic scenarios; " + file +
+                     " is a mechanism");
+  }
+  run::SyntheticExecutor executor;
+#ifdef GESIM_HAVE_MPI
+  if (!distribute.empty() && session != nullptr && session->distributed()) {
+    executor = distributed::DistributedLevelsExecutor(
+        *session, distribute == "levels-always" ? distributed::LevelsPolicy::kAlways
+                                                : distributed::LevelsPolicy::kWhenItPays);
+    if (session->rank() != 0) {
+      // Rank 0 alone writes the results folder, stores and reports.
+      prepared.plan.choices.write_files = false;
+      prepared.plan.database.clear();
+      run::RunObserver observer;
+      observer.cancel = &InterruptFlag();
+      observer.synthetic_executor = executor;
+      return run::ExecuteRun(runnable, prepared, observer).ok ? kExitOk : kExitFailure;
+    }
+  }
+#endif
   switch (plan.mode) {
     case run::Mode::kSimple:
-      return RunSimple(runnable, prepared, style);
+      return RunSimple(runnable, prepared, style, executor);
     case run::Mode::kNormal:
       return RunNormal(runnable, prepared, style);
     case run::Mode::kTraining:

@@ -15,6 +15,7 @@
 #include "gesim/core/version.h"
 #include "usage_error.h"
 #ifdef GESIM_HAVE_MPI
+#include <algorithm>
 #include <optional>
 
 #include "gesim/distributed/mpi_session.h"
@@ -146,11 +147,17 @@ int main(int argc, char** argv) {
 #ifdef GESIM_HAVE_MPI
   // Only design studies are spread over ranks so far; any other command would run whole on every
   // rank, each writing the same files.
-  if (mpi->distributed() && (args.empty() || args.front() != "sweep")) {
+  // `gesim run --distribute levels` spreads a synthetic scenario's levels (docs/scaling.md).
+  const bool distributes_levels = !args.empty() && args.front() == "run" &&
+                                  std::any_of(args.begin(), args.end(), [](const std::string& a) {
+                                    return a.rfind("--distribute", 0) == 0;
+                                  });
+  if (mpi->distributed() && (args.empty() || args.front() != "sweep") && !distributes_levels) {
     if (mpi->rank() == 0) {
       std::fprintf(stderr,
-                   "gesim: usage error: under mpirun only 'gesim sweep' runs over the ranks; run "
-                   "'gesim %s' without mpirun (docs/scaling.md)\n",
+                   "gesim: usage error: under mpirun only 'gesim sweep' runs over the ranks (and "
+                   "'gesim run' of a synthetic scenario with --distribute levels); run 'gesim "
+                   "%s' without mpirun (docs/scaling.md)\n",
                    args.empty() ? "" : args.front().c_str());
     }
     mpi->MarkPeersReleased();  // no rank waits for another

@@ -13,9 +13,10 @@ namespace gesim::cli {
 
 // One run of the prepared configuration. A mechanism writes DIR/trajectory.csv and
 // DIR/summary.json, a synthetic scenario DIR/summary.json. Exit code 0, or 1 for a failure that
-// stopped the run (or an interrupt: nothing is stored).
+// stopped the run (or an interrupt: nothing is stored). `executor`, when set, runs a synthetic
+// scenario's steps (distributed levels); its note is printed after the run.
 int RunSimple(const tuning::RunnableModel& model, const run::PreparedRun& prepared,
-              output::ProgressStyle style);
+              output::ProgressStyle style, const run::SyntheticExecutor& executor = {});
 
 // The sweeps; they need the database. Results go to stdout as markdown tables.
 int RunNormal(const tuning::RunnableModel& model, const run::PreparedRun& prepared,

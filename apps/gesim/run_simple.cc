@@ -47,13 +47,14 @@ std::string Where(const run::RunPlan& plan) {
 }  // namespace
 
 int RunSimple(const tuning::RunnableModel& model, const run::PreparedRun& prepared,
-              output::ProgressStyle style) {
+              output::ProgressStyle style, const run::SyntheticExecutor& executor) {
   const auto start = SteadyClock::now();
   const run::RunPlan& plan = prepared.plan;
   const std::string& file = plan.file;
   output::ProgressReporter progress(style);
   run::RunObserver observer;
   observer.cancel = &InterruptFlag();
+  observer.synthetic_executor = executor;
   observer.on_start = [&](int steps, double t_end, double t_incr) {
     progress.Start(model.name(), steps, t_end, t_incr);
   };
@@ -93,6 +94,10 @@ int RunSimple(const tuning::RunnableModel& model, const run::PreparedRun& prepar
   }
   progress.Done(outcome.status, outcome.steps_completed, outcome.failures, SecondsSince(start),
                 plan.out_dir);
+  // What distributed levels predicted and did (summary.json's "distribution" holds it too).
+  if (!outcome.note.empty() && style != output::ProgressStyle::kJsonl) {
+    std::fprintf(stderr, "gesim run: %s\n", outcome.note.c_str());
+  }
 
   const exec::ExecutionResult& result = outcome.result;
   if (outcome.cancelled) {

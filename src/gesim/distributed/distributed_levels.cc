@@ -309,7 +309,12 @@ run::SyntheticExecution ExecuteDistributedLevels(MpiSession& session, exec::Work
   std::vector<double> own(groups.size(), 0.0);
   if (cancelled == 0) {
     workload.Initialise();
-    if (!cancelled_now()) own = TimeOwnGroups(*synthetic, owner, rank);
+    // One rank at a time: each group's seconds as on a rank with the machine to itself (what the
+    // cost model assumes), not slowed by the other ranks' timing on shared cores.
+    for (int r = 0; r < ranks; ++r) {
+      if (r == rank && !cancelled_now()) own = TimeOwnGroups(*synthetic, owner, rank);
+      if (mpi) PMPI_Barrier(MPI_COMM_WORLD);
+    }
     workload.Initialise();  // back to t = 0 after the timed step
     cancelled = cancelled_now() ? 1 : 0;
   }

@@ -1,0 +1,189 @@
+// gesim run --distribute levels under mpirun (docs/scaling.md, "Distributed levels"): a synthetic
+// scenario's groups spread over 3 ranks give the one-process run's checksums bit for bit (forced,
+// with a written DAG of three levels too); a tiny scenario does not pay and says so; a mechanism
+// is refused. Skipped with the reason when mpirun is absent (label mpi).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "gesim/run/study_testing.h"
+#include "shell_support.h"
+
+namespace gesim::testing {
+namespace {
+
+bool HaveMpirun() { return std::system("command -v mpirun >/dev/null 2>&1") == 0; }
+
+// Three levels: T, then A1..A4 after T, then B1 after A1 and A2, B2 after A3 and A4 (so
+// solutions cross ranks after two levels), mixed sizes so the ranks' loads differ.
+constexpr const char* kThreeLevels = R"(gesim: 1
+name: three-levels
+scenario: {dimT: 60, dimSG: 40, sparsity: 50, nIntIter: 2, pattern: random,
+           routines: [solve, multiply, add], seed: 7}
+groups:
+  - {name: T, size: 60}
+  - {name: A1, size: 50}
+  - {name: A2, size: 30}
+  - {name: A3, size: 45}
+  - {name: A4, size: 20}
+  - {name: B1, size: 35}
+  - {name: B2, size: 25}
+connections:
+  - {from: T, to: A1}
+  - {from: T, to: A2}
+  - {from: T, to: A3}
+  - {from: T, to: A4}
+  - {from: A1, to: B1}
+  - {from: A2, to: B1}
+  - {from: A3, to: B2}
+  - {from: A4, to: B2}
+settings: {tEnd: 0.02, tIncr: 0.001}
+)";
+
+class CliMpiLevelsTest : public CliFolderTest {
+ protected:
+  void SetUp() override {
+    if (!HaveMpirun()) GTEST_SKIP() << "mpirun not found: install openmpi-bin (scripts/bootstrap)";
+    CliFolderTest::SetUp();
+  }
+
+  CliResult Mpirun(int ranks, const std::vector<std::string>& args, int timeout_s = 300) const {
+    std::string command = "cd " + Quote(dir_.string()) + " && timeout -s KILL " +
+                          std::to_string(timeout_s) + " mpirun -n " + std::to_string(ranks) +
+                          " --oversubscribe --allow-run-as-root " + Quote(GESIM_CLI);
+    for (const auto& a : args) command += " " + Quote(a);
+    command += " >stdout.txt 2>stderr.txt </dev/null";
+    const int status = std::system(command.c_str());
+    CliResult r;
+    r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.signalled = !WIFEXITED(status) || r.rc > 128;
+    r.out = Slurp(dir_ / "stdout.txt");
+    r.err = Slurp(dir_ / "stderr.txt");
+    return r;
+  }
+
+  nlohmann::json Summary(const std::string& dir) const {
+    const std::string text = Slurp(Path(dir + "/summary.json"));
+    EXPECT_FALSE(text.empty()) << dir;
+    return text.empty() ? nlohmann::json() : nlohmann::json::parse(text);
+  }
+
+  // Each group's checksum as summary.json's text has it (17 digits: the double's bits).
+  static std::vector<std::string> Checksums(const nlohmann::json& summary) {
+    std::vector<std::string> out;
+    for (const auto& g : summary["groups"]) out.push_back(g["checksum"].dump());
+    return out;
+  }
+
+  void ExpectSameRun(const std::string& serial_dir, const std::string& ranks_dir) const {
+    const nlohmann::json serial = Summary(serial_dir);
+    const nlohmann::json ranks = Summary(ranks_dir);
+    ASSERT_TRUE(serial.contains("groups") && ranks.contains("groups"));
+    const std::vector<std::string> expected = Checksums(serial);
+    ASSERT_FALSE(expected.empty());
+    for (const std::string& c : expected) EXPECT_NE(c, "null");
+    EXPECT_EQ(Checksums(ranks), expected);
+    EXPECT_EQ(ranks["steps_completed"], serial["steps_completed"]);
+    EXPECT_EQ(ranks["status"], "ok");
+    // Every routine was called as often as in the one-process run (rank 0 gathered them all).
+    for (std::size_t g = 0; g < serial["groups"].size(); ++g) {
+      EXPECT_EQ(ranks["groups"][g]["routines"]["solve"]["calls"],
+                serial["groups"][g]["routines"]["solve"]["calls"])
+          << g;
+    }
+  }
+};
+
+TEST_F(CliMpiLevelsTest, ThreeRanksGiveTheSerialChecksumsBitForBit) {
+  ASSERT_EQ(Gesim({"new", "scenario", "--numSG", "5", "--dimT", "80", "--dimSG", "60", "--tEnd",
+                   "0.02", "-o", "s.yaml"})
+                .rc,
+            0);
+  const CliResult one = Gesim({"run", "s.yaml", "--out", "serial", "--progress", "none"});
+  ASSERT_EQ(one.rc, 0) << one.err;
+  const CliResult three =
+      Mpirun(3, {"run", "s.yaml", "--out", "ranks", "--progress", "none", "--distribute",
+                 "levels-always", "--threads", "2x1", "--allow-oversubscription"});
+  ASSERT_EQ(three.rc, 0) << three.err;
+  ExpectSameRun("serial", "ranks");
+  // Rank 0 alone reports: one closing line and one note.
+  EXPECT_EQ(three.err.find("gesim run: scenario:"), three.err.rfind("gesim run: scenario:"))
+      << three.err;
+  EXPECT_NE(three.err.find("distributed levels"), std::string::npos) << three.err;
+  const nlohmann::json d = Summary("ranks")["distribution"];
+  EXPECT_EQ(d["ranks"], 3);
+  EXPECT_EQ(d["distributed"], true);
+  // The measured interconnect: a positive latency and a finite bandwidth.
+  EXPECT_GT(d["interconnect"]["latency_us"].get<double>(), 0.0);
+  EXPECT_GT(d["interconnect"]["bandwidth_MB_per_s"].get<double>(), 0.0);
+  // Every group owned by a rank; the five subgroups over all three ranks.
+  std::vector<int> owners = d["owners"].get<std::vector<int>>();
+  ASSERT_EQ(owners.size(), 6u);
+  std::vector<int> count(3, 0);
+  for (int r : owners) {
+    ASSERT_GE(r, 0);
+    ASSERT_LT(r, 3);
+    ++count[r];
+  }
+  for (int c : count) EXPECT_GT(c, 0);
+  EXPECT_FALSE(Summary("serial").contains("distribution"));
+}
+
+TEST_F(CliMpiLevelsTest, AThreeLevelDagOverThreeRanksEqualsTheSerialRun) {
+  Write("dag.yaml", kThreeLevels);
+  const CliResult one = Gesim({"run", "dag.yaml", "--out", "serial", "--progress", "none"});
+  ASSERT_EQ(one.rc, 0) << one.err;
+  const CliResult three = Mpirun(3, {"run", "dag.yaml", "--out", "ranks", "--progress", "none",
+                                     "--distribute", "levels-always"});
+  ASSERT_EQ(three.rc, 0) << three.err;
+  ExpectSameRun("serial", "ranks");
+}
+
+TEST_F(CliMpiLevelsTest, ATinyScenarioDoesNotPayAndRunsOnRankZero) {
+  ASSERT_EQ(Gesim({"new", "scenario", "--numSG", "2", "--dimT", "4", "--dimSG", "4", "--tEnd",
+                   "0.01", "-o", "tiny.yaml"})
+                .rc,
+            0);
+  ASSERT_EQ(Gesim({"run", "tiny.yaml", "--out", "serial", "--progress", "none"}).rc, 0);
+  const CliResult three = Mpirun(
+      3, {"run", "tiny.yaml", "--out", "ranks", "--progress", "none", "--distribute", "levels"});
+  ASSERT_EQ(three.rc, 0) << three.err;
+  EXPECT_NE(three.err.find("distributed levels do not pay on 3 ranks"), std::string::npos)
+      << three.err;
+  EXPECT_NE(three.err.find("ran on rank 0 alone"), std::string::npos) << three.err;
+  const nlohmann::json d = Summary("ranks")["distribution"];
+  EXPECT_EQ(d["distributed"], false);
+  EXPECT_LT(d["predicted"]["gain"].get<double>(), 1.1);
+  ExpectSameRun("serial", "ranks");
+}
+
+TEST_F(CliMpiLevelsTest, AMechanismIsRefusedOnce) {
+  Write("crank.yaml", run::fixture::kCentredSliderCrank);
+  const CliResult r = Mpirun(2, {"run", "crank.yaml", "--out", "run", "--distribute", "levels"});
+  EXPECT_EQ(r.rc, 2) << r.err;
+  const std::string refusal = "--distribute levels is for synthetic scenarios";
+  EXPECT_NE(r.err.find(refusal), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(refusal), r.err.rfind(refusal)) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(Path("run")));
+}
+
+TEST_F(CliMpiLevelsTest, WithoutMpirunTheOptionChangesNothing) {
+  ASSERT_EQ(Gesim({"new", "scenario", "--numSG", "3", "--dimT", "20", "--dimSG", "20", "--tEnd",
+                   "0.01", "-o", "s.yaml"})
+                .rc,
+            0);
+  ASSERT_EQ(Gesim({"run", "s.yaml", "--out", "serial", "--progress", "none"}).rc, 0);
+  const CliResult r =
+      Gesim({"run", "s.yaml", "--out", "plain", "--progress", "none", "--distribute", "levels"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(Checksums(Summary("plain")), Checksums(Summary("serial")));
+  EXPECT_FALSE(Summary("plain").contains("distribution"));
+  EXPECT_EQ(Gesim({"run", "s.yaml", "--distribute", "ranks"}).rc, 2);
+}
+
+}  // namespace
+}  // namespace gesim::testing
