@@ -26,3 +26,10 @@ endif()
 # platform (docs/performance.md, "The auto backend").
 gesim_add_benchmark(backend_choice_benchmark SOURCES backend_choice_benchmark.cc
                     DEPS gesim::exec gesim::mechanisms gesim::kinematics gesim::linalg)
+
+# One time step of distributed levels against group size, under `mpirun -n K`
+# (docs/scaling.md, "Distributed levels"); only where gesim was built with MPI.
+if(TARGET gesim_distributed)
+  gesim_add_benchmark(distributed_levels_benchmark SOURCES distributed_levels_benchmark.cc
+                      DEPS gesim::distributed gesim::exec nlohmann_json::nlohmann_json)
+endif()

@@ -1,7 +1,8 @@
 // The interconnect between the ranks of this MPI job, measured: a ping-pong between rank 0 and
 // rank 1 of a small message (the latency: half a round trip of 8 bytes) and of a large one (the
-// bandwidth: 1 MiB over half a round trip, less the latency), each the fastest of several round
-// trips so that a descheduled rank does not count. What level_cost_model.h predicts with.
+// bandwidth: 1 MiB over half a round trip, less the latency), each the median of many round
+// trips: what a step typically waits, a descheduled rank on a shared machine included. What
+// level_cost_model.h predicts with.
 #ifndef GESIM_DISTRIBUTED_INTERCONNECT_H_
 #define GESIM_DISTRIBUTED_INTERCONNECT_H_
 
