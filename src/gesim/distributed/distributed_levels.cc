@@ -239,16 +239,22 @@ LoopOutcome RunSteps(bool mpi, exec::SyntheticWorkload& workload,
   return out;
 }
 
-// One step of each of this rank's groups, timed (seconds; 0 for the others'). Runs on this
-// thread with the groups' implicit threads; the workload is Initialised again afterwards.
+// One step of each of this rank's groups, timed (seconds; 0 for the others'): the fastest of
+// three, or the first when it took over 0.1 s, so that a descheduled moment does not make a
+// small group look large. Runs on this thread with the groups' implicit threads; the workload
+// is Initialised again afterwards.
 std::vector<double> TimeOwnGroups(exec::SyntheticWorkload& workload, const std::vector<int>& owner,
                                   int rank) {
   std::vector<double> seconds(owner.size(), 0.0);
   for (std::size_t g = 0; g < owner.size(); ++g) {
     if (owner[g] != rank) continue;
-    const SteadyClock::time_point s = SteadyClock::now();
-    workload.SolveGroup(static_cast<int>(g), nullptr);
-    seconds[g] = SecondsSince(s);
+    for (int round = 0; round < 3; ++round) {
+      const SteadyClock::time_point s = SteadyClock::now();
+      workload.SolveGroup(static_cast<int>(g), nullptr);
+      const double took = SecondsSince(s);
+      seconds[g] = round == 0 ? took : std::min(seconds[g], took);
+      if (took > 0.1) break;
+    }
   }
   return seconds;
 }
