@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -179,6 +181,36 @@ TEST(SyntheticWorkload, ReportsWhatTheAutoBackendChose) {
   o.configuration.backend = spec;
   ASSERT_TRUE(Execute(by_name, o).ok);
   EXPECT_TRUE(SameBits(w.State(), by_name.State()));
+}
+
+}  // namespace
+}  // namespace gesim::exec
+
+namespace gesim::exec {
+namespace {
+
+// What distributed levels send: each group's last solution, n values, none before Prepare; two
+// runs of one scenario on different thread counts give the same bits.
+TEST(SyntheticWorkload, SolutionIsTheGroupsLastXAndTheSameOnAnyThreadCount) {
+  SyntheticWorkload one(Scenario());
+  EXPECT_TRUE(one.Solution(0).empty());
+  ExecutionOptions options;
+  options.configuration.backend = "dense-small";
+  ASSERT_TRUE(Execute(one, options).ok);
+  SyntheticWorkload two(Scenario());
+  options.configuration.explicit_threads = 2;
+  options.allow_oversubscription = true;
+  ASSERT_TRUE(Execute(two, options).ok);
+  for (int g = 0; g < 5; ++g) {
+    const std::span<const double> x = one.Solution(g);
+    ASSERT_EQ(x.size(), static_cast<std::size_t>(one.groups()[g].size)) << g;
+    double largest = 0.0;
+    for (double v : x) largest = std::max(largest, std::abs(v));
+    EXPECT_GT(largest, 0.0) << g;  // solved, not the zeros of Reset
+    const std::span<const double> y = two.Solution(g);
+    ASSERT_EQ(y.size(), x.size());
+    EXPECT_EQ(std::memcmp(x.data(), y.data(), x.size() * sizeof(double)), 0) << g;
+  }
 }
 
 }  // namespace

@@ -3,14 +3,18 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
+#include "gesim/exec/synthetic_workload.h"
+#include "gesim/synthetic/synthetic_system.h"
 #include "gesim/tuning/machine_fingerprint.h"
 #include "gesim/tuning/tuning_test_support.h"
 
@@ -68,6 +72,61 @@ TEST(SimpleRun, AScenarioRunsEveryStepWritesItsSummaryAndIsStoredOnce) {
   EXPECT_TRUE(outcome.trajectory_path.empty());  // a scenario has no trajectory
   EXPECT_TRUE(outcome.stored);
   EXPECT_EQ(StoredRuns(options.database), 1u);
+}
+
+// summary.json's checksum of each group is the bits of the workload's own State() after the same
+// steps through exec::Execute, independent of the thread count (a digest, read back from text).
+TEST(SimpleRun, AScenariosSummaryCarriesEachGroupsChecksumToTheLastBit) {
+  const std::string folder = FreshTestFolder();
+  const RunnableModel model = RunnableModel::Compile(TinyScenario(3, 8, 6, 4), folder + "/t.yaml");
+  exec::SyntheticWorkload workload(*model.synthetic_system());
+  exec::ExecutionOptions direct;
+  direct.configuration.backend = "dense-small";
+  ASSERT_TRUE(exec::Execute(workload, direct).ok);
+  const std::vector<double> expected = workload.State();
+  ASSERT_EQ(expected.size(), 4u);
+  SimpleRunOptions options;
+  options.write_files = false;
+  SimpleChoices two_threads;
+  two_threads.threads = std::pair{2, 1};
+  options.configuration = SimpleConfiguration(model, two_threads);
+  const SimpleRunOutcome outcome = RunSimple(model, options);
+  ASSERT_TRUE(outcome.ok());
+  const auto summary = nlohmann::json::parse(outcome.summary_json);
+  ASSERT_EQ(summary["groups"].size(), expected.size());
+  for (std::size_t g = 0; g < expected.size(); ++g) {
+    const double got = summary["groups"][g]["checksum"].get<double>();
+    EXPECT_EQ(std::memcmp(&got, &expected[g], sizeof got), 0) << g;
+  }
+  EXPECT_FALSE(summary.contains("distribution"));
+}
+
+// A synthetic executor replaces exec::Execute: its result, checksums, distribution object and note
+// are what the summary and the outcome carry.
+TEST(SimpleRun, ASyntheticExecutorRunsTheStepsAndItsDistributionIsRecorded) {
+  const std::string folder = FreshTestFolder();
+  const RunnableModel model = RunnableModel::Compile(TinyScenario(2, 8, 6, 3), folder + "/t.yaml");
+  SimpleRunOptions options;
+  options.write_files = false;
+  options.configuration = SimpleConfiguration(model);
+  int called = 0;
+  options.synthetic_executor = [&](exec::Workload& w, const exec::ExecutionOptions& o) {
+    ++called;
+    SyntheticExecution e;
+    e.result = exec::Execute(w, o);
+    e.checksums = {0.25, 0.5, 0.75};
+    e.distribution_json = R"({"form": "levels", "ranks": 4})";
+    e.note = "spread over 4 ranks";
+    return e;
+  };
+  const SimpleRunOutcome outcome = RunSimple(model, options);
+  ASSERT_TRUE(outcome.ok());
+  EXPECT_EQ(called, 1);
+  EXPECT_EQ(outcome.steps_completed, 3);
+  EXPECT_EQ(outcome.note, "spread over 4 ranks");
+  const auto summary = nlohmann::json::parse(outcome.summary_json);
+  EXPECT_EQ(summary["distribution"]["ranks"], 4);
+  EXPECT_EQ(summary["groups"][2]["checksum"], 0.75);
 }
 
 TEST(SimpleRun, AMechanismWritesOneTrajectoryRowPerStepAndTheStart) {
