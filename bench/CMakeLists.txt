@@ -15,6 +15,12 @@ endif()
 # A design study over 1 and 2 threads, and one variant alone (docs/design-studies.md).
 gesim_add_benchmark(design_study_benchmark SOURCES design_study_benchmark.cc
                     DEPS gesim::run gesim::mechanisms gesim::model)
+# One time step of distributed levels against group size, under `mpirun -n K`
+# (docs/scaling.md, "Distributed levels"); only where gesim was built with MPI.
+if(TARGET gesim_distributed)
+  gesim_add_benchmark(distributed_levels_benchmark SOURCES distributed_levels_benchmark.cc
+                      DEPS gesim::distributed gesim::exec nlohmann_json::nlohmann_json)
+endif()
 # One frame of the studio's mechanism view with 10 000 points and links (QPainter into an
 # offscreen QImage); only when the studio is built (Qt 6).
 if(TARGET gesim_studio_widgets)
@@ -26,10 +32,3 @@ endif()
 # platform (docs/performance.md, "The auto backend").
 gesim_add_benchmark(backend_choice_benchmark SOURCES backend_choice_benchmark.cc
                     DEPS gesim::exec gesim::mechanisms gesim::kinematics gesim::linalg)
-
-# One time step of distributed levels against group size, under `mpirun -n K`
-# (docs/scaling.md, "Distributed levels"); only where gesim was built with MPI.
-if(TARGET gesim_distributed)
-  gesim_add_benchmark(distributed_levels_benchmark SOURCES distributed_levels_benchmark.cc
-                      DEPS gesim::distributed gesim::exec nlohmann_json::nlohmann_json)
-endif()

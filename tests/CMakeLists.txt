@@ -56,17 +56,6 @@ add_dependencies(cli_sweep_test gesim)
 # The study's fixture model (gesim/run/study_testing.h, a header: nothing of the library is linked).
 target_include_directories(cli_sweep_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
-# gesim sweep under `mpirun -n 3 --oversubscribe` (docs/scaling.md): label mpi; skipped with the
-# reason where mpirun is absent. Only where gesim was built with MPI (gesim/distributed).
-if(TARGET gesim_distributed)
-  gesim_add_test(cli_mpi_test SOURCES cli_mpi_test.cc LABELS mpi
-                 ENVIRONMENT ${GESIM_MPI_TEST_ENVIRONMENT})
-  target_compile_definitions(cli_mpi_test PRIVATE GESIM_CLI="$<TARGET_FILE:gesim>"
-                             GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli_mpi_test_tmp")
-  add_dependencies(cli_mpi_test gesim)
-  target_include_directories(cli_mpi_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
-endif()
-
 # gesim run --distribute levels under `mpirun -n 3 --oversubscribe` (docs/scaling.md): label
 # mpi; skipped with the reason where mpirun is absent.
 if(TARGET gesim_distributed)
@@ -77,4 +66,15 @@ if(TARGET gesim_distributed)
                              GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli_mpi_levels_test_tmp")
   add_dependencies(cli_mpi_levels_test gesim)
   target_include_directories(cli_mpi_levels_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+endif()
+
+# gesim sweep under `mpirun -n 3 --oversubscribe` (docs/scaling.md): label mpi; skipped with the
+# reason where mpirun is absent. Only where gesim was built with MPI (gesim/distributed).
+if(TARGET gesim_distributed)
+  gesim_add_test(cli_mpi_test SOURCES cli_mpi_test.cc LABELS mpi
+                 ENVIRONMENT ${GESIM_MPI_TEST_ENVIRONMENT})
+  target_compile_definitions(cli_mpi_test PRIVATE GESIM_CLI="$<TARGET_FILE:gesim>"
+                             GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli_mpi_test_tmp")
+  add_dependencies(cli_mpi_test gesim)
+  target_include_directories(cli_mpi_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 endif()

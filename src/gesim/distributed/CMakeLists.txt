@@ -1,11 +1,12 @@
-# Design studies (and, later, sweeps) over the ranks of an MPI job (docs/scaling.md). Configured
+# Design studies and a synthetic scenario's levels (and, later, sweeps) over the ranks of an MPI
+# job (docs/scaling.md). Configured
 # only where find_package(MPI) found MPI for C++ (the top CMakeLists.txt); MPI stays private
 # to the .cc files: no header here includes mpi.h.
 gesim_add_library(distributed
                   SOURCES mpi_launch.cc mpi_session.cc study_row_message.cc distributed_study.cc
                           level_assignment.cc level_cost_model.cc interconnect.cc
                           distributed_levels.cc
-                  DEPS gesim::run gesim::output gesim::core
+                  DEPS gesim::run gesim::exec gesim::output gesim::core
                   PRIVATE_DEPS MPI::MPI_CXX nlohmann_json::nlohmann_json ${OpenMP_CXX_LIBRARIES})
 # The step loop of distributed levels opens an OpenMP team per rank (plain library paths, as
 # exec does, so the installed export needs no find_dependency(OpenMP)).
