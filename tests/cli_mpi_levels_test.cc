@@ -1,7 +1,8 @@
 // gesim run --distribute levels under mpirun (docs/scaling.md, "Distributed levels"): a synthetic
 // scenario's groups spread over 3 ranks give the one-process run's checksums bit for bit (forced,
-// with a written DAG of three levels too); a tiny scenario does not pay and says so; a mechanism
-// is refused. Skipped with the reason when mpirun is absent (label mpi).
+// with a written DAG of three levels too); a tiny scenario does not pay and says so; a SIGTERM
+// stops every rank after the same step; a mechanism is refused. Skipped with the reason when mpirun
+// is absent (label mpi).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -159,6 +160,30 @@ TEST_F(CliMpiLevelsTest, ATinyScenarioDoesNotPayAndRunsOnRankZero) {
   EXPECT_EQ(d["distributed"], false);
   EXPECT_LT(d["predicted"]["gain"].get<double>(), 1.1);
   ExpectSameRun("serial", "ranks");
+}
+
+// A SIGTERM to mpirun reaches every rank; the step's all-reduce makes them stop after the same
+// step, and rank 0 records the interrupted run (exit 1, status "stopped").
+TEST_F(CliMpiLevelsTest, ATerminatedRunStopsEveryRankAfterTheSameStep) {
+  ASSERT_EQ(Gesim({"new", "scenario", "--numSG", "4", "--dimT", "60", "--dimSG", "60", "--tEnd",
+                   "100", "-o", "long.yaml"})
+                .rc,
+            0);
+  const std::string script =
+      "cd " + Quote(dir_.string()) + " && (timeout -s KILL 120 mpirun -n 3 --oversubscribe " +
+      "--allow-run-as-root " + Quote(GESIM_CLI) +
+      " run long.yaml --out long --distribute levels-always --progress jsonl 2>err.txt "
+      "</dev/null & pid=$!; "
+      "for i in $(seq 1200); do grep -q progress err.txt 2>/dev/null && break; sleep 0.05; "
+      "done; sleep 0.5; kill -TERM $pid; wait $pid; echo $? >rc.txt)";
+  ASSERT_EQ(std::system(script.c_str()), 0);
+  const std::string err = Slurp(Path("err.txt"));
+  EXPECT_EQ(Slurp(Path("rc.txt")), "1\n") << err;
+  EXPECT_NE(err.find("interrupted after"), std::string::npos) << err;
+  const nlohmann::json summary = Summary("long");
+  EXPECT_EQ(summary["status"], "stopped");
+  EXPECT_GT(summary["steps_completed"].get<int>(), 0);
+  EXPECT_LT(summary["steps_completed"].get<int>(), 100000);
 }
 
 TEST_F(CliMpiLevelsTest, AMechanismIsRefusedOnce) {
