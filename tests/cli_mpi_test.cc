@@ -174,8 +174,9 @@ TEST_F(CliMpiTest, CommandsNotSpreadOverRanksAreRefusedOnce) {
   for (const std::string mode : {"simple", "autotuning"}) {
     const CliResult r = Mpirun(2, {"run", "crank.yaml", "--mode", mode, "--out", "run"});
     EXPECT_EQ(r.rc, 2) << r.err;
-    EXPECT_NE(r.err.find("under mpirun only 'gesim sweep' and 'gesim run --mode normal|training' "
-                         "run over the ranks; run 'gesim run' in " +
+    EXPECT_NE(r.err.find("under mpirun only 'gesim sweep', 'gesim run --mode normal|training' "
+                         "and 'gesim run --distribute levels' run over the ranks; run 'gesim "
+                         "run' in " +
                          mode + " mode without mpirun"),
               std::string::npos)
         << r.err;

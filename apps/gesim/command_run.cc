@@ -28,6 +28,7 @@
 #include "run_modes.h"
 #include "usage_error.h"
 #ifdef GESIM_HAVE_MPI
+#include "gesim/distributed/distributed_levels.h"
 #include "gesim/distributed/mpi_session.h"
 #endif
 
@@ -117,6 +118,11 @@ int RunOnThisRank(const Arguments& arguments, MpiSession* mpi, bool* agreed) {
       .Option("db", 0, "FILE",
               "results database (default: the config's database, else gesim.db beside the "
               "model file; simple mode stores only when one is given)")
+      .Option("distribute", 0, "levels|levels-always",
+              "simple mode, a synthetic scenario, under mpirun: each level's groups spread over "
+              "the ranks when the predicted gain pays (levels; else rank 0 runs it alone and "
+              "says why) or always (levels-always); without mpirun or on one rank the run is "
+              "as without this option (docs/scaling.md)")
       .Flag("allow-foreign", 0,
             "autotuning: use training samples of other machines when this one has none")
       .Flag("allow-oversubscription", 0, "let E x I exceed the logical cores")
@@ -162,6 +168,11 @@ int RunOnThisRank(const Arguments& arguments, MpiSession* mpi, bool* agreed) {
       !exec::ParseGpuInterface(args.Value("gpu-interface"), &interface)) {
     throw UsageError("gesim run: --gpu-interface must be device or host-solve, not '" +
                      args.Value("gpu-interface") + "'");
+  }
+  const std::string distribute = args.Value("distribute");
+  if (args.Has("distribute") && distribute != "levels" && distribute != "levels-always") {
+    throw UsageError("gesim run: --distribute takes levels or levels-always, not '" + distribute +
+                     "'");
   }
   const std::string file = args.positional.front();
 
@@ -220,12 +231,14 @@ int RunOnThisRank(const Arguments& arguments, MpiSession* mpi, bool* agreed) {
   } catch (const ArgumentError& e) {
     throw UsageError(std::string("gesim run: ") + e.what());  // an unknown mode in the config
   }
-  // Under mpirun only the sweeps are spread over the ranks (run_sweeps.cc); any other mode would
-  // run whole on every rank into the same files.
-  if (mpi != nullptr && plan.mode != run::Mode::kNormal && plan.mode != run::Mode::kTraining) {
+  // Under mpirun only the sweeps (run_sweeps.cc) and a synthetic scenario's levels
+  // (--distribute) are spread over the ranks; any other mode would run whole on every rank into
+  // the same files.
+  if (mpi != nullptr && plan.mode != run::Mode::kNormal && plan.mode != run::Mode::kTraining &&
+      !(plan.mode == run::Mode::kSimple && !distribute.empty())) {
     throw UsageError(
-        "under mpirun only 'gesim sweep' and 'gesim run --mode normal|training' run over the "
-        "ranks; run 'gesim run' in " +
+        "under mpirun only 'gesim sweep', 'gesim run --mode normal|training' and 'gesim run "
+        "--distribute levels' run over the ranks; run 'gesim run' in " +
         std::string(run::ModeName(plan.mode)) + " mode without mpirun (docs/scaling.md)");
   }
   if (args.Has("passes")) {
@@ -251,19 +264,41 @@ int RunOnThisRank(const Arguments& arguments, MpiSession* mpi, bool* agreed) {
   }
   prepared.check_seconds = check_seconds;
   prepared.compile_seconds = compile_seconds;
+  if (!distribute.empty() && plan.mode != run::Mode::kSimple) {
+    throw UsageError("gesim run: --distribute levels is for --mode simple");
+  }
+  if (!distribute.empty() && !runnable.synthetic()) {
+    throw UsageError("gesim run: --distribute levels is for synthetic scenarios; " + file +
+                     " is a mechanism");
+  }
   *agreed = true;
+  run::SyntheticExecutor executor;
 #ifdef GESIM_HAVE_MPI
   if (mpi != nullptr) {
-    // Set up here; the sweep starts only if every rank set it up (CommandRun).
+    // Set up here; the run starts only if every rank set it up (CommandRun).
     if (mpi->MinOverRanks(mpi->size()) < mpi->size()) {
       mpi->MarkPeersReleased();
       return mpi->MaxOverRanks(kExitOk);
+    }
+    if (!distribute.empty()) {
+      executor = distributed::DistributedLevelsExecutor(
+          *mpi, distribute == "levels-always" ? distributed::LevelsPolicy::kAlways
+                                              : distributed::LevelsPolicy::kWhenItPays);
+      if (mpi->rank() != 0) {
+        // Rank 0 alone writes the results folder, stores and reports.
+        prepared.plan.choices.write_files = false;
+        prepared.plan.database.clear();
+        run::RunObserver observer;
+        observer.cancel = &InterruptFlag();
+        observer.synthetic_executor = executor;
+        return run::ExecuteRun(runnable, prepared, observer).ok ? kExitOk : kExitFailure;
+      }
     }
   }
 #endif
   switch (plan.mode) {
     case run::Mode::kSimple:
-      return RunSimple(runnable, prepared, style);
+      return RunSimple(runnable, prepared, style, executor);
     case run::Mode::kNormal:
       return RunNormal(runnable, prepared, style);
     case run::Mode::kTraining:

@@ -15,6 +15,7 @@
 #include "gesim/core/version.h"
 #include "usage_error.h"
 #ifdef GESIM_HAVE_MPI
+#include <algorithm>
 #include <optional>
 
 #include "gesim/distributed/mpi_session.h"
@@ -144,14 +145,15 @@ int main(int argc, char** argv) {
 #endif
   const std::vector<std::string> args(argv + 1, argv + argc);
 #ifdef GESIM_HAVE_MPI
-  // Only design studies and the normal and training sweeps are spread over ranks; any other
-  // command would run whole on every rank, each writing the same files. `gesim run` checks its
-  // mode itself (command_run.cc).
+  // Only design studies, the normal and training sweeps and a synthetic scenario's levels are
+  // spread over ranks; any other command would run whole on every rank, each writing the same
+  // files. `gesim run` checks its mode and --distribute itself (command_run.cc).
   if (mpi->distributed() && (args.empty() || (args.front() != "sweep" && args.front() != "run"))) {
     if (mpi->rank() == 0) {
       std::fprintf(stderr,
                    "gesim: usage error: under mpirun only 'gesim sweep' and 'gesim run --mode "
-                   "normal|training' run over the ranks; run 'gesim %s' without mpirun "
+                   "normal|training' (or 'gesim run --distribute levels' of a synthetic "
+                   "scenario) run over the ranks; run 'gesim %s' without mpirun "
                    "(docs/scaling.md)\n",
                    args.empty() ? "" : args.front().c_str());
     }
