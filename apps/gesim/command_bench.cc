@@ -1,4 +1,5 @@
-// gesim bench model FILE: times the time-step loop alone (no recording, no files).
+// gesim bench model FILE: times the time-step loop `gesim run` executes (the executor over the
+// simple run's workload, with its statistics, routine timing and trajectory rows; no files).
 // gesim bench solvers: the best-library map of this machine (issue #3); the measuring is in
 // gesim/bench/solver_benchmark.h, this file parses and formats.
 #include <algorithm>
@@ -18,12 +19,16 @@
 #include "gesim/core/text.h"
 #include "gesim/core/version.h"
 #include "gesim/exec/backend_choice.h"
+#include "gesim/exec/executor.h"
 #include "gesim/kinematics/simulation.h"
 #include "gesim/kinematics/system.h"
 #include "gesim/linalg/auto_solver.h"
 #include "gesim/linalg/backend_registry.h"
 #include "gesim/output/machine_json.h"
+#include "gesim/output/run_statistics.h"
 #include "gesim/output/run_summary.h"
+#include "gesim/output/trajectory_recorder.h"
+#include "gesim/run/recorded_mechanism.h"
 #include "gesim/tuning/table.h"
 #include "model_input.h"
 #include "usage_error.h"
@@ -49,25 +54,69 @@ double Median(std::vector<double> v) {
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// One pass: assemble at t = 0 (untimed), then `steps` timed steps. Returns the seconds.
-double Pass(const kinematics::System& system, kinematics::Simulation& sim, int steps,
-            const std::string& file) {
-  const kinematics::StepStatus initial = sim.Initialise();
-  if (!initial.ok()) {
-    throw NumericalError(file + ": " + initial.Describe(system) +
-                         "; bench needs a model that runs cleanly ('gesim run' shows more)");
+// Rows of the reused trajectory buffer: `gesim run` records a row per step, so bench does too;
+// a buffer that is refilled stays in the caches as a streamed trajectory's write buffer does.
+constexpr int kBufferedRows = 256;
+
+// The loop `gesim run` executes, without its files: the executor over the simple run's workload
+// (RecordedMechanism), per step the run's statistics and a trajectory row (into a buffer that is
+// cleared when full), the routines timed as the run times them.
+class RunLoop {
+ public:
+  RunLoop(const kinematics::System& system, const exec::Configuration& configuration)
+      : system_(system),
+        workload_(system, /*stop_on_failure=*/true),
+        recorder_(system, kBufferedRows - 1),
+        statistics_(system) {
+    options_.configuration = configuration;
+    workload_.after_initialise = [this](const kinematics::StepStatus& status) {
+      statistics_.Observe(workload_.simulation(), status);
+      Record();
+    };
+    options_.after_step = [this](int) {
+      statistics_.Observe(workload_.simulation(), workload_.step_status());
+      Record();
+    };
   }
-  const SteadyClock::time_point start = SteadyClock::now();
-  for (int k = 0; k < steps; ++k) {
-    const kinematics::StepStatus status = sim.Step();
-    if (!status.ok()) {
-      throw NumericalError(file + ": " + status.Describe(system) +
-                           "; bench needs a model that runs cleanly (fewer --steps, or see "
-                           "'gesim run')");
+
+  // One pass: assemble at t = 0 (untimed), then `steps` timed steps. Returns the seconds of the
+  // step loop (what `gesim run` reports as timings.loop_s).
+  double Pass(int steps, const std::string& file) {
+    statistics_ = output::RunStatistics(system_);
+    options_.steps = steps;
+    last_ = exec::Execute(workload_, options_);
+    if (!last_.ok) {
+      const kinematics::StepStatus status = workload_.stop_status();
+      throw NumericalError(file + ": " + status.Describe(system_) +
+                           (last_.steps == 0 && status.step == 0
+                                ? "; bench needs a model that runs cleanly ('gesim run' shows more)"
+                                : "; bench needs a model that runs cleanly (fewer --steps, or see "
+                                  "'gesim run')"));
     }
+    return last_.wall_seconds;
   }
-  return SecondsSince(start);
-}
+
+  int step_count() const { return workload_.step_count(); }
+  const kinematics::Simulation& simulation() const { return workload_.simulation(); }
+  long rows_recorded() const { return rows_; }
+  int columns() const { return recorder_.columns(); }
+  int routine_sample_interval() const { return last_.routine_sample_interval; }
+
+ private:
+  void Record() {
+    if (recorder_.rows() == recorder_.capacity()) recorder_.Clear();
+    recorder_.Record(workload_.simulation());
+    ++rows_;
+  }
+
+  const kinematics::System& system_;
+  run::RecordedMechanism workload_;
+  output::TrajectoryRecorder recorder_;
+  output::RunStatistics statistics_;
+  exec::ExecutionOptions options_;
+  exec::ExecutionResult last_;
+  long rows_ = 0;
+};
 
 // One printf-formatted number or short line (the tables' cells keep printf's formats).
 std::string Printf(const char* format, auto... values) {
@@ -103,8 +152,11 @@ struct ModelBench {
   double min = 0.0;
   double max = 0.0;
   double steps_per_second = 0.0;
-  std::string backend;  // the --backend spec
-  std::string chosen;   // exec::AutoChoiceText: what the auto backend chose ("" when not asked)
+  std::string backend;     // the --backend spec
+  std::string chosen;      // exec::AutoChoiceText: what the auto backend chose ("" when not asked)
+  long rows_recorded = 0;  // trajectory rows of every pass, the warm-up's included
+  int columns = 0;         // per row
+  int routine_sample_interval = 1;
 };
 
 std::string ModelBenchCsv(const ModelBench& b, const MachineInfo& machine) {
@@ -133,9 +185,14 @@ std::string ModelBenchMarkdown(const ModelBench& b, const MachineInfo& machine) 
              : b.backend == "auto" ? b.chosen
                                    : b.backend + " (" + b.chosen + ")",
              "1 x 1"}};
-  return tuning::FormatMarkdownTable(t) + "\nmachine: " + machine.cpu_model + ", " +
-         std::to_string(machine.logical_cores) + " logical cores, " + machine.os + "; gesim " +
-         kVersion + " (" + BuildDescription() + ")\n";
+  return tuning::FormatMarkdownTable(t) +
+         Printf(
+             "\nloop: as 'gesim run' executes it (statistics, routines timed every %d steps, "
+             "a trajectory row of %d columns per step into a reused buffer; no files)\n",
+             b.routine_sample_interval, b.columns) +
+         "machine: " + machine.cpu_model + ", " + std::to_string(machine.logical_cores) +
+         " logical cores, " + machine.os + "; gesim " + kVersion + " (" + BuildDescription() +
+         ")\n";
 }
 
 nlohmann::ordered_json ModelBenchJson(const ModelBench& b, const kinematics::System& system,
@@ -174,6 +231,13 @@ nlohmann::ordered_json ModelBenchJson(const ModelBench& b, const kinematics::Sys
             {"explicit_threads", 1},
             {"implicit_threads", 1},
             {"backends", backends}}},
+          {"loop",
+           {{"as", "gesim run"},
+            {"statistics", true},
+            {"routine_sample_interval", b.routine_sample_interval},
+            {"recording", true},
+            {"rows_recorded", b.rows_recorded},
+            {"columns", b.columns}}},
           {"machine", output::MachineJson(machine)},
           {"gesim", {{"version", kVersion}, {"build", BuildDescription()}}}};
 }
@@ -181,11 +245,13 @@ nlohmann::ordered_json ModelBenchJson(const ModelBench& b, const kinematics::Sys
 int BenchModel(const Arguments& arguments) {
   ArgParser parser(
       "gesim bench model", "FILE [--steps N] [--repeat R] [--format md|json|csv]",
-      "Times the time-step loop alone (positions, velocities, accelerations; no recording and "
-      "no file output): assembles at t = 0, then runs N steps, in passes repeated until each "
-      "of the R repeats has run for at least MIN_TIME / R seconds. Reports microseconds per "
-      "step and steps per second (median of the repeats, with min and max), the configuration "
-      "and the machine. Data on stdout.");
+      "Times the time-step loop that 'gesim run' executes (positions, velocities, "
+      "accelerations, one thread; per step the run's statistics, its routine timing and a "
+      "trajectory row, recorded into a reused buffer instead of a file): assembles at t = 0, "
+      "then runs N steps, in passes repeated until each of the R repeats has run for at least "
+      "MIN_TIME / R seconds. Reports microseconds per step and steps per second (median of the "
+      "repeats, with min and max; what 'gesim run' reports as timings.loop_s per step), the "
+      "configuration and the machine. Data on stdout.");
   parser.Option("steps", 0, "N", "steps per pass (default: the model's tEnd / tIncr)")
       .Option("repeat", 0, "R", "repeats to take the median of (default 5)")
       .Option("min-time", 0, "SECONDS",
@@ -233,16 +299,18 @@ int BenchModel(const Arguments& arguments) {
   const exec::BackendChoice choice = exec::BackendChoice::Parse(backend_texts);
   choice.Validate(system);
   const std::vector<std::string> group_backends = choice.Assign(system);
-  kinematics::Simulation sim(system, choice.Factory());
+  exec::Configuration configuration;  // 1 x 1, as the help says
+  configuration.backend = choice.ToString();
+  RunLoop loop(system, configuration);
   const int steps = args.Has("steps") ? ParseInt("--steps", args.Value("steps"), 1)
-                                      : std::max(1, sim.step_count());
+                                      : std::max(1, loop.step_count());
 
-  Pass(system, sim, steps, file);  // warm-up: caches, branch predictors, page faults
+  loop.Pass(steps, file);  // warm-up: caches, branch predictors, page faults
   std::vector<Repeat> results(static_cast<std::size_t>(repeats));
   const double target = min_time / repeats;
   for (auto& r : results) {
     do {
-      r.seconds += Pass(system, sim, steps, file);
+      r.seconds += loop.Pass(steps, file);
       r.steps += steps;
       ++r.passes;
     } while (r.seconds < target);
@@ -261,6 +329,10 @@ int BenchModel(const Arguments& arguments) {
   b.max = *std::max_element(us.begin(), us.end());
   b.steps_per_second = b.median > 0.0 ? 1e6 / b.median : 0.0;
   b.backend = choice.ToString();
+  b.rows_recorded = loop.rows_recorded();
+  b.columns = loop.columns();
+  b.routine_sample_interval = loop.routine_sample_interval();
+  const kinematics::Simulation& sim = loop.simulation();
   std::vector<std::string> ran;
   for (std::size_t g = 0; g < group_backends.size(); ++g) {
     ran.push_back(sim.solver(static_cast<int>(g)).name());

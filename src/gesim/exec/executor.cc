@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <climits>
+#include <cmath>
 #include <exception>
 #include <string>
 #include <vector>
@@ -29,8 +30,10 @@ constexpr std::size_t kLine = 128;
 
 // One group's timings, written only by the thread that solves the group.
 struct alignas(kLine) GroupSlot {
-  RoutineTimes times;
-  double wall = 0.0;
+  RoutineTimes times;  // of the timed solves only
+  double wall = 0.0;   // of the timed solves only
+  long solves = 0;     // SolveGroup calls (counted while routines are timed)
+  long timed = 0;      // of them timed
 };
 
 // One explicit thread's own results.
@@ -159,7 +162,7 @@ struct LoopState {
 // BeginStep, the DAG level by level (a barrier after each), then the master's EndStep, progress
 // and cancel check.
 void RunSteps(Workload& workload, const ExecutionOptions& options, const Schedule& schedule,
-              bool thread_control, int steps, LoopState& state) {
+              bool thread_control, int steps, int sample_interval, LoopState& state) {
   const int explicit_threads = options.configuration.explicit_threads;
   const int implicit_threads = options.configuration.implicit_threads;
   const int levels = schedule.levels();
@@ -202,7 +205,14 @@ void RunSteps(Workload& workload, const ExecutionOptions& options, const Schedul
     }
 #pragma omp barrier
     SteadyClock::time_point last_progress = state.loop_start;
+    // A team of one needs no barriers (each costs a call into the OpenMP runtime per level).
+    const bool barriers = team > 1;
+    // Steps 1, 1 + N, 1 + 2N, ... are timed (the same on every thread: `step` is each thread's
+    // own counter, all in step).
+    int until_timed = 0;
     for (int step = 1; stop == 0; ++step) {
+      const bool timed_step = timed && until_timed == 0;
+      if (timed) until_timed = until_timed == 0 ? sample_interval - 1 : until_timed - 1;
       for (int level = 0; level < levels; ++level) {
         // A team smaller than asked for takes the missing threads' groups too.
         for (int slot = t; slot < explicit_threads; slot += team) {
@@ -211,9 +221,15 @@ void RunSteps(Workload& workload, const ExecutionOptions& options, const Schedul
             try {
               if (timed) {
                 GroupSlot& gs = state.group_slots[static_cast<std::size_t>(g)];
-                const SteadyClock::time_point start = SteadyClock::now();
-                ok = workload.SolveGroup(g, &gs.times);
-                gs.wall += SecondsSince(start);
+                ++gs.solves;
+                if (timed_step) {
+                  ++gs.timed;
+                  const SteadyClock::time_point start = SteadyClock::now();
+                  ok = workload.SolveGroup(g, &gs.times);
+                  gs.wall += SecondsSince(start);
+                } else {
+                  ok = workload.SolveGroup(g, nullptr);
+                }
               } else {
                 ok = workload.SolveGroup(g, nullptr);
               }
@@ -223,7 +239,9 @@ void RunSteps(Workload& workload, const ExecutionOptions& options, const Schedul
             if (!ok) failed_level.store(level, std::memory_order_relaxed);
           }
         }
+        if (barriers) {
 #pragma omp barrier
+        }
         if (failed_level.load(std::memory_order_relaxed) <= level) break;
       }
       if (t == 0) {
@@ -259,9 +277,24 @@ void RunSteps(Workload& workload, const ExecutionOptions& options, const Schedul
         }
         if (stop != 0) state.loop_end = SteadyClock::now();
       }
+      if (barriers) {
 #pragma omp barrier
+      }
     }
   }
+}
+
+// A group's routine totals over all its solves, from those of its timed solves.
+RoutineTimes ScaledTimes(const GroupSlot& slot) {
+  RoutineTimes out = slot.times;
+  if (slot.timed == 0 || slot.timed == slot.solves) return out;
+  const double scale = static_cast<double>(slot.solves) / static_cast<double>(slot.timed);
+  for (int r = 0; r < kRoutineCount; ++r) {
+    const auto i = static_cast<std::size_t>(r);
+    out.seconds[i] *= scale;
+    out.calls[i] = std::lround(static_cast<double>(out.calls[i]) * scale);
+  }
+  return out;
 }
 
 // Rethrows what a thread threw, then copies the loop's outcome into `result`.
@@ -290,8 +323,11 @@ void CollectResult(Workload& workload, const LoopState& state, bool thread_contr
     result.failure = workload.FailureMessage();
   }
   for (std::size_t g = 0; g < state.group_slots.size(); ++g) {
-    result.group_times[g] = state.group_slots[g].times;
-    result.group_wall_seconds[g] = state.group_slots[g].wall;
+    result.group_times[g] = ScaledTimes(state.group_slots[g]);
+    const GroupSlot& slot = state.group_slots[g];
+    result.group_wall_seconds[g] = slot.timed > 0 ? slot.wall * static_cast<double>(slot.solves) /
+                                                        static_cast<double>(slot.timed)
+                                                  : 0.0;
   }
 }
 
@@ -328,8 +364,12 @@ ExecutionResult Execute(Workload& workload, const ExecutionOptions& options) {
   }
 
   const int steps = options.steps < 0 ? workload.step_count() : options.steps;
+  result.routine_sample_interval =
+      std::max(1, options.routine_sample_interval > 0 ? options.routine_sample_interval
+                                                      : workload.routine_sample_interval());
   LoopState state(groups.size(), config.explicit_threads);
-  RunSteps(workload, options, schedule, backends.thread_control, steps, state);
+  RunSteps(workload, options, schedule, backends.thread_control, steps,
+           result.routine_sample_interval, state);
   CollectResult(workload, state, backends.thread_control, config.implicit_threads, result);
   return result;
 }

@@ -23,7 +23,12 @@ struct ExecutionOptions {
   Configuration configuration;
   bool allow_oversubscription = false;  // E * I above the logical cores (refused otherwise)
   bool time_routines = true;            // per-group, per-routine timings
-  int steps = -1;                       // -1: the workload's step_count()
+  // With time_routines: the routines are timed on steps 1, 1 + N, 1 + 2N, ... and each group's
+  // totals (seconds, calls, wall) scaled by its solves over its timed solves, so the clock reads
+  // cost 1/N of what they would. Exact for the calls when every step makes the same calls, an
+  // estimate otherwise. 0: the workload's routine_sample_interval(); 1: every step.
+  int routine_sample_interval = 0;
+  int steps = -1;  // -1: the workload's step_count()
   // Called on the calling thread between steps, at most every `progress_interval` seconds.
   std::function<void(int step, int steps)> progress;
   double progress_interval = 0.1;
@@ -50,8 +55,9 @@ struct ExecutionResult {
   // Initialise has calibrated it), else as `backends`.
   std::vector<std::string> chosen_backends;
   std::vector<int> devices;                // per group: its GPU, or -1 on the CPU
-  std::vector<RoutineTimes> group_times;   // per group, summed over the steps
-  std::vector<double> group_wall_seconds;  // per group: its SolveGroup calls, summed
+  std::vector<RoutineTimes> group_times;   // per group, summed over the steps (scaled, above)
+  std::vector<double> group_wall_seconds;  // per group: its SolveGroup calls, summed (scaled)
+  int routine_sample_interval = 1;         // what the routines were timed with
 };
 
 // Resolves the configuration's backends for the workload's groups, Prepares the workload,

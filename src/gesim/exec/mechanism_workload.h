@@ -42,6 +42,9 @@ class MechanismWorkload final : public Workload {
   // reported by EndStep, after the whole step is solved.
   bool SolveGroup(int group, RoutineTimes* times) override;
   bool EndStep() override;
+  // A mechanism's groups are tiny (a Stewart leg's routines take well under a microsecond):
+  // timed on every 32nd step, the clock reads cost about 1 % of the step.
+  int routine_sample_interval() const override { return 32; }
   std::string FailureMessage() const override;
   // Positions, then velocities, then accelerations of every coordinate (fixed ones included).
   std::vector<double> State() const override;

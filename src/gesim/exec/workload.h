@@ -57,6 +57,12 @@ class Workload {
   // After every group of the step is solved; serial (branch checks, recorders).
   virtual bool EndStep() { return true; }
 
+  // Every how many steps the executor times the basic routines (and scales the totals to all
+  // steps) unless ExecutionOptions says: 1, every step, for groups whose routines take long
+  // enough that two clock reads around each are nothing; more for tiny groups (a mechanism's),
+  // where the clock reads would cost as much as the routines.
+  virtual int routine_sample_interval() const { return 1; }
+
   // After Initialise: the backend each group's solver runs on (the auto backend's choice where
   // it was asked for), one per group; empty when the workload cannot say.
   virtual std::vector<std::string> ChosenBackends() const { return {}; }

@@ -32,6 +32,7 @@ class RecordedMechanism final : public exec::Workload {
   void BeginStep() override { inner_.BeginStep(); }
   bool SolveGroup(int group, RoutineTimes* times) override;
   bool EndStep() override;
+  int routine_sample_interval() const override { return inner_.routine_sample_interval(); }
   std::string FailureMessage() const override;
   std::vector<double> State() const override { return inner_.State(); }
   std::vector<std::string> ChosenBackends() const override { return inner_.ChosenBackends(); }
