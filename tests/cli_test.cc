@@ -542,6 +542,19 @@ TEST_F(CliTest, BenchBackendsVersionHelp) {
   for (const auto& rep : bench["repeats"]) EXPECT_EQ(rep["steps"].get<int>() % 10, 0);
   EXPECT_EQ(bench["configuration"]["implicit_threads"], 1);
   EXPECT_TRUE(bench["machine"].contains("cpu"));
+  // The loop `gesim run` executes, recording included: a row per step and one at t = 0 in every
+  // pass (the warm-up's too), as wide as the trajectory `gesim run` writes.
+  const json& loop = bench["loop"];
+  EXPECT_EQ(loop["as"], "gesim run");
+  EXPECT_TRUE(loop["recording"].get<bool>());
+  EXPECT_TRUE(loop["statistics"].get<bool>());
+  long passes = 1;
+  for (const auto& rep : bench["repeats"]) passes += rep["passes"].get<long>();
+  EXPECT_EQ(loop["rows_recorded"].get<long>(), passes * (10 + 1));
+  ASSERT_EQ(Gesim({"run", "circle.yaml", "--out", "circle", "--progress", "none"}).rc, 0);
+  EXPECT_EQ(loop["columns"].get<std::size_t>(),
+            ReadCsv(Path("circle/trajectory.csv")).names.size());
+  EXPECT_EQ(loop["routine_sample_interval"], 1);  // 10 steps: every step timed
 
   r = Gesim({"bench", "model", "circle.yaml", "--steps", "10", "--min-time", "0.01"});
   ASSERT_EQ(r.rc, 0) << r.err;

@@ -207,9 +207,9 @@ void RunSteps(Workload& workload, const ExecutionOptions& options, const Schedul
     SteadyClock::time_point last_progress = state.loop_start;
     // A team of one needs no barriers (each costs a call into the OpenMP runtime per level).
     const bool barriers = team > 1;
-    // Steps 1, 1 + N, 1 + 2N, ... are timed (the same on every thread: `step` is each thread's
-    // own counter, all in step).
-    int until_timed = 0;
+    // Steps N/2 + 1, N/2 + 1 + N, ... are timed, the same on every thread (each counts for
+    // itself, all in step); not the first, whose cold caches would speak for N steps.
+    int until_timed = sample_interval / 2;
     for (int step = 1; stop == 0; ++step) {
       const bool timed_step = timed && until_timed == 0;
       if (timed) until_timed = until_timed == 0 ? sample_interval - 1 : until_timed - 1;
@@ -364,9 +364,12 @@ ExecutionResult Execute(Workload& workload, const ExecutionOptions& options) {
   }
 
   const int steps = options.steps < 0 ? workload.step_count() : options.steps;
-  result.routine_sample_interval =
-      std::max(1, options.routine_sample_interval > 0 ? options.routine_sample_interval
-                                                      : workload.routine_sample_interval());
+  // At least kMinTimedSteps timed steps when the run has that many: a short run's estimate
+  // must not rest on one or two steps.
+  constexpr int kMinTimedSteps = 8;
+  const int asked = options.routine_sample_interval > 0 ? options.routine_sample_interval
+                                                        : workload.routine_sample_interval();
+  result.routine_sample_interval = std::max(1, std::min(asked, steps / kMinTimedSteps));
   LoopState state(groups.size(), config.explicit_threads);
   RunSteps(workload, options, schedule, backends.thread_control, steps,
            result.routine_sample_interval, state);

@@ -23,10 +23,12 @@ struct ExecutionOptions {
   Configuration configuration;
   bool allow_oversubscription = false;  // E * I above the logical cores (refused otherwise)
   bool time_routines = true;            // per-group, per-routine timings
-  // With time_routines: the routines are timed on steps 1, 1 + N, 1 + 2N, ... and each group's
-  // totals (seconds, calls, wall) scaled by its solves over its timed solves, so the clock reads
-  // cost 1/N of what they would. Exact for the calls when every step makes the same calls, an
-  // estimate otherwise. 0: the workload's routine_sample_interval(); 1: every step.
+  // With time_routines: the routines are timed on every N-th step (N/2 + 1, N/2 + 1 + N, ...)
+  // and each group's totals (seconds, calls, wall) scaled by its solves over its timed solves,
+  // so the clock reads cost 1/N of what they would. Exact for the calls when every step makes
+  // the same calls, an estimate otherwise. 0: the workload's routine_sample_interval(); 1: every
+  // step. N is lowered so that a run of at least 8 steps times at least 8
+  // (ExecutionResult::routine_sample_interval says what was used).
   int routine_sample_interval = 0;
   int steps = -1;  // -1: the workload's step_count()
   // Called on the calling thread between steps, at most every `progress_interval` seconds.

@@ -277,7 +277,11 @@ TEST(Executor, PerGroupTimingsAreRecordedAndFitTheWallTime) {
   const kinematics::System system = Stewart(0.04);
   for (int e = 1; e <= 2; ++e) {
     MechanismWorkload workload(system);
-    const ExecutionResult r = Execute(workload, Options(e, 1, "dense-small", -1));
+    // Every step timed: then the sums are measured, not estimated, and must fit the wall time.
+    ExecutionOptions every_step = Options(e, 1, "dense-small", -1);
+    every_step.routine_sample_interval = 1;
+    const ExecutionResult r = Execute(workload, every_step);
+    ASSERT_EQ(r.routine_sample_interval, 1);
     ASSERT_TRUE(r.ok);
     ASSERT_EQ(r.group_times.size(), 7u);
     ASSERT_EQ(r.group_wall_seconds.size(), 7u);
@@ -305,6 +309,76 @@ TEST(Executor, PerGroupTimingsAreRecordedAndFitTheWallTime) {
     EXPECT_EQ(r.group_times[g].total(), 0.0);
     EXPECT_EQ(r.group_wall_seconds[g], 0.0);
   }
+}
+
+// The routine calls of every step, counted with every step timed; the same run timed on every
+// N-th step must estimate them (calls are deterministic: the bounds below cannot fail by
+// timing noise).
+std::vector<RoutineTimes> TimesOf(const kinematics::System& system, int interval, int e,
+                                  int* used) {
+  MechanismWorkload workload(system);
+  ExecutionOptions o = Options(e, 1, "dense-small", -1);
+  o.routine_sample_interval = interval;
+  const ExecutionResult r = Execute(workload, o);
+  EXPECT_TRUE(r.ok) << r.failure;
+  *used = r.routine_sample_interval;
+  return r.group_times;
+}
+
+TEST(Executor, SampledRoutineTimesScaleToTheCallsOfEveryStep) {
+  // The Stewart platform makes the same calls every step (one Newton iteration per group): the
+  // scaled calls are exact. The n-four-bar chain's iterations vary from step to step (1.36 per
+  // group on average): the estimate is within 5 %.
+  model::Model chain = mechanisms::MakeMechanism("n-four-bar", {{"n", "6"}});
+  chain.settings.t_end = 0.5;  // 500 steps
+  const kinematics::System stewart = Stewart(0.5);
+  const kinematics::System chain_system = kinematics::System::Compile(chain);
+  for (const auto* system : {&stewart, &chain_system}) {
+    for (int e = 1; e <= 2; ++e) {
+      int used = 0;
+      const std::vector<RoutineTimes> exact = TimesOf(*system, 1, e, &used);
+      ASSERT_EQ(used, 1);
+      const std::vector<RoutineTimes> sampled = TimesOf(*system, 16, e, &used);
+      ASSERT_EQ(used, 16);
+      ASSERT_EQ(sampled.size(), exact.size());
+      for (std::size_t g = 0; g < exact.size(); ++g) {
+        for (int k = 0; k < kRoutineCount; ++k) {
+          const double want = static_cast<double>(exact[g].calls[k]);
+          const double got = static_cast<double>(sampled[g].calls[k]);
+          const std::string where = system->name() + " group " + std::to_string(g) + " " +
+                                    ToString(static_cast<Routine>(k));
+          if (system == &stewart) {
+            EXPECT_EQ(got, want) << where;
+          } else {
+            EXPECT_NEAR(got, want, 0.05 * want) << where;
+          }
+          // Time is measured where calls are (and only there).
+          EXPECT_EQ(sampled[g].seconds[k] > 0.0, got > 0.0) << where;
+        }
+      }
+    }
+  }
+}
+
+TEST(Executor, AShortRunIsTimedOnAtLeastEightSteps) {
+  // 40 steps: a mechanism asks for every 32nd step, which would time one; every 5th times 8.
+  const kinematics::System system = Stewart(0.04);
+  MechanismWorkload workload(system);
+  ASSERT_EQ(workload.routine_sample_interval(), 32);
+  const ExecutionResult r = Execute(workload, Options(1, 1, "dense-small", -1));
+  ASSERT_TRUE(r.ok) << r.failure;
+  EXPECT_EQ(r.routine_sample_interval, 5);
+  int used = 0;
+  const std::vector<RoutineTimes> exact = TimesOf(system, 1, 1, &used);
+  for (std::size_t g = 0; g < exact.size(); ++g) {
+    EXPECT_EQ(r.group_times[g].calls, exact[g].calls) << g;
+  }
+  // A run of 1000 steps gets what the workload asks for.
+  const kinematics::System long_run = Stewart(1.0);
+  MechanismWorkload long_workload(long_run);
+  ExecutionOptions o = Options(1, 1, "dense-small", -1);
+  o.steps = 300;
+  EXPECT_EQ(Execute(long_workload, o).routine_sample_interval, 32);
 }
 
 TEST(Executor, ANumericalFailureEndsTheRunWithTheWorkloadsMessage) {
