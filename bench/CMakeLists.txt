@@ -26,3 +26,8 @@ endif()
 # platform (docs/performance.md, "The auto backend").
 gesim_add_benchmark(backend_choice_benchmark SOURCES backend_choice_benchmark.cc
                     DEPS gesim::exec gesim::mechanisms gesim::kinematics gesim::linalg)
+
+# The executor's step loop against Simulation::Step(), routines untimed, timed every step and
+# sampled (docs/performance.md, "One loop").
+gesim_add_benchmark(run_loop_benchmark SOURCES run_loop_benchmark.cc
+                    DEPS gesim::exec gesim::mechanisms gesim::kinematics)
