@@ -70,10 +70,6 @@ void AddElementDialog::SetGroup(const QString& group) {
 void AddElementDialog::SetText(const QString& text) { text_->setPlainText(text); }
 
 bool AddElementDialog::SetEditing(const ElementRef& element) {
-  if (element.kind == ElementKind::kParameter || element.kind == ElementKind::kGroup ||
-      element.kind == ElementKind::kConnection) {
-    return false;
-  }
   const std::string text = model::edit::ElementItemText(model_, element);
   if (text.empty()) return false;
   SetKind(element.kind);

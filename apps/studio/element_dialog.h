@@ -28,7 +28,7 @@ class AddElementDialog : public QDialog {
   void SetText(const QString& text);
   // Turns the dialog into the Edit dialog of `element`: its kind and group fixed, its text as
   // the file writes it; OK replaces it in place (EditElementText). False when the model lacks it
-  // or it cannot be edited in place (parameters, groups, connections).
+  // (a group of the automatic decomposition is drawn but not written).
   bool SetEditing(const ElementRef& element);
   // Runs the action on the current entries; true when it was done (then result() holds it).
   bool TryAccept();

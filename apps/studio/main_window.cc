@@ -364,13 +364,14 @@ bool MainWindow::EditSelected(const std::function<bool(AddElementDialog*)>& answ
   const std::optional<ElementRef> element = group_tree_->SelectedElement();
   if (!element) {
     ShowError(
-        tr("Edit: select a point, vector, constraint, driver or output in the Groups tab "
-           "first"));
+        tr("Edit: select an element (a parameter, group, connection, point, constraint, ...) "
+           "in the Groups tab first"));
     return false;
   }
   AddElementDialog dialog(document_.model(), this);
   if (!dialog.SetEditing(*element)) {
-    ShowError(tr("Edit: %1 %2 cannot be edited in place; remove it and add it again")
+    ShowError(tr("Edit: the model has no %1 %2 (a group drawn but not written in the file is "
+                 "the default)")
                   .arg(QString::fromUtf8(ToString(element->kind)),
                        QString::fromStdString(element->name)));
     return false;

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <functional>
+#include <set>
 
+#include "gesim/core/diagnostic.h"
+#include "gesim/model/model_reader.h"
 #include "gesim/model/model_writer.h"
 
 namespace gesim::model::edit {
@@ -69,6 +72,80 @@ EditResult Replace(
                           "edit " + std::string(ToString(element.kind)) + " " + item.name);
 }
 
+// A parameter's new value changes every expression that names it, whose numbers the reader
+// computed: the edited model is written and read again so they follow (and an expression that
+// no longer evaluates, or a parameter that names a later one, refuses the edit).
+EditResult ReplaceParameter(const Model& m, const ElementRef& element, const Parameter& item) {
+  if (IndexOf(m.parameters, element.name) < 0) {
+    return EditResult::Refused(m,
+                               "cannot edit parameter '" + element.name + "': the model has none");
+  }
+  Model work = m;
+  if (item.name != element.name) {
+    EditResult renamed = RenameElement(m, element, item.name);
+    if (!renamed.ok()) return EditResult::Refused(m, renamed.error);
+    work = std::move(renamed.model);
+  }
+  Parameter& p = work.parameters[static_cast<std::size_t>(IndexOf(work.parameters, item.name))];
+  p.value = item.value;
+  // Only errors the edit brings count: the model may carry others while it is being built.
+  std::set<std::string> before;
+  for (const Diagnostic& d : ReadModelText(WriteModelText(m)).diagnostics) {
+    if (d.severity == Diagnostic::Severity::kError) before.insert(d.element + ": " + d.message);
+  }
+  const ReadResult read = ReadModelText(WriteModelText(work), "<edited model>");
+  for (const Diagnostic& d : read.diagnostics) {
+    if (d.severity != Diagnostic::Severity::kError) continue;
+    if (before.count(d.element + ": " + d.message) != 0) continue;
+    return EditResult::Refused(m, "cannot edit parameter '" + element.name + "': " +
+                                      (d.element.empty() ? "" : d.element + ": ") + d.message);
+  }
+  return EditResult::Done(read.model, "edit parameter " + item.name);
+}
+
+// A group's name, members (or a scenario group's size and sparsity) change; its place in the
+// list and its connections stay. The members follow the Add action's rules against the other
+// groups.
+EditResult ReplaceGroup(const Model& m, const ElementRef& element, const Group& item) {
+  if (IndexOf(m.groups, element.name) < 0) {
+    return EditResult::Refused(m, "cannot edit group '" + element.name + "': the model has none");
+  }
+  Model work = m;
+  if (item.name != element.name) {
+    EditResult renamed = RenameElement(m, element, item.name);
+    if (!renamed.ok()) return EditResult::Refused(m, renamed.error);
+    work = std::move(renamed.model);
+  }
+  const int index = IndexOf(work.groups, item.name);
+  work.groups.erase(work.groups.begin() + index);  // not RemoveElement: connections stay
+  EditResult added = AddGroup(work, item);
+  if (!added.ok()) return EditResult::Refused(m, added.error);
+  Model out = std::move(added.model);
+  MoveLastTo(&out.groups, index);
+  return EditResult::Done(std::move(out), "edit group " + item.name);
+}
+
+// A connection's ends change; its place in the list stays. The new one follows the Add
+// action's rules (both ends groups, no duplicate, no cycle) against the other connections.
+EditResult ReplaceConnection(const Model& m, const ElementRef& element, const Connection& item) {
+  const auto it = std::find_if(m.connections.begin(), m.connections.end(), [&](const auto& c) {
+    return ConnectionName(c.from, c.to) == element.name;
+  });
+  if (it == m.connections.end()) {
+    return EditResult::Refused(m,
+                               "cannot edit connection '" + element.name + "': the model has none");
+  }
+  const int index = static_cast<int>(it - m.connections.begin());
+  Model work = m;
+  work.connections.erase(work.connections.begin() + index);
+  EditResult added = AddConnection(work, item.from, item.to);
+  if (!added.ok()) return EditResult::Refused(m, added.error);
+  Model out = std::move(added.model);
+  MoveLastTo(&out.connections, index);
+  return EditResult::Done(std::move(out), "edit connection " + element.name + " to " +
+                                              ConnectionName(item.from, item.to));
+}
+
 // The one line `section` holds in `text` (the writer writes an item per line).
 std::string ItemLine(const std::string& text, const std::string& section) {
   const std::string head = "\n" + section + ":\n  - ";
@@ -114,11 +191,16 @@ EditResult ReplaceElement(const Model& m, const ElementRef& element, const Model
           m, element, replacement.outputs[0], &Model::outputs, false, false,
           [](const Model& w, const Output& o, const std::string&) { return AddOutput(w, o); });
     case ElementKind::kParameter:
+      if (!one(replacement.parameters.size())) return EditResult::Refused(m, not_one);
+      return ReplaceParameter(m, element, replacement.parameters[0]);
     case ElementKind::kGroup:
+      if (!one(replacement.groups.size())) return EditResult::Refused(m, not_one);
+      return ReplaceGroup(m, element, replacement.groups[0]);
     case ElementKind::kConnection:
-      break;
+      if (!one(replacement.connections.size())) return EditResult::Refused(m, not_one);
+      return ReplaceConnection(m, element, replacement.connections[0]);
   }
-  return EditResult::Refused(m, "cannot edit a " + what + " in place: remove it and add it again");
+  return EditResult::Refused(m, "cannot edit a " + what + " in place");
 }
 
 std::string ElementItemText(const Model& m, const ElementRef& element) {
