@@ -10,10 +10,13 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QImage>
+#include <QMenu>
 #include <QSlider>
 #include <QTabWidget>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <set>
 
 #include "animation_controller.h"
 #include "gesim/kinematics/simulation.h"
@@ -140,6 +143,101 @@ TEST(Animation, ATraceIsTheCouplerCurve) {
   panel.SetTraced("B", false);
   EXPECT_TRUE(panel.traced().empty());
   EXPECT_TRUE(panel.view()->traces().empty());
+}
+
+// How far `colour` is from the trace's colour (the largest channel difference).
+int TraceDistance(QColor colour) {
+  return std::max({std::abs(colour.red() - kTraceColour.red()),
+                   std::abs(colour.green() - kTraceColour.green()),
+                   std::abs(colour.blue() - kTraceColour.blue())});
+}
+
+// Distance from `p` to the polyline through `line`, in pixels.
+double DistanceToPolyline(QPointF p, const std::vector<QPointF>& line) {
+  double best = 1e300;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const QPointF a = line[i], ab = line[i + 1] - a;
+    const double len2 = QPointF::dotProduct(ab, ab);
+    const double t = len2 > 0 ? std::clamp(QPointF::dotProduct(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    const QPointF d = p - (a + t * ab);
+    best = std::min(best, std::hypot(d.x(), d.y()));
+  }
+  return best;
+}
+
+TEST(Animation, ATracePickedFromTheListFollowsTheProjectedTrajectory) {
+  EnsureApplication();
+  // The four-bar's rocker pin C swings on an arc about D; its path is drawn from the
+  // trajectory's q:C.x, q:C.y columns.
+  const model::Model m = mechanisms::MakeMechanism("four-bar");
+  MechanismPanel panel;
+  panel.resize(640, 520);
+  panel.ShowModel(m, true);
+  const output::TrajectoryTable table = SliderCrankRun(m);
+  panel.SetTrajectory(table);
+  panel.show();
+  QApplication::processEvents();
+  // The list offers the unknown points only, and picking C traces it.
+  EXPECT_EQ(panel.TraceablePoints(), (QStringList{"B", "C"}));
+  panel.FillTraceMenu();
+  auto* pick = panel.trace_menu()->findChild<QAction*>("trace:C");
+  ASSERT_NE(pick, nullptr);
+  EXPECT_FALSE(pick->isChecked());
+  pick->setChecked(true);
+  EXPECT_EQ(panel.traced(), (std::set<std::string>{"C"}));
+  panel.FillTraceMenu();
+  pick = panel.trace_menu()->findChild<QAction*>("trace:C");
+  ASSERT_NE(pick, nullptr);
+  EXPECT_TRUE(pick->isChecked());
+
+  MechanismView* view = panel.view();
+  panel.time_slider()->setValue(0);
+  const QImage shot = view->Render(view->size());
+  const Camera& camera = view->camera();
+  const int cx = table.Find("q:C.x"), cy = table.Find("q:C.y");
+  ASSERT_GE(cx, 0);
+  ASSERT_GE(cy, 0);
+  std::vector<QPointF> projected;
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    const Projected p = camera.Project({table.columns[cx][r], table.columns[cy][r], 0.0});
+    projected.emplace_back(p.x, p.y);
+  }
+  // At several times away from the mechanism drawn at t = 0, the trace's colour is at the
+  // projected position (within a pixel: the line is antialiased).
+  int checked = 0;
+  for (std::size_t r = 0; r < table.rows(); r += 50) {
+    const QPointF at = projected[r];
+    if (!view->ElementAt(at).isEmpty()) continue;  // under a link or a point of the frame
+    int nearest = 255;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int x = static_cast<int>(std::lround(at.x())) + dx;
+        const int y = static_cast<int>(std::lround(at.y())) + dy;
+        nearest = std::min(nearest, TraceDistance(shot.pixelColor(x, y)));
+      }
+    }
+    EXPECT_LT(nearest, 60) << "row " << r << " at " << at.x() << "," << at.y();
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
+  // And every pixel of the trace's colour lies on that projected path.
+  int trace_pixels = 0;
+  for (int y = 0; y < shot.height(); ++y) {
+    for (int x = 0; x < shot.width(); ++x) {
+      if (TraceDistance(shot.pixelColor(x, y)) >= 40) continue;
+      ++trace_pixels;
+      EXPECT_LT(DistanceToPolyline(QPointF(x + 0.5, y + 0.5), projected), 2.0) << x << "," << y;
+    }
+  }
+  EXPECT_GT(trace_pixels, 50);
+
+  // Trace none clears the list.
+  panel.FillTraceMenu();
+  auto* none = panel.trace_menu()->findChild<QAction*>("trace:none");
+  ASSERT_NE(none, nullptr);
+  none->trigger();
+  EXPECT_TRUE(panel.traced().empty());
+  EXPECT_TRUE(view->traces().empty());
 }
 
 TEST(Animation, TheChartCursorFollowsTheTimeAndAClickOnTheChartMovesIt) {

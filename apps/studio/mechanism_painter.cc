@@ -7,6 +7,8 @@
 #include <QPolygonF>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 
 namespace gesim::studio {
 namespace {
@@ -99,7 +101,7 @@ void PaintMechanism(QPainter* painter, const MechanismScene& scene,
 
   // Traces under everything.
   painter->setBrush(Qt::NoBrush);
-  painter->setPen(QPen(QColor(120, 120, 120), 1.0));
+  painter->setPen(QPen(kTraceColour, 2.0));
   for (const auto& trace : options.traces) {
     QPolygonF line;
     line.reserve(static_cast<qsizetype>(trace.size()));
@@ -107,95 +109,66 @@ void PaintMechanism(QPainter* painter, const MechanismScene& scene,
     painter->drawPolyline(line);
   }
 
-  // Segments, one drawLines call per group and style.
+  // The painter's algorithm: every element at its view-space depth, the farthest first, so a
+  // nearer link covers a farther point from any orbit. A link's depth is its middle's; a point
+  // is drawn after the links that end at it (as a sphere covers its links' ends, even at their
+  // far end), with its joint rings and arrows. Equal depths (a planar model) keep the order
+  // links, joints, arrows, points.
   using Style = MechanismScene::SegmentItem::Style;
   const int n_groups = static_cast<int>(scene.groups.size()) + 1;  // +1: group -1
-  // Buckets by style and group (+1: group -1 first).
-  std::vector<std::vector<QLineF>> lines[3];
-  for (auto& bucket : lines) bucket.resize(static_cast<std::size_t>(n_groups));
-  auto bucket_of = [&](int group) {
-    return static_cast<std::size_t>(std::clamp(group + 1, 0, n_groups - 1));
+  auto bucket_of = [&](int group) { return std::clamp(group + 1, 0, n_groups - 1); };
+  std::vector<double> depth(positions.points.size());
+  for (int i = 0; i < n_points; ++i) depth[i] = camera.Project(positions.points[i]).depth;
+  // A point's disc faces the viewer; ties go to the later kinds above.
+  const double bias = camera.scale > 0.0 ? kPointRadius / camera.scale : 0.0;
+  enum class Kind : std::uint8_t { kSegment, kJoint, kArrow, kPoint };
+  struct Item {
+    double depth;
+    Kind kind;
+    int index;
   };
-  for (const auto& s : scene.segments) {
+  std::vector<Item> items;
+  items.reserve(scene.segments.size() + scene.joints.size() + scene.arrows.size() +
+                scene.points.size());
+  std::vector<double> key = depth;  // a point's: its depth, raised to its links'
+  for (int k = 0; k < static_cast<int>(scene.segments.size()); ++k) {
+    const auto& s = scene.segments[k];
     if (!valid(s.from) || !valid(s.to)) continue;
-    lines[static_cast<int>(s.style)][bucket_of(s.group)].emplace_back(px[s.from], px[s.to]);
-    if (!highlight.empty() && s.name == highlight) {
-      painter->setPen(QPen(kHaloColour, 9.0, Qt::SolidLine, Qt::RoundCap));
-      painter->drawLine(px[s.from], px[s.to]);
-    }
+    const double middle = 0.5 * (depth[s.from] + depth[s.to]);
+    items.push_back({middle, Kind::kSegment, k});
+    key[s.from] = std::max(key[s.from], middle);
+    key[s.to] = std::max(key[s.to], middle);
     mark(s.name, 0.5 * (px[s.from] + px[s.to]));
   }
-  for (int k = 0; k < 3; ++k) {
-    for (int b = 0; b < n_groups; ++b) {
-      const std::vector<QLineF>& batch = lines[k][static_cast<std::size_t>(b)];
-      if (batch.empty()) continue;
-      const QColor colour = GroupColour(b - 1);
-      switch (static_cast<Style>(k)) {
-        case Style::kLink:
-          painter->setPen(QPen(colour, 3.0, Qt::SolidLine, Qt::SquareCap));
-          break;
-        case Style::kAttachment:
-          painter->setPen(QPen(colour.lighter(130), 1.5));
-          break;
-        case Style::kAxis:
-          painter->setPen(QPen(colour, 1.0, Qt::DashLine));
-          break;
-      }
-      painter->drawLines(batch.data(), static_cast<int>(batch.size()));
-    }
-  }
-
-  // Joints: rings, with the axis of a sliding joint.
-  painter->setBrush(Qt::NoBrush);
-  for (const auto& j : scene.joints) {
+  for (int k = 0; k < static_cast<int>(scene.joints.size()); ++k) {
+    const auto& j = scene.joints[k];
     if (!valid(j.point)) continue;
-    const QColor colour = GroupColour(j.group);
-    if (j.slides && j.axis >= 0 && j.axis < static_cast<int>(positions.vectors.size())) {
-      const model::Vec3& p = positions.points[j.point];
-      const model::Vec3& v = positions.vectors[j.axis];
-      const double l = 1.5 * options.arrow_length;
-      painter->setPen(QPen(colour, 1.0, Qt::DashDotLine));
-      painter->drawLine(Pixel(camera, {p[0] - l * v[0], p[1] - l * v[1], p[2] - l * v[2]}),
-                        Pixel(camera, {p[0] + l * v[0], p[1] + l * v[1], p[2] + l * v[2]}));
-    }
-    if (!highlight.empty() && j.name == highlight) {
-      painter->setPen(QPen(kHaloColour, 6.0));
-      painter->drawEllipse(px[j.point], 8.0, 8.0);
-    }
-    painter->setPen(QPen(colour, 2.0));
-    painter->drawEllipse(px[j.point], 8.0, 8.0);
+    items.push_back({key[j.point] + 0.5 * bias, Kind::kJoint, k});
     mark(j.name, px[j.point]);
   }
-
-  // Unit vectors: arrows from their point.
-  for (const auto& a : scene.arrows) {
+  std::vector<std::pair<QPointF, QPointF>> arrow_px(scene.arrows.size());
+  for (int k = 0; k < static_cast<int>(scene.arrows.size()); ++k) {
+    const auto& a = scene.arrows[k];
     if (a.vector >= static_cast<int>(positions.vectors.size())) continue;
     model::Vec3 base;
     const model::Vec3 tip = Tip(positions, a, options.arrow_length, &base);
-    const QPointF from = Pixel(camera, base), to = Pixel(camera, tip);
-    if (!highlight.empty() && a.name == highlight) {
-      painter->setPen(QPen(kHaloColour, 6.0, Qt::SolidLine, Qt::RoundCap));
-      painter->drawLine(from, to);
-    }
-    painter->setPen(QPen(GroupColour(a.group), 1.5));
-    DrawArrow(painter, from, to);
-    mark(a.name, to);
+    arrow_px[k] = {Pixel(camera, base), Pixel(camera, tip)};
+    double d = 0.5 * (camera.Project(base).depth + camera.Project(tip).depth);
+    if (valid(a.anchor)) d = std::max(d, key[a.anchor]);
+    items.push_back({d + 0.75 * bias, Kind::kArrow, k});
+    mark(a.name, arrow_px[k].second);
   }
-
-  // Points on top: discs (unknown) and squares (fixed), one brush per group.
-  const double r = kPointRadius;
-  for (int i = 0; i < n_points && i < static_cast<int>(scene.points.size()); ++i) {
-    if (!highlight.empty() && scene.points[i].name == highlight) {
-      painter->setPen(Qt::NoPen);
-      painter->setBrush(kHaloColour);
-      painter->drawEllipse(px[i], r + 4, r + 4);
-    }
-  }
-  std::vector<std::vector<int>> by_group(static_cast<std::size_t>(n_groups));
   const int n_drawn = std::min(n_points, static_cast<int>(scene.points.size()));
-  for (int i = 0; i < n_drawn; ++i) by_group[bucket_of(scene.points[i].group)].push_back(i);
+  for (int i = 0; i < n_drawn; ++i) {
+    items.push_back({key[i] + bias, Kind::kPoint, i});
+    mark(scene.points[i].name, px[i]);
+  }
+  std::stable_sort(items.begin(), items.end(),
+                   [](const Item& a, const Item& b) { return a.depth < b.depth; });
+
   // Each group's disc and square drawn once into a sprite and copied to every point: a blit is
   // far cheaper than an antialiased ellipse (10 000 points in a frame, bench/).
+  const double r = kPointRadius;
   const qreal ratio = painter->device() != nullptr ? painter->device()->devicePixelRatioF() : 1.0;
   const int half = kPointRadius + 1;  // sprite: (2 half + 1)^2 pixels, the point at its centre
   auto sprite = [&](const QColor& colour, bool square) {
@@ -215,24 +188,99 @@ void PaintMechanism(QPainter* painter, const MechanismScene& scene,
     }
     return image;
   };
-  for (int b = 0; b < n_groups; ++b) {
-    const std::vector<int>& members = by_group[static_cast<std::size_t>(b)];
-    if (members.empty()) continue;
-    const QColor colour = GroupColour(b - 1);
-    QImage disc, square;
-    for (int i : members) {
-      const bool fixed = scene.points[i].fixed;
-      QImage& image = fixed ? square : disc;
-      if (image.isNull()) image = sprite(colour, fixed);
-      // Whole pixels: the point's pixel is the sprite's centre pixel.
-      const QPoint at(static_cast<int>(std::floor(px[i].x())) - half,
-                      static_cast<int>(std::floor(px[i].y())) - half);
-      painter->drawImage(at, image);
+  std::vector<QImage> sprites(2 * static_cast<std::size_t>(n_groups));  // [bucket][fixed]
+
+  // Consecutive links of one style and group go out in one drawLines call.
+  std::vector<QLineF> batch;
+  int batch_key = -1;
+  auto flush = [&] {
+    if (batch.empty()) return;
+    const auto style = static_cast<Style>(batch_key % 3);
+    const QColor colour = GroupColour(batch_key / 3 - 1);
+    switch (style) {
+      case Style::kLink:
+        painter->setPen(QPen(colour, 3.0, Qt::SolidLine, Qt::SquareCap));
+        break;
+      case Style::kAttachment:
+        painter->setPen(QPen(colour.lighter(130), 1.5));
+        break;
+      case Style::kAxis:
+        painter->setPen(QPen(colour, 1.0, Qt::DashLine));
+        break;
+    }
+    painter->drawLines(batch.data(), static_cast<int>(batch.size()));
+    batch.clear();
+  };
+  painter->setBrush(Qt::NoBrush);
+  for (const Item& item : items) {
+    if (item.kind == Kind::kSegment) {
+      const auto& s = scene.segments[item.index];
+      const int pen = 3 * bucket_of(s.group) + static_cast<int>(s.style);
+      if (!highlight.empty() && s.name == highlight) {
+        flush();
+        painter->setPen(QPen(kHaloColour, 9.0, Qt::SolidLine, Qt::RoundCap));
+        painter->drawLine(px[s.from], px[s.to]);
+      }
+      if (pen != batch_key) flush();
+      batch_key = pen;
+      batch.emplace_back(px[s.from], px[s.to]);
+      continue;
+    }
+    flush();
+    switch (item.kind) {
+      case Kind::kSegment:
+        break;
+      case Kind::kJoint: {  // a ring, with the axis of a sliding joint
+        const auto& j = scene.joints[item.index];
+        const QColor colour = GroupColour(j.group);
+        painter->setBrush(Qt::NoBrush);
+        if (j.slides && j.axis >= 0 && j.axis < static_cast<int>(positions.vectors.size())) {
+          const model::Vec3& p = positions.points[j.point];
+          const model::Vec3& v = positions.vectors[j.axis];
+          const double l = 1.5 * options.arrow_length;
+          painter->setPen(QPen(colour, 1.0, Qt::DashDotLine));
+          painter->drawLine(Pixel(camera, {p[0] - l * v[0], p[1] - l * v[1], p[2] - l * v[2]}),
+                            Pixel(camera, {p[0] + l * v[0], p[1] + l * v[1], p[2] + l * v[2]}));
+        }
+        if (!highlight.empty() && j.name == highlight) {
+          painter->setPen(QPen(kHaloColour, 6.0));
+          painter->drawEllipse(px[j.point], 8.0, 8.0);
+        }
+        painter->setPen(QPen(colour, 2.0));
+        painter->drawEllipse(px[j.point], 8.0, 8.0);
+        break;
+      }
+      case Kind::kArrow: {  // a unit vector from its point
+        const auto& a = scene.arrows[item.index];
+        const auto& [from, to] = arrow_px[item.index];
+        if (!highlight.empty() && a.name == highlight) {
+          painter->setPen(QPen(kHaloColour, 6.0, Qt::SolidLine, Qt::RoundCap));
+          painter->drawLine(from, to);
+        }
+        painter->setPen(QPen(GroupColour(a.group), 1.5));
+        DrawArrow(painter, from, to);
+        break;
+      }
+      case Kind::kPoint: {  // a disc (unknown) or a square (fixed)
+        const int i = item.index;
+        const MechanismScene::PointItem& point = scene.points[i];
+        if (!highlight.empty() && point.name == highlight) {
+          painter->setPen(Qt::NoPen);
+          painter->setBrush(kHaloColour);
+          painter->drawEllipse(px[i], r + 4, r + 4);
+        }
+        const std::size_t slot =
+            2 * static_cast<std::size_t>(bucket_of(point.group)) + (point.fixed ? 1 : 0);
+        if (sprites[slot].isNull()) sprites[slot] = sprite(GroupColour(point.group), point.fixed);
+        // Whole pixels: the point's pixel is the sprite's centre pixel.
+        const QPoint at(static_cast<int>(std::floor(px[i].x())) - half,
+                        static_cast<int>(std::floor(px[i].y())) - half);
+        painter->drawImage(at, sprites[slot]);
+        break;
+      }
     }
   }
-  for (int i = 0; i < n_points && i < static_cast<int>(scene.points.size()); ++i) {
-    mark(scene.points[i].name, px[i]);
-  }
+  flush();
 
   if (highlight_found) DrawLabel(painter, highlight_at, options.highlight);
   if (hover_found && options.hover != options.highlight) {

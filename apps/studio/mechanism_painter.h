@@ -2,8 +2,9 @@
 // renders the same under QT_QPA_PLATFORM=offscreen, into a widget or a QImage), and finds the
 // element under a pixel. Unknown points are discs in their group's colour, fixed points dark
 // squares; links thick lines, attachments thin ones, axes dashed; joints rings; unit vectors
-// arrows from their point. The highlighted element gets a halo and its name, as does the
-// hovered one.
+// arrows from their point. Elements are drawn by their view-space depth, the farthest first
+// (the painter's algorithm), so a 3D model draws correctly from any orbit. The highlighted
+// element gets a halo and its name, as does the hovered one.
 #ifndef GESIM_APPS_STUDIO_MECHANISM_PAINTER_H_
 #define GESIM_APPS_STUDIO_MECHANISM_PAINTER_H_
 
@@ -32,6 +33,8 @@ struct PaintOptions {
 // elements in no group) is dark grey.
 QColor GroupColour(int group);
 inline constexpr int kPointRadius = 5;  // pixels
+// The colour of traced paths (in no group's palette).
+inline const QColor kTraceColour{170, 0, 110};
 
 // A tenth of the box diagonal of the points (at least 1e-3), so arrows scale with the model.
 double ArrowLength(const model::MechanismPositions& positions);

@@ -7,6 +7,7 @@
 #include <QHBoxLayout>
 #include <QInputDialog>
 #include <QLabel>
+#include <QMenu>
 #include <QRegularExpression>
 #include <QSignalBlocker>
 #include <QSlider>
@@ -93,6 +94,16 @@ MechanismPanel::MechanismPanel(QWidget* parent)
     if (trace_->isChecked()) SetTraced(name, true);
   });
   tools->addWidget(trace_);
+  // The points to trace, picked from a list: every unknown point of the model, checked while
+  // traced (several at once: a coupler curve and the crank's circle).
+  trace_button_ =
+      Button(tr("Traces"), "tracesButton", tr("Choose the points whose paths are drawn"));
+  trace_menu_ = new QMenu(trace_button_);
+  trace_menu_->setObjectName("tracesMenu");
+  trace_button_->setMenu(trace_menu_);
+  trace_button_->setPopupMode(QToolButton::InstantPopup);
+  connect(trace_menu_, &QMenu::aboutToShow, this, &MechanismPanel::FillTraceMenu);
+  tools->addWidget(trace_button_);
   auto* spacer = new QWidget;
   spacer->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
   tools->addWidget(spacer);
@@ -250,6 +261,36 @@ void MechanismPanel::SetTraced(const QString& point, bool on) {
     traced_.erase(point.toStdString());
   }
   UpdateTraces();
+}
+
+QStringList MechanismPanel::TraceablePoints() const {
+  QStringList names;
+  for (const model::Point& p : model_.points) {
+    if (!p.fixed) names << QString::fromStdString(p.name);
+  }
+  return names;
+}
+
+void MechanismPanel::FillTraceMenu() {
+  trace_menu_->clear();
+  const QStringList names = TraceablePoints();
+  for (const QString& name : names) {
+    QAction* action = trace_menu_->addAction(name);
+    action->setObjectName(QStringLiteral("trace:") + name);
+    action->setCheckable(true);
+    action->setChecked(traced_.count(name.toStdString()) != 0);
+    connect(action, &QAction::toggled, this, [this, name](bool on) { SetTraced(name, on); });
+  }
+  if (names.isEmpty()) trace_menu_->addAction(tr("(no unknown points)"))->setEnabled(false);
+  if (!traced_.empty()) {
+    trace_menu_->addSeparator();
+    QAction* none = trace_menu_->addAction(tr("Trace none"));
+    none->setObjectName("trace:none");
+    connect(none, &QAction::triggered, this, [this] {
+      traced_.clear();
+      UpdateTraces();
+    });
+  }
 }
 
 void MechanismPanel::UpdateTraces() {

@@ -1,14 +1,15 @@
 // The mechanism dock: the mechanism view (mechanism_view.h) with its buttons (fit, the standard
-// views, trace, export) and the animation bar (play/pause, step back and forward, speed, the
-// time slider). It draws the document's model at its file's positions, at the assembled
-// configuration after Check (ShowAssembled), and a run's trajectory (SetTrajectory, or one
-// picked from disk) at the animation's time; every edit redraws it (ShowModel), keeping the
+// views, trace and the list of traced points, export) and the animation bar (play/pause, step back
+// and forward, speed, the time slider). It draws the document's model at its file's positions, at
+// the assembled configuration after Check (ShowAssembled), and a run's trajectory (SetTrajectory,
+// or one picked from disk) at the animation's time; every edit redraws it (ShowModel), keeping the
 // trajectory when the model still matches it.
 #ifndef GESIM_APPS_STUDIO_MECHANISM_PANEL_H_
 #define GESIM_APPS_STUDIO_MECHANISM_PANEL_H_
 
 #include <QSize>
 #include <QString>
+#include <QStringList>
 #include <QWidget>
 #include <functional>
 #include <set>
@@ -21,6 +22,7 @@
 class QCheckBox;
 class QComboBox;
 class QLabel;
+class QMenu;
 class QToolButton;
 class QSlider;
 
@@ -57,6 +59,11 @@ class MechanismPanel : public QWidget {
   // Traces the path of a point through the trajectory (a coupler curve); off removes it.
   void SetTraced(const QString& point, bool on);
   const std::set<std::string>& traced() const { return traced_; }
+  // The points the Traces list offers (the unknown ones: a fixed point does not move), and the
+  // list itself, filled from the model and the traced points each time it opens.
+  QStringList TraceablePoints() const;
+  QMenu* trace_menu() { return trace_menu_; }
+  void FillTraceMenu();
 
   // The view as a PNG of `size` pixels; the animation as `frames` PNGs (frame_0000.png, ...,
   // evenly spaced over the trajectory's span) in `folder`. False with `error` on failure.
@@ -81,6 +88,8 @@ class MechanismPanel : public QWidget {
   QLabel* time_label_;
   QComboBox* speed_;
   QCheckBox* trace_;
+  QToolButton* trace_button_;
+  QMenu* trace_menu_;
   model::Model model_;
   output::TrajectoryTable trajectory_;
   output::TrajectoryPositionColumns columns_;

@@ -10,9 +10,12 @@
 #include <QFile>
 #include <QImage>
 #include <QMouseEvent>
+#include <QPainter>
 #include <cmath>
+#include <numbers>
 
 #include "gesim/mechanisms/mechanisms.h"
+#include "gesim/model/model_reader.h"
 #include "graph_view.h"
 #include "group_tree.h"
 #include "main_window.h"
@@ -50,6 +53,71 @@ void Click(QWidget* widget, QPoint at) {
   QMouseEvent release(QEvent::MouseButtonRelease, QPointF(at), global, Qt::LeftButton, Qt::NoButton,
                       Qt::NoModifier);
   QApplication::sendEvent(widget, &release);
+}
+
+// Two groups one behind the other along y: the link L1-L2 (group near, y = -1) crosses the
+// point P (group far, y = +1) in the front and the back view; Q1 (near) hides Q2 (far).
+const char* kTwoDepths = R"(gesim: 1
+name: two-depths
+dimension: 3
+points:
+  - {name: P, at: [0, 1, 0]}
+  - {name: L1, at: [-1, -1, 0]}
+  - {name: L2, at: [1, -1, 0]}
+  - {name: Q1, at: [0.5, -1, 0.5]}
+  - {name: Q2, at: [0.5, 1, 0.5]}
+constraints:
+  - {name: link, kind: distance, points: [L1, L2], length: 2}
+groups:
+  - {name: near, unknowns: [L1, L2, Q1], equations: [link]}
+  - {name: far, unknowns: [P, Q2], equations: []}
+)";
+
+// The scene drawn with the front view (looking along +y) or the back one (along -y), 100
+// pixels per unit about the origin, into a 400 x 300 image.
+QImage DrawTwoDepths(const model::Model& m, bool back, Camera* camera) {
+  camera->SetView(StandardView::kFront);
+  if (back) camera->Orbit(std::numbers::pi, 0.0);
+  camera->target = {0.0, 0.0, 0.0};
+  camera->scale = 100.0;
+  camera->width = 400;
+  camera->height = 300;
+  const model::MechanismPositions positions = model::InitialPositions(m);
+  QImage image(camera->width, camera->height, QImage::Format_ARGB32);
+  QPainter painter(&image);
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  PaintOptions options;
+  options.arrow_length = ArrowLength(positions);
+  PaintMechanism(&painter, BuildScene(m), positions, *camera, options);
+  return image;
+}
+
+TEST(MechanismView, TheNearerElementIsOnTopFromTheFrontAndFromTheBack) {
+  EnsureApplication();
+  const model::ReadResult read = model::ReadModelText(kTwoDepths);
+  ASSERT_TRUE(read.ok());
+  const model::Model& m = read.model;
+  const QRgb near = GroupColour(GroupIndex(m, "near")).rgb();
+  const QRgb far = GroupColour(GroupIndex(m, "far")).rgb();
+  for (const bool back : {false, true}) {
+    Camera camera;
+    const QImage shot = DrawTwoDepths(m, back, &camera);
+    // The viewer is at -y in the front view, at +y in the back one.
+    EXPECT_NEAR(camera.Toward()[1], back ? 1.0 : -1.0, 1e-12);
+    const Projected p = camera.Project({0.0, 1.0, 0.0});
+    const Projected link_middle = camera.Project({0.0, -1.0, 0.0});
+    ASSERT_NEAR(p.x, link_middle.x, 1e-9);  // the overlap pixel: P behind or before the link
+    ASSERT_NEAR(p.y, link_middle.y, 1e-9);
+    const int x = static_cast<int>(std::floor(p.x)), y = static_cast<int>(std::floor(p.y));
+    EXPECT_EQ(shot.pixelColor(x, y).rgb(), back ? far : near) << (back ? "back" : "front");
+    // Q1 and Q2 overlap: the nearer point's colour.
+    const Projected q = camera.Project({0.5, -1.0, 0.5});
+    const int qx = static_cast<int>(std::floor(q.x)), qy = static_cast<int>(std::floor(q.y));
+    EXPECT_EQ(shot.pixelColor(qx, qy).rgb(), back ? far : near) << (back ? "back" : "front");
+    // Away from the overlap both are drawn: the link left of the middle, ...
+    const Projected left = camera.Project({back ? 0.5 : -0.5, -1.0, 0.0});
+    EXPECT_EQ(shot.pixelColor(static_cast<int>(left.x), static_cast<int>(left.y)).rgb(), near);
+  }
 }
 
 TEST(MechanismView, APointIsDrawnInItsGroupsColourAtItsPixel) {
