@@ -1,6 +1,7 @@
 #include "execution_panel.h"
 
 #include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDateTime>
 #include <QFileInfo>
@@ -11,6 +12,7 @@
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -20,6 +22,7 @@
 
 #include "gesim/core/diagnostic.h"
 #include "gesim/exec/backend_choice.h"
+#include "gesim/exec/configuration.h"
 #include "gesim/model/model_writer.h"
 #include "gesim/run/model_check_sequence.h"
 #include "gesim/run/settings_override.h"
@@ -48,6 +51,11 @@ ExecutionPanel::ExecutionPanel(QWidget* parent)
       backend_(new QLineEdit),
       on_failure_(new QComboBox),
       overrides_(new QPlainTextEdit),
+      gpus_(new QSpinBox),
+      gpu_interface_(new QComboBox),
+      allow_oversubscription_(new QCheckBox(tr("allow oversubscription"))),
+      allow_foreign_(new QCheckBox(tr("allow foreign samples"))),
+      allow_large_(new QCheckBox(tr("allow large"))),
       run_(new QToolButton),
       cancel_(new QPushButton(tr("Cancel"))),
       progress_(new QProgressBar),
@@ -102,6 +110,31 @@ ExecutionPanel::ExecutionPanel(QWidget* parent)
          "tolerances, maxIterations, onFailure, trajectory) or a parameter of the model; for "
          "this run only, the document is not changed"));
   overrides_->setMaximumHeight(3 * overrides_->fontMetrics().lineSpacing() + 12);
+  gpus_->setObjectName("executionGpus");
+  gpus_->setRange(-1, 1024);
+  gpus_->setValue(-1);
+  gpus_->setSpecialValueText(tr("config's"));  // shown at -1
+  gpus_->setToolTip(tr("GPUs of a simple run (gesim run --gpus); config's: the model's config"));
+  gpu_interface_->setObjectName("executionGpuInterface");
+  gpu_interface_->addItem(tr("config's interface"), QString());
+  for (const exec::GpuInterface i : {exec::GpuInterface::kDevice, exec::GpuInterface::kHostSolve}) {
+    gpu_interface_->addItem(QString::fromLatin1(exec::ToString(i)),
+                            QString::fromLatin1(exec::ToString(i)));
+  }
+  gpu_interface_->setToolTip(
+      tr("A simple run with GPUs (gesim run --gpu-interface): device keeps the data on the GPU, "
+         "host-solve solves on the CPU"));
+  allow_oversubscription_->setObjectName("executionAllowOversubscription");
+  allow_oversubscription_->setToolTip(
+      tr("Let E x I exceed the logical cores (gesim run --allow-oversubscription)"));
+  allow_foreign_->setObjectName("executionAllowForeign");
+  allow_foreign_->setToolTip(
+      tr("Autotuning: use training samples of other machines when this one has none (gesim run "
+         "--allow-foreign)"));
+  allow_large_->setObjectName("executionAllowLarge");
+  allow_large_->setToolTip(
+      tr("Run even when the estimate of the run's memory exceeds this machine's (gesim run "
+         "--allow-large)"));
 
   auto* controls = new QHBoxLayout;
   controls->addWidget(new QLabel(tr("Mode:")));
@@ -119,6 +152,24 @@ ExecutionPanel::ExecutionPanel(QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addLayout(controls);
+  auto* machine_row = new QHBoxLayout;
+  machine_row->addWidget(new QLabel(tr("GPUs:")));
+  machine_row->addWidget(gpus_);
+  machine_row->addWidget(gpu_interface_);
+  machine_row->addWidget(allow_oversubscription_);
+  machine_row->addWidget(allow_foreign_);
+  machine_row->addWidget(allow_large_);
+  machine_row->addStretch(1);
+  layout->addLayout(machine_row);
+  option_widgets_ = {threads_,
+                     backend_,
+                     on_failure_,
+                     overrides_,
+                     gpus_,
+                     gpu_interface_,
+                     allow_oversubscription_,
+                     allow_foreign_,
+                     allow_large_};
   auto* set_row = new QHBoxLayout;
   set_row->addWidget(new QLabel(tr("Set:")), 0, Qt::AlignTop);
   set_row->addWidget(overrides_, 1);
@@ -154,6 +205,15 @@ bool ExecutionPanel::Options(RunOptions* options, QString* error) const {
   if (!backend_->text().trimmed().isEmpty()) options->backends = ParseBackends(backend_->text());
   const QString on_failure = on_failure_->currentData().toString();
   if (!on_failure.isEmpty()) options->stop_on_failure = on_failure == QLatin1String("stop");
+  if (gpus_->value() >= 0) options->gpus = gpus_->value();
+  const QString interface = gpu_interface_->currentData().toString();
+  if (!interface.isEmpty()) {
+    exec::GpuInterface chosen = exec::GpuInterface::kDevice;
+    if (exec::ParseGpuInterface(interface.toStdString(), &chosen)) options->gpu_interface = chosen;
+  }
+  options->allow_oversubscription = allow_oversubscription_->isChecked();
+  options->allow_foreign = allow_foreign_->isChecked();
+  options->allow_large = allow_large_->isChecked();
   // Each line KEY=VALUE (blank lines skipped); VALUE a number where it reads as one, else a
   // word. The library checks the key and the value and words the refusal.
   const QStringList lines = overrides_->toPlainText().split('\n');
@@ -245,7 +305,7 @@ bool ExecutionPanel::Start(const model::Model& model, const QString& file) {
   remaining_->setText(tr("remaining: -"));
   cancel_->setEnabled(true);
   mode_->setEnabled(false);
-  for (QWidget* w : std::initializer_list<QWidget*>{threads_, backend_, on_failure_, overrides_}) {
+  for (QWidget* w : option_widgets_) {
     w->setEnabled(false);
   }
   timer_->start();
@@ -291,7 +351,7 @@ void ExecutionPanel::Poll() {
                          : tr("--- failed after %1").arg(Duration(elapsed)));
   cancel_->setEnabled(false);
   mode_->setEnabled(true);
-  for (QWidget* w : std::initializer_list<QWidget*>{threads_, backend_, on_failure_, overrides_}) {
+  for (QWidget* w : option_widgets_) {
     w->setEnabled(true);
   }
   emit RunningChanged(false);

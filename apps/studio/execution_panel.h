@@ -10,17 +10,20 @@
 #include <QElapsedTimer>
 #include <QString>
 #include <QWidget>
+#include <vector>
 
 #include "gesim/model/model.h"
 #include "run_worker.h"
 
 class QAction;
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QLineEdit;
 class QPlainTextEdit;
 class QProgressBar;
 class QPushButton;
+class QSpinBox;
 class QTimer;
 class QToolButton;
 
@@ -49,10 +52,14 @@ class ExecutionPanel : public QWidget {
   void Cancel();  // asks the running run to stop (the library checks between steps or runs)
   bool running() const { return worker_.running() || running_; }
 
-  // The run options (`gesim run`'s --threads, --backend, --on-failure, --set): E x I pairs
-  // ("2x1"; several for a sweep), backends separated by ';', stop / continue, and KEY=VALUE
-  // overrides one a line (checked by run::AddOverride). Empty fields leave the model's. False
-  // with `error` for text that does not read or an override the library refuses.
+  // The run options (`gesim run`'s --threads, --backend, --on-failure, --set, --gpus,
+  // --gpu-interface, --allow-oversubscription, --allow-foreign, --allow-large): E x I pairs
+  // ("2x1"; several for a sweep), backends separated by ';', stop / continue, KEY=VALUE
+  // overrides one a line (checked by run::AddOverride), a GPU count and interface (simple mode;
+  // "config's" leaves the model's) and the three permissions. Empty fields leave the model's.
+  // False with `error` for text that does not read or an override the library refuses; the
+  // rest (too many GPUs, oversubscription, memory, foreign samples) the run refuses with the
+  // library's message in the log.
   bool Options(RunOptions* options, QString* error) const;
 
   // For tests and the window.
@@ -61,6 +68,11 @@ class ExecutionPanel : public QWidget {
   QLineEdit* backend_field() { return backend_; }
   QComboBox* on_failure_chooser() { return on_failure_; }
   QPlainTextEdit* overrides_field() { return overrides_; }
+  QSpinBox* gpus_field() { return gpus_; }  // -1: the config's
+  QComboBox* gpu_interface_chooser() { return gpu_interface_; }
+  QCheckBox* allow_oversubscription_box() { return allow_oversubscription_; }
+  QCheckBox* allow_foreign_box() { return allow_foreign_; }
+  QCheckBox* allow_large_box() { return allow_large_; }
   QPushButton* cancel_button() { return cancel_; }
   QProgressBar* progress_bar() { return progress_; }
   QPlainTextEdit* log() { return log_; }
@@ -89,6 +101,12 @@ class ExecutionPanel : public QWidget {
   QLineEdit* backend_;
   QComboBox* on_failure_;
   QPlainTextEdit* overrides_;  // set KEY=VALUE, one a line
+  QSpinBox* gpus_;
+  QComboBox* gpu_interface_;
+  QCheckBox* allow_oversubscription_;
+  QCheckBox* allow_foreign_;
+  QCheckBox* allow_large_;
+  std::vector<QWidget*> option_widgets_;  // disabled while a run goes
   QToolButton* run_;
   QPushButton* cancel_;
   QProgressBar* progress_;

@@ -5,6 +5,7 @@
 
 #include <QAction>
 #include <QChart>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDir>
@@ -18,9 +19,11 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScatterSeries>
+#include <QSpinBox>
 #include <QTimer>
 #include <chrono>
 #include <functional>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
@@ -28,6 +31,9 @@
 
 #include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
+#include "gesim/core/machine.h"
+#include "gesim/exec/configuration.h"
+#include "gesim/exec/devices.h"
 #include "gesim/mechanisms/mechanisms.h"
 #include "gesim/model/model_reader.h"
 #include "gesim/store/database.h"
@@ -391,6 +397,89 @@ TEST(ExecutionPanel, RunOptionsChooseTheConfigurationAsGesimRunsOptionsDo) {
   ASSERT_TRUE(WaitForFinished(panel, 60000));
   EXPECT_FALSE(panel->last_ok());
   EXPECT_TRUE(panel->LogText().contains("simple: error: ")) << panel->LogText().toStdString();
+}
+
+TEST(ExecutionPanel, GpuAndPermissionOptionsReachThePlanAsGesimRunsFlagsDo) {
+  EnsureApplication();
+  ExecutionPanel panel;
+  RunOptions options;
+  QString error;
+  ASSERT_TRUE(panel.Options(&options, &error));
+  // Untouched: the config's GPUs and interface, nothing allowed.
+  EXPECT_FALSE(options.gpus.has_value());
+  EXPECT_FALSE(options.gpu_interface.has_value());
+  EXPECT_FALSE(options.allow_oversubscription || options.allow_foreign || options.allow_large);
+  panel.gpus_field()->setValue(2);
+  panel.gpu_interface_chooser()->setCurrentIndex(
+      panel.gpu_interface_chooser()->findData("host-solve"));
+  panel.allow_oversubscription_box()->setChecked(true);
+  panel.allow_foreign_box()->setChecked(true);
+  panel.allow_large_box()->setChecked(true);
+  ASSERT_TRUE(panel.Options(&options, &error)) << error.toStdString();
+  ASSERT_TRUE(options.gpus.has_value());
+  EXPECT_EQ(*options.gpus, 2);
+  ASSERT_TRUE(options.gpu_interface.has_value());
+  EXPECT_EQ(*options.gpu_interface, exec::GpuInterface::kHostSolve);
+  // The plan carries them as run::RunChoices, as gesim run --gpus 2 --gpu-interface host-solve
+  // --allow-oversubscription --allow-foreign --allow-large makes them.
+  const run::RunPlan plan = PlanRun(SmallScenario(5), "/models/small.yaml", "simple", options);
+  ASSERT_TRUE(plan.choices.gpus.has_value());
+  EXPECT_EQ(*plan.choices.gpus, 2);
+  EXPECT_EQ(plan.choices.gpu_interface, std::optional(exec::GpuInterface::kHostSolve));
+  EXPECT_TRUE(plan.choices.allow_oversubscription);
+  EXPECT_TRUE(plan.choices.allow_foreign);
+  EXPECT_TRUE(plan.choices.allow_large);
+  // "config's" again: unset.
+  panel.gpus_field()->setValue(-1);
+  panel.gpu_interface_chooser()->setCurrentIndex(0);
+  ASSERT_TRUE(panel.Options(&options, &error));
+  EXPECT_FALSE(options.gpus.has_value());
+  EXPECT_FALSE(options.gpu_interface.has_value());
+  EXPECT_EQ(panel.gpus_field()->text(), "config's");
+}
+
+TEST(ExecutionPanel, MoreGpusOrThreadsThanTheMachineHasAreRefusedWithTheLibrarysMessages) {
+  EnsureApplication();
+  const int cores = ThisMachine().logical_cores;
+  if (cores <= 0 || cores + 1 > model::kMaxThreads) {
+    GTEST_SKIP() << "the machine's logical cores are unknown or beyond the thread limit";
+  }
+  MainWindow window;
+  ASSERT_NO_FATAL_FAILURE(OpenSaved(&window, SmallScenario(5), "exec-machine/small.yaml"));
+  ExecutionPanel* panel = window.execution();
+  panel->set_mode("simple");
+  // One GPU more than the machine has (none here: the message says so).
+  const int gpus = exec::GpuCount() + 1;
+  panel->threads_field()->setText(QStringLiteral("%1x1").arg(gpus));
+  panel->gpus_field()->setValue(gpus);
+  panel->allow_oversubscription_box()->setChecked(true);  // E = gpus may exceed the cores
+  ASSERT_TRUE(window.Execute());
+  ASSERT_TRUE(WaitForFinished(panel, 60000));
+  EXPECT_FALSE(panel->last_ok());
+  EXPECT_TRUE(panel->LogText().contains(QStringLiteral("%1 GPU%2 asked for, but this machine has ")
+                                            .arg(gpus)
+                                            .arg(gpus == 1 ? "" : "s")))
+      << panel->LogText().toStdString();
+
+  // E x I over the cores: refused unless oversubscription is allowed, then it runs.
+  panel->gpus_field()->setValue(-1);
+  panel->allow_oversubscription_box()->setChecked(false);
+  panel->threads_field()->setText(QStringLiteral("%1x1").arg(cores + 1));
+  ASSERT_TRUE(window.Execute());
+  ASSERT_TRUE(WaitForFinished(panel, 60000));
+  EXPECT_FALSE(panel->last_ok());
+  const QString refusal =
+      QStringLiteral("E x I = %1 threads exceed the %2 logical cores of this machine")
+          .arg(cores + 1)
+          .arg(cores);
+  EXPECT_TRUE(panel->LogText().contains(refusal)) << panel->LogText().toStdString();
+  panel->allow_oversubscription_box()->setChecked(true);
+  ASSERT_TRUE(window.Execute());
+  ASSERT_TRUE(WaitForFinished(panel, 60000));
+  EXPECT_TRUE(panel->last_ok()) << panel->LogText().toStdString();
+  const auto runs = StoredRuns(panel->last_database());
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0].explicit_threads, cores + 1);
 }
 
 TEST(ExecutionPanel, OnFailureIsTheModelsUnlessChosen) {

@@ -33,6 +33,11 @@ run::RunPlan PlanRun(const model::Model& model, const std::string& file, const s
   choices.store_simple = true;
   choices.threads = options.threads;
   choices.backends = options.backends;
+  choices.gpus = options.gpus;
+  choices.gpu_interface = options.gpu_interface;
+  choices.allow_oversubscription = options.allow_oversubscription;
+  choices.allow_foreign = options.allow_foreign;
+  choices.allow_large = options.allow_large;
   return run::PlanRun(model, file, choices);
 }
 

@@ -31,8 +31,12 @@ run::RunPlan PlanRun(const model::Model& model, const std::string& file, const s
 // The options of `gesim run` the Execution panel offers: --threads (simple mode: its one E x I
 // pair; the sweeps: the pairs to try, replacing the scripts'), --backend (each one choice in the
 // exec::BackendChoice syntax; the sweeps try each), --on-failure (unset: the model's
-// onFailure) and --set KEY=VALUE. PrepareRun checks them as it checks the CLI's (a backend naming a
-// missing group, more than one pair in simple mode).
+// onFailure), --set KEY=VALUE, --gpus and --gpu-interface (simple mode; unset: the config's)
+// and the --allow-* permissions. PrepareRun and the run check them as they check the CLI's (a
+// backend naming a missing group, more than one pair in simple mode, more GPUs than the machine
+// has, E x I over its cores without allow_oversubscription, a run larger than its memory
+// without allow_large, another machine's training samples without allow_foreign), with the
+// library's messages.
 struct RunOptions {
   std::vector<std::pair<int, int>> threads;
   std::vector<std::string> backends;
@@ -40,6 +44,11 @@ struct RunOptions {
   // `set` overrides (gesim run --set): settings and parameter values, checked by the library
   // (run::AddOverride) and applied by ExecutionPanel::Start (run::OverrideCheckOptions).
   run::Overrides overrides;
+  std::optional<int> gpus;
+  std::optional<exec::GpuInterface> gpu_interface;
+  bool allow_oversubscription = false;
+  bool allow_foreign = false;
+  bool allow_large = false;
 };
 run::RunPlan PlanRun(const model::Model& model, const std::string& file, const std::string& mode,
                      const RunOptions& options);
