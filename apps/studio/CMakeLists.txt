@@ -34,6 +34,8 @@ target_link_libraries(gesim_studio_widgets PUBLIC Qt6::Svg)
 # Execution: runs on a worker thread through the run facade (docs/studio.md, "Execution").
 target_sources(gesim_studio_widgets PRIVATE run_worker.cc execution_panel.cc)
 target_link_libraries(gesim_studio_widgets PUBLIC gesim::run gesim::tuning)
+# The design study (docs/studio.md, "Design study"): run::RunStudy on a worker thread.
+target_sources(gesim_studio_widgets PRIVATE study_worker.cc design_study_panel.cc)
 set_target_properties(gesim_studio_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(gesim_studio_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gesim_studio_widgets
@@ -57,6 +59,7 @@ gesim_add_test(studio_test
                        execution_panel_test.cc
                        mechanism_view_test.cc animation_test.cc chart_export_test.cc
                        edit_in_place_test.cc
+                       study_worker_test.cc design_study_panel_test.cc
                DEPS gesim_studio_widgets
                LABELS display)
 # The camera is plain C++: its test needs neither Qt nor a display.

@@ -17,6 +17,7 @@
 #include <exception>
 
 #include "animation_controller.h"
+#include "design_study_panel.h"
 #include "element_dialog.h"
 #include "execution_panel.h"
 #include "graph_view.h"
@@ -102,6 +103,19 @@ MainWindow::MainWindow(QWidget* parent)
   connect(execution_, &ExecutionPanel::RunningChanged, this,
           [this](bool running) { execute_->setEnabled(!running && last_check_.coherent()); });
   connect(execution_, &ExecutionPanel::RunFinished, this, &MainWindow::ShowResults);
+  // Design study: a dock tabbed with the Execution one, studying the document as edited.
+  design_study_ = new DesignStudyPanel;
+  design_study_->set_source([this](std::string* file, model::Model* model) {
+    *file = document_.path().toStdString();
+    *model = document_.model();
+    return true;
+  });
+  auto* study_dock = new QDockWidget(tr("Design study"), this);
+  study_dock->setObjectName("designStudyDock");
+  study_dock->setWidget(design_study_);
+  addDockWidget(Qt::BottomDockWidgetArea, study_dock);
+  tabifyDockWidget(execution_dock, study_dock);
+  execution_dock->raise();
   // Selecting a group anywhere selects it everywhere.
   connect(group_tree_, &GroupTree::GroupSelected, graph_view_, &GraphView::SelectGroup);
   connect(graph_view_, &GraphView::GroupSelected, group_tree_, &GroupTree::SelectGroup);

@@ -24,6 +24,7 @@ class QTabWidget;
 namespace gesim::studio {
 
 class AddElementDialog;
+class DesignStudyPanel;
 class ExecutionPanel;
 class GraphView;
 class GroupTree;
@@ -56,6 +57,7 @@ class MainWindow : public QMainWindow {
   ResultsBrowser* results_browser() { return results_browser_; }
   QAction* execute_action() { return execute_; }
   ExecutionPanel* execution() { return execution_; }
+  DesignStudyPanel* design_study() { return design_study_; }
   const CheckResult& last_check() const { return last_check_; }
 
   void set_close_question(CloseQuestion ask) { close_question_ = std::move(ask); }
@@ -110,6 +112,7 @@ class MainWindow : public QMainWindow {
   MessagesPanel* messages_;
   QTabWidget* work_area_;
   ExecutionPanel* execution_ = nullptr;
+  DesignStudyPanel* design_study_ = nullptr;
   ResultsBrowser* results_browser_;
   QLabel* check_state_;
   QAction* new_ = nullptr;

@@ -120,11 +120,11 @@ std::string InStudioTerms(const std::exception& e) {
   const auto* argument = dynamic_cast<const ArgumentError*>(&e);
   std::string text = e.what();
   if (dynamic_cast<const run::MemoryRefusalError*>(&e) != nullptr) {
-    return text + " (make the model smaller; the command line can allow large runs)";
+    return text + " (make the model smaller, or tick allow large in the Execution panel)";
   }
   if (argument == nullptr) return text;
   if (argument->reason() == "foreign-samples") {
-    return text + ". Run the training mode on this machine first";
+    return text + ". Run the training mode on this machine first, or tick allow foreign samples";
   }
   if (argument->reason() == "no-training-samples" || argument->reason() == "unpredictable") {
     return text + " (run the training mode first)";
