@@ -112,6 +112,7 @@ ExecutionPanel::ExecutionPanel(QWidget* parent)
   overrides_->setMaximumHeight(3 * overrides_->fontMetrics().lineSpacing() + 12);
   gpus_->setObjectName("executionGpus");
   gpus_->setRange(-1, 1024);
+  gpus_->setMinimumWidth(90);
   gpus_->setValue(-1);
   gpus_->setSpecialValueText(tr("config's"));  // shown at -1
   gpus_->setToolTip(tr("GPUs of a simple run (gesim run --gpus); config's: the model's config"));

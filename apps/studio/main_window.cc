@@ -4,6 +4,7 @@
 #include <QCloseEvent>
 #include <QDir>
 #include <QDockWidget>
+#include <QScrollArea>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -112,7 +113,12 @@ MainWindow::MainWindow(QWidget* parent)
   });
   auto* study_dock = new QDockWidget(tr("Design study"), this);
   study_dock->setObjectName("designStudyDock");
-  study_dock->setWidget(design_study_);
+  // In a scroll area: the form, the table and the plot need more height than the dock has
+  // when it shares the window's bottom with the Execution panel.
+  auto* study_scroll = new QScrollArea;
+  study_scroll->setWidgetResizable(true);
+  study_scroll->setWidget(design_study_);
+  study_dock->setWidget(study_scroll);
   addDockWidget(Qt::BottomDockWidgetArea, study_dock);
   tabifyDockWidget(execution_dock, study_dock);
   execution_dock->raise();
