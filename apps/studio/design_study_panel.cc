@@ -1,6 +1,7 @@
 #include "design_study_panel.h"
 
 #include <QByteArray>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QFileDialog>
@@ -46,6 +47,9 @@ constexpr int kPlotHeight = 400;
 DesignStudyPanel::DesignStudyPanel(QWidget* parent)
     : QWidget(parent),
       vary_(new QPlainTextEdit),
+      limits_(new QPlainTextEdit),
+      backend_(new QLineEdit),
+      keep_variants_(new QCheckBox(tr("keep each variant's folder"))),
       design_(new QComboBox),
       samples_(new QSpinBox),
       seed_(new QSpinBox),
@@ -66,6 +70,21 @@ DesignStudyPanel::DesignStudyPanel(QWidget* parent)
       tr("The quantities varied (gesim sweep --vary): a parameter of the model or a numeric "
          "setting, each NAME=FROM:TO:COUNT (lhs: NAME=FROM:TO)"));
   vary_->setMaximumHeight(4 * vary_->fontMetrics().lineSpacing() + 12);
+  limits_->setObjectName("studyLimits");
+  limits_->setPlaceholderText(tr("OUTPUT=MIN:MAX, one a line (optional): piston=0.2:0.5"));
+  limits_->setToolTip(
+      tr("Ranges the outputs must stay in (gesim sweep --limit): a variant that leaves one "
+         "fails with kind limit at the first time it does"));
+  limits_->setMaximumHeight(3 * limits_->fontMetrics().lineSpacing() + 12);
+  backend_->setObjectName("studyBackend");
+  backend_->setPlaceholderText(tr("config's, else dense-small"));
+  backend_->setToolTip(
+      tr("Every variant's backend (gesim sweep --backend): dense-lapack, or "
+         "terminal=dense-blis,structural=dense-small"));
+  keep_variants_->setObjectName("studyKeepVariants");
+  keep_variants_->setToolTip(
+      tr("Keep each variant's summary.json and trajectory.csv in FOLDER/variants/K (gesim sweep "
+         "--trajectories)"));
   design_->setObjectName("studyDesign");
   for (const run::Design d : {run::Design::kGrid, run::Design::kLatinHypercube}) {
     design_->addItem(QString::fromLatin1(run::ToString(d)), QString::fromLatin1(run::ToString(d)));
@@ -120,6 +139,11 @@ DesignStudyPanel::DesignStudyPanel(QWidget* parent)
   design_row->addWidget(threads_);
   design_row->addStretch(1);
   form->addRow(tr("Design:"), design_row);
+  form->addRow(tr("Limits:"), limits_);
+  auto* backend_row = new QHBoxLayout;
+  backend_row->addWidget(backend_, 1);
+  backend_row->addWidget(keep_variants_);
+  form->addRow(tr("Backend:"), backend_row);
   auto* folder_row = new QHBoxLayout;
   folder_row->addWidget(folder_, 1);
   folder_row->addWidget(browse);
@@ -184,6 +208,23 @@ bool DesignStudyPanel::Spec(run::StudySpec* spec, QString* error) const {
     if (error) *error = tr("vary: write at least one NAME=FROM:TO:COUNT line, e.g. l=0.05:0.3:6");
     return false;
   }
+  const QStringList limit_lines = limits_->toPlainText().split('\n');
+  for (int i = 0; i < limit_lines.size(); ++i) {
+    const QString line = limit_lines[i].trimmed();
+    if (line.isEmpty()) continue;
+    try {
+      spec->limits.push_back(run::ParseOutputLimit(line.toStdString()));
+    } catch (const std::exception& e) {
+      if (error) {
+        *error = tr("limits, line %1: %2").arg(i + 1).arg(QString::fromStdString(e.what()));
+      }
+      return false;
+    }
+  }
+  // One choice for every variant, as one --backend of gesim sweep (KEY=NAME parts by commas).
+  if (!backend_->text().trimmed().isEmpty()) {
+    spec->backends = {backend_->text().trimmed().toStdString()};
+  }
   if (spec->design == run::Design::kLatinHypercube) {
     spec->samples = samples_->value();
     spec->seed = static_cast<std::uint64_t>(seed_->value());
@@ -230,6 +271,7 @@ bool DesignStudyPanel::Start(const std::string& file, const std::string& text) {
     return false;
   }
   options.threads = threads_->value();
+  options.trajectories = keep_variants_->isChecked();
   std::optional<run::DesignStudy> study;
   try {
     study = run::DesignStudy::Prepare(file, text, spec);
@@ -273,7 +315,8 @@ void DesignStudyPanel::Cancel() {
 void DesignStudyPanel::SetRunning(bool running) {
   run_->setEnabled(!running);
   cancel_->setEnabled(running);
-  for (QWidget* w : std::initializer_list<QWidget*>{vary_, design_, threads_, folder_}) {
+  for (QWidget* w : std::initializer_list<QWidget*>{vary_, limits_, backend_, keep_variants_,
+                                                    design_, threads_, folder_}) {
     w->setEnabled(!running);
   }
   UpdateDesignFields();

@@ -1,6 +1,8 @@
 // The Design study panel of gesim-studio (issue #15, "The same from Python and the studio"): the
 // variations (one NAME=FROM:TO:COUNT a line, as `gesim sweep --vary` takes them), the design
-// (grid or lhs with its samples and seed), the threads and the folder; Run study runs
+// (grid or lhs with its samples and seed), the output limits (OUTPUT=MIN:MAX, `--limit`), the
+// variants' backend (`--backend`), the threads, the folder and whether each variant's results
+// folder is kept (`--trajectories`); Run study runs
 // run::DesignStudy on a worker thread (study_worker.h) with Cancel and a progress bar of the
 // variants, then shows the study table and the study plot (output/study_plot.h: one column
 // against one varied quantity, a heat map over two) and names the study.csv and study.json it
@@ -20,6 +22,7 @@
 #include "gesim/run/design_study.h"
 #include "study_worker.h"
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QLineEdit;
@@ -47,7 +50,9 @@ class DesignStudyPanel : public QWidget {
 
   // The form as a run::StudySpec: each non-blank line of the variations through
   // run::ParseVariation, the design, and for lhs the samples and the seed. False with `error`
-  // ("vary, line 2: variation 'l=0.3': ...") for a line the library refuses or no line at all.
+  // ("vary, line 2: variation 'l=0.3': ...") for a line the library refuses or no line at all;
+  // each non-blank line of the limits through run::ParseOutputLimit, the backend field as one
+  // choice (checked by DesignStudy::Prepare).
   bool Spec(run::StudySpec* spec, QString* error) const;
   // The folder the table goes to: the field's, relative to the model file's folder ("study"
   // when empty). False with `error` for a relative folder of a model never saved.
@@ -74,6 +79,9 @@ class DesignStudyPanel : public QWidget {
 
   // For tests and the window.
   QPlainTextEdit* vary_field() { return vary_; }
+  QPlainTextEdit* limits_field() { return limits_; }
+  QLineEdit* backend_field() { return backend_; }
+  QCheckBox* keep_variants_box() { return keep_variants_; }
   QComboBox* design_chooser() { return design_; }
   QSpinBox* samples_field() { return samples_; }
   QSpinBox* seed_field() { return seed_; }
@@ -100,6 +108,9 @@ class DesignStudyPanel : public QWidget {
   StudyWorker worker_;
   bool running_ = false;
   QPlainTextEdit* vary_;
+  QPlainTextEdit* limits_;
+  QLineEdit* backend_;
+  QCheckBox* keep_variants_;
   QComboBox* design_;
   QSpinBox* samples_;
   QSpinBox* seed_;

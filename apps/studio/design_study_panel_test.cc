@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QEventLoop>
@@ -141,6 +142,54 @@ TEST(DesignStudyPanel, WhatTheLibraryRefusesRunsNothingAndSaysWhy) {
   EXPECT_FALSE(panel.Start("", text));
   EXPECT_TRUE(panel.status().contains("save the model first")) << panel.status().toStdString();
   EXPECT_TRUE(panel.table().rows.empty());
+}
+
+TEST(DesignStudyPanel, LimitsBackendAndKeptVariantsAreGesimSweepsOptions) {
+  EnsureApplication();
+  DesignStudyPanel panel;
+  const QString folder = TempPath("design-study/limits");
+  panel.folder_field()->setText(folder);
+  panel.vary_field()->setPlainText("l=0.3:0.5:3");
+  // The piston spans [l - r, l + r]: l = 0.3 leaves [0.25, 0.7] at once, the others stay in.
+  panel.limits_field()->setPlainText("piston=0.25:0.7");
+  panel.backend_field()->setText("dense-lapack");
+  panel.keep_variants_box()->setChecked(true);
+  const std::string text = run::fixture::kCentredSliderCrank;
+  ASSERT_TRUE(panel.Start("centred.yaml", text)) << panel.status().toStdString();
+  ASSERT_TRUE(WaitForFinished(&panel, 60000));
+  ASSERT_TRUE(panel.last_ok()) << panel.status().toStdString();
+
+  run::StudySpec spec;
+  spec.variations = {run::ParseVariation("l=0.3:0.5:3")};
+  spec.limits = {run::ParseOutputLimit("piston=0.25:0.7")};
+  spec.backends = {"dense-lapack"};
+  run::StudyOptions options;
+  options.out_dir = TempPath("design-study/limits-direct").toStdString();
+  const run::StudyOutcome expected =
+      run::RunStudy(run::DesignStudy::Prepare("centred.yaml", text, spec), options);
+  EXPECT_EQ(panel.TableCsv().toStdString(), output::FormatStudyCsv(expected.table));
+  ASSERT_EQ(panel.table().rows.size(), 3u);
+  EXPECT_FALSE(panel.table().rows[0].assembled);
+  EXPECT_EQ(panel.table().rows[0].kind, "limit");
+  EXPECT_TRUE(panel.table().rows[2].assembled);
+  // --trajectories: each variant's folder stays under FOLDER/variants.
+  EXPECT_TRUE(QFileInfo::exists(folder + "/variants/2/trajectory.csv"));
+
+  // What the library refuses: a limit that does not read, an output the model lacks, a backend
+  // it does not know.
+  struct Case {
+    const char* limits;
+    const char* backend;
+    const char* reason;
+  };
+  for (const Case& k :
+       {Case{"piston=0.7:0.2", "", "limits, line 1: limit 'piston=0.7:0.2'"},
+        Case{"\nnowhere=0:1", "", "nowhere"}, Case{"", "no-such-backend", "no-such-backend"}}) {
+    panel.limits_field()->setPlainText(k.limits);
+    panel.backend_field()->setText(k.backend);
+    EXPECT_FALSE(panel.Start("centred.yaml", text)) << k.reason;
+    EXPECT_TRUE(panel.status().contains(k.reason)) << panel.status().toStdString();
+  }
 }
 
 TEST(DesignStudyPanel, CancelEndsTheStudyWithinASecondAndWritesNoTable) {
