@@ -1,9 +1,9 @@
 #include "design_study_panel.h"
 
-#include <QByteArray>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -11,7 +11,6 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMetaObject>
-#include <QPainter>
 #include <QPixmap>
 #include <QPlainTextEdit>
 #include <QProgressBar>
@@ -19,7 +18,6 @@
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QSplitter>
-#include <QSvgRenderer>
 #include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -30,8 +28,8 @@
 
 #include "gesim/core/diagnostic.h"
 #include "gesim/model/model_writer.h"
+#include "gesim/output/cairo_plot.h"
 #include "gesim/output/study_plot.h"
-#include "gesim/output/svg_plot.h"
 #include "gesim/run/run.h"
 
 namespace gesim::studio {
@@ -118,8 +116,10 @@ DesignStudyPanel::DesignStudyPanel(QWidget* parent)
   column_->setObjectName("studyColumn");
   column_->setToolTip(tr("The column of the table plotted against the varied quantities"));
   plot_->setObjectName("studyPlot");
-  plot_->setMinimumSize(320, 200);
+  plot_->setMinimumSize(160, 100);
+  plot_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored);  // the pixmap follows it
   plot_->setAlignment(Qt::AlignCenter);
+  plot_->installEventFilter(this);
 
   auto* browse = new QPushButton(tr("\u2026"));
   browse->setObjectName("studyBrowse");
@@ -152,20 +152,31 @@ DesignStudyPanel::DesignStudyPanel(QWidget* parent)
   run_row->addWidget(run_);
   run_row->addWidget(cancel_);
   run_row->addWidget(progress_, 1);
-  auto* results = new QSplitter(Qt::Horizontal);
-  results->addWidget(table_view_);
+  // Three columns, so that the table and the plot have the dock's whole height: the form, the
+  // table, the plot.
+  auto* form_side = new QWidget;
+  auto* form_layout = new QVBoxLayout(form_side);
+  form_layout->setContentsMargins(0, 0, 0, 0);
+  form_layout->addLayout(form);
+  form_layout->addLayout(run_row);
+  form_layout->addWidget(status_);
+  form_layout->addStretch(1);
   auto* plot_side = new QWidget;
   auto* plot_layout = new QVBoxLayout(plot_side);
   plot_layout->setContentsMargins(0, 0, 0, 0);
   plot_layout->addWidget(column_);
   plot_layout->addWidget(plot_, 1);
-  results->addWidget(plot_side);
+  auto* columns = new QSplitter(Qt::Horizontal);
+  columns->setObjectName("studySplitter");
+  columns->addWidget(form_side);
+  columns->addWidget(table_view_);
+  columns->addWidget(plot_side);
+  columns->setStretchFactor(0, 2);
+  columns->setStretchFactor(1, 3);
+  columns->setStretchFactor(2, 2);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
-  layout->addLayout(form);
-  layout->addLayout(run_row);
-  layout->addWidget(status_);
-  layout->addWidget(results, 1);
+  layout->addWidget(columns, 1);
 
   connect(design_, &QComboBox::currentIndexChanged, this, &DesignStudyPanel::UpdateDesignFields);
   connect(run_, &QPushButton::clicked, this, [this] { Start(); });
@@ -353,6 +364,17 @@ void DesignStudyPanel::Poll() {
   emit Finished(s.ok);
 }
 
+void DesignStudyPanel::ScalePlot() {
+  if (plot_image_.isNull()) return;
+  plot_->setPixmap(QPixmap::fromImage(plot_image_)
+                       .scaled(plot_->size(), Qt::KeepAspectRatio, Qt::SmoothTransformation));
+}
+
+bool DesignStudyPanel::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == plot_ && event->type() == QEvent::Resize) ScalePlot();  // follows its room
+  return QWidget::eventFilter(watched, event);
+}
+
 QString DesignStudyPanel::TableCsv() const {
   return QString::fromStdString(output::FormatStudyCsv(table_));
 }
@@ -419,15 +441,12 @@ void DesignStudyPanel::ShowPlot() {
   try {
     const output::Chart chart =
         output::LayOutStudyChart(table_, column_->currentText().toStdString(), options);
-    QSvgRenderer renderer(QByteArray::fromStdString(output::RenderSvg(chart)));
-    QImage image(kPlotWidth, kPlotHeight, QImage::Format_ARGB32);
-    image.fill(Qt::white);
-    QPainter painter(&image);
-    renderer.render(&painter);
-    painter.end();
-    plot_image_ = image;
-    plot_->setPixmap(QPixmap::fromImage(image).scaled(plot_->size(), Qt::KeepAspectRatio,
-                                                      Qt::SmoothTransformation));
+    // Cairo's PNG, the picture `gesim plot STUDY -o X.png` writes (Qt Svg would fill the SVG's
+    // clip path: it implements SVG Tiny, which has none).
+    const std::string png = output::RenderPng(chart);
+    plot_image_ = QImage::fromData(reinterpret_cast<const uchar*>(png.data()),
+                                   static_cast<int>(png.size()), "PNG");
+    ScalePlot();
   } catch (const std::exception& e) {
     // Three or more quantities varied, say: the table stands without a plot.
     plot_->setText(tr("no plot: %1").arg(QString::fromStdString(e.what())));

@@ -97,8 +97,12 @@ class DesignStudyPanel : public QWidget {
   void RunningChanged(bool running);
   void Finished(bool ok);
 
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
  private:
   void Poll();
+  void ScalePlot();
   void ShowTable();
   void ShowPlot();
   void SetRunning(bool running);
