@@ -11,6 +11,7 @@
 #include <QFileInfo>
 #include <QImage>
 #include <QMenu>
+#include <QMouseEvent>
 #include <QSlider>
 #include <QTabWidget>
 #include <algorithm>
@@ -230,6 +231,30 @@ TEST(Animation, ATracePickedFromTheListFollowsTheProjectedTrajectory) {
     }
   }
   EXPECT_GT(trace_pixels, 50);
+
+  // A right click on B (no drag) offers Trace B in the view's context menu.
+  QString offered;
+  panel.set_menu_runner([&](QMenu* menu, QPoint) -> QAction* {
+    for (QAction* a : menu->actions()) offered += a->text() + ";";
+    QAction* b = menu->findChild<QAction*>("trace:B");
+    if (b != nullptr) b->trigger();
+    return b;
+  });
+  const QPoint at = view->PixelOf("B").toPoint();
+  const QPointF global = view->mapToGlobal(QPointF(at));
+  QMouseEvent press(QEvent::MouseButtonPress, QPointF(at), global, Qt::RightButton, Qt::RightButton,
+                    Qt::NoModifier);
+  QApplication::sendEvent(view, &press);
+  QMouseEvent release(QEvent::MouseButtonRelease, QPointF(at), global, Qt::RightButton,
+                      Qt::NoButton, Qt::NoModifier);
+  QApplication::sendEvent(view, &release);
+  EXPECT_EQ(offered, "Trace B;Trace none;");
+  EXPECT_EQ(panel.traced(), (std::set<std::string>{"B", "C"}));
+  EXPECT_EQ(view->traces().size(), 2u);
+  // On a fixed point there is nothing to trace, only Trace none.
+  offered.clear();
+  EXPECT_TRUE(panel.ShowContextMenu("A", QPoint()));
+  EXPECT_EQ(offered, "Trace none;");
 
   // Trace none clears the list.
   panel.FillTraceMenu();

@@ -104,6 +104,8 @@ MechanismPanel::MechanismPanel(QWidget* parent)
   trace_button_->setPopupMode(QToolButton::InstantPopup);
   connect(trace_menu_, &QMenu::aboutToShow, this, &MechanismPanel::FillTraceMenu);
   tools->addWidget(trace_button_);
+  connect(view_, &MechanismView::ContextRequested, this, &MechanismPanel::ShowContextMenu);
+  menu_runner_ = [](QMenu* menu, QPoint at) { return menu->exec(at); };
   auto* spacer = new QWidget;
   spacer->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
   tools->addWidget(spacer);
@@ -291,6 +293,29 @@ void MechanismPanel::FillTraceMenu() {
       UpdateTraces();
     });
   }
+}
+
+bool MechanismPanel::ShowContextMenu(const QString& point, QPoint at) {
+  QMenu menu(this);
+  menu.setObjectName("mechanismContextMenu");
+  if (TraceablePoints().contains(point)) {
+    QAction* trace = menu.addAction(tr("Trace %1").arg(point));
+    trace->setObjectName(QStringLiteral("trace:") + point);
+    trace->setCheckable(true);
+    trace->setChecked(traced_.count(point.toStdString()) != 0);
+    connect(trace, &QAction::toggled, this, [this, point](bool on) { SetTraced(point, on); });
+  }
+  if (!traced_.empty()) {
+    QAction* none = menu.addAction(tr("Trace none"));
+    none->setObjectName("trace:none");
+    connect(none, &QAction::triggered, this, [this] {
+      traced_.clear();
+      UpdateTraces();
+    });
+  }
+  if (menu.actions().isEmpty()) return false;
+  menu_runner_(&menu, at);  // as QMenu::exec: the chosen action is triggered
+  return true;
 }
 
 void MechanismPanel::UpdateTraces() {

@@ -7,6 +7,7 @@
 #ifndef GESIM_APPS_STUDIO_MECHANISM_PANEL_H_
 #define GESIM_APPS_STUDIO_MECHANISM_PANEL_H_
 
+#include <QPoint>
 #include <QSize>
 #include <QString>
 #include <QStringList>
@@ -19,6 +20,7 @@
 #include "gesim/output/trajectory_positions.h"
 #include "gesim/output/trajectory_table.h"
 
+class QAction;
 class QCheckBox;
 class QComboBox;
 class QLabel;
@@ -64,6 +66,13 @@ class MechanismPanel : public QWidget {
   QStringList TraceablePoints() const;
   QMenu* trace_menu() { return trace_menu_; }
   void FillTraceMenu();
+  // The view's context menu on `point` (a right click): Trace POINT, checked while traced, for
+  // an unknown point, and Trace none. Runs the menu through the runner (QMenu::exec: it
+  // triggers the action chosen and returns it, or null; the tests inject theirs); false when
+  // there is nothing to offer.
+  using MenuRunner = std::function<QAction*(QMenu* menu, QPoint at)>;
+  bool ShowContextMenu(const QString& point, QPoint at);
+  void set_menu_runner(MenuRunner run) { menu_runner_ = std::move(run); }
 
   // The view as a PNG of `size` pixels; the animation as `frames` PNGs (frame_0000.png, ...,
   // evenly spaced over the trajectory's span) in `folder`. False with `error` on failure.
@@ -95,6 +104,7 @@ class MechanismPanel : public QWidget {
   output::TrajectoryPositionColumns columns_;
   std::set<std::string> traced_;
   PathQuestion path_question_;
+  MenuRunner menu_runner_;
 };
 
 }  // namespace gesim::studio

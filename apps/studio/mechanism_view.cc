@@ -191,7 +191,12 @@ void MechanismView::mouseMoveEvent(QMouseEvent* event) {
 
 void MechanismView::mouseReleaseEvent(QMouseEvent* event) {
   const bool click = dragging_ == Qt::LeftButton && !moved_;
+  const bool context = dragging_ == Qt::RightButton && !moved_;  // a right drag pans instead
   dragging_ = Qt::NoButton;
+  if (context) {
+    emit ContextRequested(ElementAt(event->position()), event->globalPosition().toPoint());
+    return;
+  }
   if (!click) return;
   const QString under = ElementAt(event->position());
   if (under.isEmpty()) return;

@@ -3,8 +3,9 @@
 // zoom; FitView, SetView for the standard views). A planar model is seen in its plane and does
 // not orbit. The element under the mouse shows its name; a click emits ElementSelected with
 // the element's name, as the Messages panel's ElementRequested does, and Highlight shows the
-// element selected elsewhere. ShowModel follows every edit; SetPositions moves the points (the
-// assembled configuration, a frame of an animation). Render draws it into an image of any size.
+// element selected elsewhere; a right click that does not drag asks for the context menu. ShowModel
+// follows every edit; SetPositions moves the points (the assembled configuration, a frame of an
+// animation). Render draws it into an image of any size.
 #ifndef GESIM_APPS_STUDIO_MECHANISM_VIEW_H_
 #define GESIM_APPS_STUDIO_MECHANISM_VIEW_H_
 
@@ -60,6 +61,8 @@ class MechanismView : public QWidget {
 
  signals:
   void ElementSelected(const QString& name);
+  // A right click that did not drag, on `name` ("" : on nothing), at the screen point `at`.
+  void ContextRequested(const QString& name, QPoint at);
 
  protected:
   void paintEvent(QPaintEvent* event) override;
