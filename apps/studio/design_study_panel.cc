@@ -30,7 +30,9 @@
 #include "gesim/model/model_writer.h"
 #include "gesim/output/cairo_plot.h"
 #include "gesim/output/study_plot.h"
+#include "gesim/output/svg_plot.h"
 #include "gesim/run/run.h"
+#include "image_file.h"
 
 namespace gesim::studio {
 namespace {
@@ -164,7 +166,22 @@ DesignStudyPanel::DesignStudyPanel(QWidget* parent)
   auto* plot_side = new QWidget;
   auto* plot_layout = new QVBoxLayout(plot_side);
   plot_layout->setContentsMargins(0, 0, 0, 0);
-  plot_layout->addWidget(column_);
+  auto* save_plot = new QPushButton(tr("Save plot\u2026"));
+  save_plot->setObjectName("studySavePlot");
+  save_plot->setToolTip(tr("Save the plot as PNG or SVG (by the file name's suffix)"));
+  plot_path_question_ = [this] {
+    return QFileDialog::getSaveFileName(this, tr("Save plot"), QString(),
+                                        tr("PNG or SVG (*.png *.svg)"));
+  };
+  connect(save_plot, &QPushButton::clicked, this, [this] {
+    const QString path = plot_path_question_();
+    QString error;
+    if (!path.isEmpty() && !SavePlot(path, &error)) status_->setText(tr("error: %1").arg(error));
+  });
+  auto* plot_bar = new QHBoxLayout;
+  plot_bar->addWidget(column_, 1);
+  plot_bar->addWidget(save_plot);
+  plot_layout->addLayout(plot_bar);
   plot_layout->addWidget(plot_, 1);
   auto* columns = new QSplitter(Qt::Horizontal);
   columns->setObjectName("studySplitter");
@@ -373,6 +390,27 @@ void DesignStudyPanel::ScalePlot() {
 bool DesignStudyPanel::eventFilter(QObject* watched, QEvent* event) {
   if (watched == plot_ && event->type() == QEvent::Resize) ScalePlot();  // follows its room
   return QWidget::eventFilter(watched, event);
+}
+
+bool DesignStudyPanel::SavePlot(const QString& path, QString* error) const {
+  if (table_.rows.empty() || column_->currentText().isEmpty()) {
+    if (error) *error = tr("Save plot: run a study first");
+    return false;
+  }
+  output::PlotOptions options;
+  options.width = kPlotWidth;
+  options.height = kPlotHeight;
+  std::string bytes;
+  try {
+    const output::Chart chart =
+        output::LayOutStudyChart(table_, column_->currentText().toStdString(), options);
+    bytes = path.endsWith(QLatin1String(".svg"), Qt::CaseInsensitive) ? output::RenderSvg(chart)
+                                                                      : output::RenderPng(chart);
+  } catch (const std::exception& e) {
+    if (error) *error = tr("Save plot: %1").arg(QString::fromStdString(e.what()));
+    return false;
+  }
+  return SaveBytesAtomically(path, QByteArray::fromStdString(bytes), error);
 }
 
 QString DesignStudyPanel::TableCsv() const {

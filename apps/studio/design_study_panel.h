@@ -75,6 +75,14 @@ class DesignStudyPanel : public QWidget {
   const QImage& plot_image() const { return plot_image_; }
   QString status() const;
   bool last_ok() const { return last_ok_; }
+  // The plot of the chosen column as PNG (Cairo, as `gesim plot` draws it) or SVG, by the
+  // suffix of `path`, at 640 x 400; written whole or not at all. False with `error` when there
+  // is no plot or the file cannot be written.
+  bool SavePlot(const QString& path, QString* error) const;
+  // Asked for the plot's file name; "" cancels. Tests inject theirs.
+  void set_plot_path_question(std::function<QString()> ask) {
+    plot_path_question_ = std::move(ask);
+  }
   bool last_cancelled() const { return last_cancelled_; }
 
   // For tests and the window.
@@ -127,6 +135,7 @@ class DesignStudyPanel : public QWidget {
   QTableWidget* table_view_;
   QComboBox* column_;
   QLabel* plot_;
+  std::function<QString()> plot_path_question_;
   QTimer* timer_;
   output::StudyTable table_;
   QString csv_path_;

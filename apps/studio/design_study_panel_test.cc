@@ -12,6 +12,7 @@
 #include <QEventLoop>
 #include <QFile>
 #include <QFileInfo>
+#include <QImage>
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QProgressBar>
@@ -106,6 +107,17 @@ TEST(DesignStudyPanel, ASliderCrankStudyEqualsDesignStudyCalledDirectly) {
   EXPECT_EQ(panel->plot_image().size(), QSize(640, 400));
   panel->column_chooser()->setCurrentIndex(panel->column_chooser()->findText("max_residual"));
   EXPECT_FALSE(panel->plot_image().isNull());
+  // Saved as PNG and SVG by the suffix, at the plot's size; an unwritable path leaves nothing.
+  const QString png = TempPath("design-study/plot.png"), svg = TempPath("design-study/plot.svg");
+  QString error;
+  ASSERT_TRUE(panel->SavePlot(png, &error)) << error.toStdString();
+  EXPECT_EQ(QImage(png).size(), QSize(640, 400));
+  ASSERT_TRUE(panel->SavePlot(svg, &error)) << error.toStdString();
+  EXPECT_TRUE(FileBytes(svg).contains("viewBox=\"0 0 640 400\""));
+  const QString nowhere = TempPath("design-study/no-such-folder/plot.png");
+  EXPECT_FALSE(panel->SavePlot(nowhere, &error));
+  EXPECT_TRUE(error.contains("no-such-folder")) << error.toStdString();
+  EXPECT_FALSE(QFileInfo::exists(nowhere));
 }
 
 TEST(DesignStudyPanel, WhatTheLibraryRefusesRunsNothingAndSaysWhy) {
@@ -142,6 +154,9 @@ TEST(DesignStudyPanel, WhatTheLibraryRefusesRunsNothingAndSaysWhy) {
   EXPECT_FALSE(panel.Start("", text));
   EXPECT_TRUE(panel.status().contains("save the model first")) << panel.status().toStdString();
   EXPECT_TRUE(panel.table().rows.empty());
+  QString error;
+  EXPECT_FALSE(panel.SavePlot(TempPath("design-study/none.png"), &error));
+  EXPECT_TRUE(error.contains("run a study first")) << error.toStdString();
 }
 
 TEST(DesignStudyPanel, LimitsBackendAndKeptVariantsAreGesimSweepsOptions) {
