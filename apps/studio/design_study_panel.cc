@@ -77,7 +77,7 @@ DesignStudyPanel::DesignStudyPanel(QWidget* parent)
          "fails with kind limit at the first time it does"));
   limits_->setMaximumHeight(3 * limits_->fontMetrics().lineSpacing() + 12);
   backend_->setObjectName("studyBackend");
-  backend_->setPlaceholderText(tr("config's, else dense-small"));
+  backend_->setPlaceholderText(tr("config's, else auto (chosen once for every variant)"));
   backend_->setToolTip(
       tr("Every variant's backend (gesim sweep --backend): dense-lapack, or "
          "terminal=dense-blis,structural=dense-small"));
