@@ -9,6 +9,7 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QPixmap>
+#include <QScrollArea>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -17,6 +18,7 @@
 #include <exception>
 
 #include "animation_controller.h"
+#include "design_study_panel.h"
 #include "element_dialog.h"
 #include "execution_panel.h"
 #include "gesim/output/trajectory_file.h"
@@ -103,6 +105,24 @@ MainWindow::MainWindow(QWidget* parent)
   connect(execution_, &ExecutionPanel::RunningChanged, this,
           [this](bool running) { execute_->setEnabled(!running && last_check_.coherent()); });
   connect(execution_, &ExecutionPanel::RunFinished, this, &MainWindow::ShowResults);
+  // Design study: a dock tabbed with the Execution one, studying the document as edited.
+  design_study_ = new DesignStudyPanel;
+  design_study_->set_source([this](std::string* file, model::Model* model) {
+    *file = document_.path().toStdString();
+    *model = document_.model();
+    return true;
+  });
+  auto* study_dock = new QDockWidget(tr("Design study"), this);
+  study_dock->setObjectName("designStudyDock");
+  // In a scroll area: the form, the table and the plot need more height than the dock has
+  // when it shares the window's bottom with the Execution panel.
+  auto* study_scroll = new QScrollArea;
+  study_scroll->setWidgetResizable(true);
+  study_scroll->setWidget(design_study_);
+  study_dock->setWidget(study_scroll);
+  addDockWidget(Qt::BottomDockWidgetArea, study_dock);
+  tabifyDockWidget(execution_dock, study_dock);
+  execution_dock->raise();
   // Selecting a group anywhere selects it everywhere.
   connect(group_tree_, &GroupTree::GroupSelected, graph_view_, &GraphView::SelectGroup);
   connect(graph_view_, &GraphView::GroupSelected, group_tree_, &GroupTree::SelectGroup);
@@ -368,13 +388,14 @@ bool MainWindow::EditSelected(const std::function<bool(AddElementDialog*)>& answ
   const std::optional<ElementRef> element = group_tree_->SelectedElement();
   if (!element) {
     ShowError(
-        tr("Edit: select a point, vector, constraint, driver or output in the Groups tab "
-           "first"));
+        tr("Edit: select an element (a parameter, group, connection, point, constraint, ...) "
+           "in the Groups tab first"));
     return false;
   }
   AddElementDialog dialog(document_.model(), this);
   if (!dialog.SetEditing(*element)) {
-    ShowError(tr("Edit: %1 %2 cannot be edited in place; remove it and add it again")
+    ShowError(tr("Edit: the model has no %1 %2 (a group drawn but not written in the file is "
+                 "the default)")
                   .arg(QString::fromUtf8(ToString(element->kind)),
                        QString::fromStdString(element->name)));
     return false;
