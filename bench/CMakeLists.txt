@@ -37,6 +37,7 @@ gesim_add_benchmark(backend_choice_benchmark SOURCES backend_choice_benchmark.cc
 # (docs/performance.md, "Trajectory output").
 gesim_add_benchmark(trajectory_hdf5_benchmark SOURCES trajectory_hdf5_benchmark.cc
                     DEPS gesim::output gesim::core)
+
 # The executor's step loop against Simulation::Step(), routines untimed, timed every step and
 # sampled (docs/performance.md, "One loop").
 gesim_add_benchmark(run_loop_benchmark SOURCES run_loop_benchmark.cc
