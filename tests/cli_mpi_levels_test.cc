@@ -99,6 +99,12 @@ class CliMpiLevelsTest : public CliFolderTest {
   }
 };
 
+// SIGTERM to every rank, as a batch system's cancel sends it ($pid: timeout, its child mpirun,
+// mpirun's children the ranks). A SIGTERM to mpirun itself is Open MPI's to handle: it kills the
+// ranks at once or after its odls_base_sigkill_timeout, and then they cannot say anything
+// (docs/scaling.md).
+constexpr const char* kTermEveryRank = "for m in $(pgrep -P $pid); do pkill -TERM -P $m; done; ";
+
 TEST_F(CliMpiLevelsTest, ThreeRanksGiveTheSerialChecksumsBitForBit) {
   ASSERT_EQ(Gesim({"new", "scenario", "--numSG", "5", "--dimT", "80", "--dimSG", "60", "--tEnd",
                    "0.02", "-o", "s.yaml"})
@@ -162,7 +168,7 @@ TEST_F(CliMpiLevelsTest, ATinyScenarioDoesNotPayAndRunsOnRankZero) {
   ExpectSameRun("serial", "ranks");
 }
 
-// A SIGTERM to mpirun reaches every rank; the step's all-reduce makes them stop after the same
+// A SIGTERM to every rank; the step's all-reduce makes them stop after the same
 // step, and rank 0 records the interrupted run (exit 1, status "stopped").
 TEST_F(CliMpiLevelsTest, ATerminatedRunStopsEveryRankAfterTheSameStep) {
   ASSERT_EQ(Gesim({"new", "scenario", "--numSG", "4", "--dimT", "60", "--dimSG", "60", "--tEnd",
@@ -175,7 +181,8 @@ TEST_F(CliMpiLevelsTest, ATerminatedRunStopsEveryRankAfterTheSameStep) {
       " run long.yaml --out long --distribute levels-always --progress jsonl 2>err.txt "
       "</dev/null & pid=$!; "
       "for i in $(seq 1200); do grep -q progress err.txt 2>/dev/null && break; sleep 0.05; "
-      "done; sleep 0.5; kill -TERM $pid; wait $pid; echo $? >rc.txt)";
+      "done; sleep 0.5; " +
+      std::string(kTermEveryRank) + " wait $pid; echo $? >rc.txt)";
   ASSERT_EQ(std::system(script.c_str()), 0);
   const std::string err = Slurp(Path("err.txt"));
   EXPECT_EQ(Slurp(Path("rc.txt")), "1\n") << err;

@@ -1,6 +1,6 @@
 // gesim sweep under mpirun (docs/scaling.md): the table of a study spread over 3 ranks equals the
 // single-process one byte for byte, with fewer variants than ranks too, trajectories written by
-// the ranks, a SIGTERM to the job that writes no table, and commands not yet spread over ranks
+// the ranks, a SIGTERM to every rank that writes no table, and commands not yet spread over ranks
 // refused. Skipped with the reason when mpirun is absent (label mpi).
 #include <gtest/gtest.h>
 
@@ -38,6 +38,12 @@ class CliMpiTest : public CliFolderTest {
         args, timeout_s);
   }
 };
+
+// SIGTERM to every rank, as a batch system's cancel sends it ($pid: timeout, its child mpirun,
+// mpirun's children the ranks). A SIGTERM to mpirun itself is Open MPI's to handle: it kills the
+// ranks at once or after its odls_base_sigkill_timeout, and then they cannot say anything
+// (docs/scaling.md).
+constexpr const char* kTermEveryRank = "for m in $(pgrep -P $pid); do pkill -TERM -P $m; done; ";
 
 TEST_F(CliMpiTest, ThreeRanksWriteTheSerialTableByteForByte) {
   const std::vector<std::string> study = {"sweep",           "crank.yaml", "--vary",
@@ -89,9 +95,9 @@ TEST_F(CliMpiTest, EachVariantsTrajectoryIsWrittenByTheRankThatRanIt) {
 }
 
 TEST_F(CliMpiTest, ATerminatedStudyWritesNoTableAndLeavesNoStaleOne) {
-  // Long variants (tEnd 50: 10000 steps each): the job is terminated while they run.
+  // Long variants (tEnd 500: 100 000 steps each): the job is terminated while they run.
   std::string model = kModel;
-  model.replace(model.find("tEnd: 1"), 7, "tEnd: 50");
+  model.replace(model.find("tEnd: 1"), 7, "tEnd: 500");
   Write("long.yaml", model);
   std::filesystem::create_directories(Path("st"));
   Write("st/study.csv", "an earlier study's table\n");
@@ -100,21 +106,22 @@ TEST_F(CliMpiTest, ATerminatedStudyWritesNoTableAndLeavesNoStaleOne) {
       "--allow-run-as-root " + Quote(GESIM_CLI) +
       " sweep long.yaml --vary l=0.2:0.35:60 --out st 2>err.txt </dev/null & pid=$!; "
       "for i in $(seq 600); do [ -d st/.running ] && break; sleep 0.05; done; sleep 0.5; "
-      "kill -TERM $pid; wait $pid; echo $? >rc.txt)";
+      "" +
+      std::string(kTermEveryRank) + " wait $pid; echo $? >rc.txt)";
   ASSERT_EQ(std::system(script.c_str()), 0);
-  // Interrupted, not killed: exit 1 (the timeout's KILL would give 137). Rank 0's message is
-  // not checked here: when mpirun itself is signalled, Open MPI may close the ranks' forwarded
-  // stderr before rank 0 writes it (about one run in five). The next test signals rank 0
-  // directly and checks the message.
+  // Interrupted, not killed: exit 1 and rank 0's message (the timeout's KILL would give 137).
   const std::string err = Slurp(Path("err.txt"));
   EXPECT_EQ(Slurp(Path("rc.txt")), "1\n") << err;
+  EXPECT_NE(err.find("interrupted before every variant ran (60 in all); no table was written"),
+            std::string::npos)
+      << err;
   EXPECT_FALSE(std::filesystem::exists(Path("st/study.csv"))) << err;
   EXPECT_FALSE(std::filesystem::exists(Path("st/study.json")));
 }
 
 TEST_F(CliMpiTest, SigtermOnRankZeroStopsHandingOutWorkAndWritesNoTable) {
   std::string model = kModel;
-  model.replace(model.find("tEnd: 1"), 7, "tEnd: 50");
+  model.replace(model.find("tEnd: 1"), 7, "tEnd: 500");
   Write("long.yaml", model);
   // Rank 0 is the child of mpirun (under timeout) whose environment says
   // OMPI_COMM_WORLD_RANK=0.
@@ -322,7 +329,7 @@ TEST_F(CliMpiTest, ATrainingOverThreeRanksStoresTheSerialJobsAndSamples) {
 // once each, and the same command resumes to exactly the full set.
 TEST_F(CliMpiTest, ASweepKilledOnOneRankResumesToExactlyTheFullSet) {
   std::string model = kModel;
-  model.replace(model.find("tEnd: 1"), 7, "tEnd: 20");  // 4000 steps a run
+  model.replace(model.find("tEnd: 1"), 7, "tEnd: 400");  // 80 000 steps a run
   Write("long.yaml", model);
   const std::string args =
       " run long.yaml --mode normal --threads 1x1 --backend dense-small --backend sparse-klu "
@@ -365,12 +372,12 @@ TEST_F(CliMpiTest, ASweepKilledOnOneRankResumesToExactlyTheFullSet) {
   EXPECT_EQ(jobs.size(), 24u);  // 2 configurations x 12 repetitions, each once
 }
 
-// SIGTERM to the job (mpirun passes it on) while the sweep runs: no new job is handed out, the
+// SIGTERM to every rank of the job while the sweep runs: no new job is handed out, the
 // ones under way stop and are not stored, every rank exits, rank 0 says how to resume (exit 1);
 // the same command then stores exactly the rest.
 TEST_F(CliMpiTest, ATerminatedSweepStoresNoUnfinishedRunAndResumes) {
   std::string model = kModel;
-  model.replace(model.find("tEnd: 1"), 7, "tEnd: 20");
+  model.replace(model.find("tEnd: 1"), 7, "tEnd: 400");
   Write("long.yaml", model);
   const std::vector<std::string> args = {
       "run",         "long.yaml", "--mode",     "normal",        "--threads", "1x1",  "--backend",
@@ -382,7 +389,8 @@ TEST_F(CliMpiTest, ATerminatedSweepStoresNoUnfinishedRunAndResumes) {
       "--allow-run-as-root " + Quote(GESIM_CLI) + command +
       " >out.txt 2>err.txt </dev/null & pid=$!; "
       "for i in $(seq 2000); do grep -q 'normal \\[2/' err.txt 2>/dev/null && break; "
-      "sleep 0.05; done; kill -TERM $pid; wait $pid; echo $? >rc.txt)";
+      "sleep 0.05; done; " +
+      std::string(kTermEveryRank) + " wait $pid; echo $? >rc.txt)";
   ASSERT_EQ(std::system(script.c_str()), 0);
   const std::string err = Slurp(Path("err.txt"));
   EXPECT_EQ(Slurp(Path("rc.txt")), "1\n") << err;

@@ -163,8 +163,8 @@ def test_sigint_from_another_thread_interrupts_within_a_step(tmp_path):
     if threading.current_thread() is not threading.main_thread():
         pytest.skip("signals reach the main thread only")
     db = tmp_path / "runs.db"
-    # A run of seconds (1e5 steps), interrupted after 0.2 s.
-    m = gesim.new("four-bar", t_end=1.0)
+    # A run of seconds (1e5 steps of a Stewart platform), interrupted after 0.2 s.
+    m = gesim.new("stewart", t_end=1.0)
     timer = threading.Timer(0.2, lambda: os.kill(os.getpid(), signal.SIGINT))
     start = time.monotonic()
     timer.start()
@@ -207,9 +207,10 @@ def test_two_threads_run_concurrently_with_the_same_results():
 
 
 def test_the_gil_is_released_while_the_engine_runs():
-    # A run of about a second in a thread; the main thread keeps running Python meanwhile. With
-    # the GIL held by the engine, the main thread would stall for the whole run.
-    m = gesim.new("four-bar", t_end=1.0)
+    # A run of about a second in a thread (5e4 steps of a Stewart platform); the main thread
+    # keeps running Python meanwhile. With the GIL held by the engine, the main thread would
+    # stall for the whole run.
+    m = gesim.new("stewart", t_end=1.0)
     done = threading.Event()
     worker = threading.Thread(
         target=lambda: (m.run(t_incr=2e-5, set={"trajectory": "outputs"}), done.set()))
