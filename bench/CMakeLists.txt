@@ -15,6 +15,9 @@ endif()
 # A design study over 1 and 2 threads, and one variant alone (docs/design-studies.md).
 gesim_add_benchmark(design_study_benchmark SOURCES design_study_benchmark.cc
                     DEPS gesim::run gesim::mechanisms gesim::model)
+# The streaming CSV trajectory writer in MB/s (docs/performance.md, "Trajectory output").
+gesim_add_benchmark(trajectory_writer_benchmark SOURCES trajectory_writer_benchmark.cc
+                    DEPS gesim::output)
 # One frame of the studio's mechanism view with 10 000 points and links (QPainter into an
 # offscreen QImage); only when the studio is built (Qt 6).
 if(TARGET gesim_studio_widgets)

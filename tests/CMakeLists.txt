@@ -12,6 +12,13 @@ target_compile_definitions(cli_limits_test PRIVATE GESIM_CLI="$<TARGET_FILE:gesi
                            GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli_limits_test_tmp")
 add_dependencies(cli_limits_test gesim)
 
+# A mechanism's trajectory streamed while gesim run goes: constant memory, --every and
+# --levels, an interrupted run and a full disk (gesim as a child process).
+gesim_add_test(cli_stream_test SOURCES cli_stream_test.cc DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_stream_test PRIVATE GESIM_CLI="$<TARGET_FILE:gesim>"
+                           GESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/cli_stream_test_tmp")
+add_dependencies(cli_stream_test gesim)
+
 # The example files in models/: coherent, solvable, equal to their generators.
 gesim_add_test(example_models_test SOURCES example_models_test.cc
                DEPS gesim::kinematics gesim::mechanisms gesim::model)

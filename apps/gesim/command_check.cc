@@ -56,7 +56,8 @@ int ReportEstimate(const tuning::RunnableModel& model, const std::string& file, 
   exec::Configuration threads;
   threads.explicit_threads = std::max(1, model.model().config.explicit_threads);
   threads.implicit_threads = std::max(1, model.model().config.implicit_threads);
-  const run::MemoryEstimate estimate = run::EstimateMemory(model, threads);
+  // As `gesim run` runs it: the trajectory streamed to its file.
+  const run::MemoryEstimate estimate = run::EstimateMemory(model, threads, false);
   const double machine = run::MachineMemoryBytes();
   std::printf("%s: estimate: %d step%s, memory %s; this machine has %s\n", file.c_str(),
               estimate.steps, estimate.steps == 1 ? "" : "s", run::Describe(estimate).c_str(),

@@ -49,8 +49,9 @@ int CommandRun(const Arguments& arguments) {
       "chooses unless --mode does; docs/tuning.md):\n"
       "  simple      one run of one configuration (--threads, --backend, --gpus, else the "
       "config section's). A mechanism writes DIR/trajectory.csv (columns t, q:NAME, v:NAME, "
-      "a:NAME) and DIR/summary.json; a synthetic scenario DIR/summary.json. With --db the run "
-      "is also stored.\n"
+      "a:NAME; --levels, --every and --trajectory-format choose) while it runs, into a "
+      "temporary file renamed into place at the end, and DIR/summary.json; a synthetic "
+      "scenario DIR/summary.json. With --db the run is also stored.\n"
       "  normal      every configuration of the scripts section x --repetitions, each stored in "
       "the database; an interrupted sweep resumes where it stopped; the best is reported.\n"
       "  training    times the model's basic routines for every configuration and stores the "
@@ -69,8 +70,18 @@ int CommandRun(const Arguments& arguments) {
       .Option("out", 0, "DIR", "folder for a simple run's results (default: out/MODEL_NAME)")
       .Option("set", 0, "KEY=VALUE",
               "a setting (tEnd, tIncr, absoluteTolerance, relativeTolerance, residualTolerance, "
-              "maxIterations, onFailure, trajectory) or a model parameter",
+              "maxIterations, onFailure, trajectory, trajectoryEvery, trajectoryLevels, "
+              "trajectoryFormat) or a model parameter",
               true)
+      .Option("every", 0, "N",
+              "a mechanism's trajectory keeps every N-th step; the row at t = 0 and the last "
+              "step always (default: the trajectoryEvery setting, else 1)")
+      .Option("levels", 0, "q,v,a",
+              "the levels the trajectory keeps of each coordinate and output: positions q, "
+              "velocities v, accelerations a (default: the trajectoryLevels setting, else all)")
+      .Option("trajectory-format", 0, "csv|hdf5",
+              "the trajectory file: trajectory.csv or trajectory.h5 (default: the "
+              "trajectoryFormat setting, else csv)")
       .Option("on-failure", 0, "stop|continue",
               "what a failed step does (default: the model's "
               "onFailure setting, else stop)")
@@ -109,6 +120,7 @@ int CommandRun(const Arguments& arguments) {
       .Epilog(
           "examples:\n  gesim new stewart -o stewart.yaml\n"
           "  gesim run stewart.yaml --out out/stewart --set tEnd=2\n"
+          "  gesim run stewart.yaml --set tIncr=1e-6 --every 1000 --levels q\n"
           "  gesim run stewart.yaml --backend terminal=dense-small,structural=sparse-klu\n"
           "  gesim new scenario --numSG 4 --dimT 60 --dimSG 60 -o scenario.yaml\n"
           "  gesim run scenario.yaml --mode training && gesim run scenario.yaml --mode "
@@ -134,7 +146,26 @@ int CommandRun(const Arguments& arguments) {
   if (!on_failure.empty() && on_failure != "stop" && on_failure != "continue") {
     throw UsageError("gesim run: --on-failure must be stop or continue, not '" + on_failure + "'");
   }
-  const Overrides overrides = ParseOverrides(args.Values("set"));
+  Overrides overrides = ParseOverrides(args.Values("set"));
+  // The trajectory's flags are its settings, applied after every --set.
+  if (args.Has("every")) {
+    run::AddOverride(overrides, "trajectoryEvery",
+                     static_cast<double>(ParseInt("--every", args.Value("every"), 1)));
+  }
+  if (args.Has("levels")) {
+    if (!model::ParseTrajectoryLevels(args.Value("levels"))) {
+      throw UsageError("gesim run: --levels takes some of q, v, a once each (such as q,v), not '" +
+                       args.Value("levels") + "'");
+    }
+    run::AddOverride(overrides, "trajectoryLevels", args.Value("levels"));
+  }
+  if (args.Has("trajectory-format")) {
+    const std::string format = args.Value("trajectory-format");
+    if (format != "csv" && format != "hdf5") {
+      throw UsageError("gesim run: --trajectory-format must be csv or hdf5, not '" + format + "'");
+    }
+    run::AddOverride(overrides, "trajectoryFormat", format);
+  }
   // Backend names are checked before anything is read or run (joined in simple mode later).
   const std::vector<std::string> backend_texts = args.Values("backend");
   for (const auto& text : backend_texts) exec::BackendChoice::Parse({text});

@@ -26,7 +26,7 @@ namespace {
 // hold files that pass for this run's result: the results of an earlier run there are removed
 // too (docs/cli.md, "Output files"). Best effort: the error being reported matters more.
 void RemoveResults(const std::string& dir) {
-  for (const char* name : {"summary.json", "trajectory.csv"}) {
+  for (const char* name : {"summary.json", "trajectory.csv", "trajectory.h5"}) {
     RemoveEarlierResult((std::filesystem::path(dir) / name).string());
   }
 }

@@ -20,7 +20,7 @@ Overrides ParseOverrides(const std::vector<std::string>& assignments) {
     const auto [key, text] = SplitAssignment(a);
     const std::string option = "--set " + key;
     run::SettingValue value = text;  // a word, unless the key takes a number
-    if (key == "maxIterations") {
+    if (key == "maxIterations" || key == "trajectoryEvery") {
       value = static_cast<double>(ParseInt(option, text, 1));
     } else if (run::IsNumericSetting(key) || !run::IsSettingKey(key)) {
       value = ParseDouble(option, text);

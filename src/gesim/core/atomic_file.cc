@@ -84,11 +84,23 @@ void RequireWritableFilePath(const std::string& path) {
                    "a file");
 }
 
+unsigned ResultFileMode(const std::string& target) {
+  struct stat existing {};
+  if (::stat(target.c_str(), &existing) == 0) return existing.st_mode & 07777;
+  return NewFileMode();
+}
+
+void SyncFolderOf(const std::string& target) {
+  const int dir = ::open(Folder(target).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
+  }
+}
+
 void WriteFileAtomically(const std::string& path, std::string_view content) {
   RequireWritableFilePath(path);
   const std::string target = ResolveOutputPath(path);
-  struct stat existing {};
-  const bool exists = ::stat(target.c_str(), &existing) == 0;
 
   // A name no other writer (thread or process) has, and a descriptor a process started
   // meanwhile does not inherit.
@@ -99,7 +111,7 @@ void WriteFileAtomically(const std::string& path, std::string_view content) {
                      "; check that the folder exists and is writable");
   }
   // mkstemp makes the file 0600; a result gets what the file had, or what a new file gets.
-  bool ok = ::fchmod(fd, exists ? (existing.st_mode & 07777) : NewFileMode()) == 0;
+  bool ok = ::fchmod(fd, static_cast<mode_t>(ResultFileMode(target))) == 0;
   int error = ok ? 0 : errno;
   std::size_t done = 0;
   while (ok && done < content.size()) {
@@ -127,11 +139,7 @@ void WriteFileAtomically(const std::string& path, std::string_view content) {
     Fail(path, std::strerror(error));
   }
   // The rename itself is durable only once the folder is flushed.
-  const int dir = ::open(Folder(target).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dir >= 0) {
-    ::fsync(dir);
-    ::close(dir);
-  }
+  SyncFolderOf(target);
 }
 
 std::string ReadFile(const std::string& path) {

@@ -29,6 +29,12 @@ void RequireWritableFilePath(const std::string& path);
 // Best effort: never throws.
 void RemoveEarlierResult(const std::string& path);
 
+// For writers that stream a result into a temporary file of their own (the trajectory
+// writers): the permission bits the result at `target` gets (those of the file there, else
+// 0666 less the umask), and the flush of `target`'s folder that makes a rename durable.
+unsigned ResultFileMode(const std::string& target);
+void SyncFolderOf(const std::string& target);
+
 // Reads a whole file; throws InputError naming the path when it cannot be read.
 std::string ReadFile(const std::string& path);
 

@@ -3,8 +3,42 @@
 #include <algorithm>
 #include <cmath>
 #include <tuple>
+#include <utility>
 
 namespace gesim::model {
+
+std::optional<TrajectoryLevels> ParseTrajectoryLevels(std::string_view text) {
+  TrajectoryLevels levels{false, false, false};
+  bool any = false;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t end = text.find(',', start);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view word = text.substr(start, end - start);
+    while (!word.empty() && word.front() == ' ') word.remove_prefix(1);
+    while (!word.empty() && word.back() == ' ') word.remove_suffix(1);
+    bool* level = word == "q"   ? &levels.q
+                  : word == "v" ? &levels.v
+                  : word == "a" ? &levels.a
+                                : nullptr;
+    if (level == nullptr || *level) return std::nullopt;  // unknown, empty or repeated
+    *level = true;
+    any = true;
+    start = end + 1;
+  }
+  if (!any) return std::nullopt;
+  return levels;
+}
+
+std::string FormatTrajectoryLevels(const TrajectoryLevels& levels) {
+  std::string text;
+  for (const auto& [on, name] : {std::pair{levels.q, "q"}, {levels.v, "v"}, {levels.a, "a"}}) {
+    if (!on) continue;
+    if (!text.empty()) text += ',';
+    text += name;
+  }
+  return text;
+}
 
 namespace {
 
@@ -85,7 +119,9 @@ bool Same(const Settings& a, const Settings& b) {
          Same(a.absolute_tolerance, b.absolute_tolerance) &&
          Same(a.relative_tolerance, b.relative_tolerance) &&
          Same(a.residual_tolerance, b.residual_tolerance) && a.max_iterations == b.max_iterations &&
-         a.stop_on_failure == b.stop_on_failure && a.write_coordinates == b.write_coordinates;
+         a.stop_on_failure == b.stop_on_failure && a.write_coordinates == b.write_coordinates &&
+         a.trajectory_every == b.trajectory_every && a.trajectory_levels == b.trajectory_levels &&
+         a.trajectory_format == b.trajectory_format;
 }
 
 bool Same(const Scenario& a, const Scenario& b) {

@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -175,6 +176,19 @@ struct Output {
   Location where;
 };
 
+// The levels a trajectory keeps of each coordinate and output: q (position), v (its first time
+// derivative), a (its second). Written "q,v,a" (any non-empty subset, in any order; the columns
+// always come q, then v, then a).
+struct TrajectoryLevels {
+  bool q = true, v = true, a = true;
+  bool operator==(const TrajectoryLevels&) const = default;
+};
+
+// "q,v" -> {q, v}; nullopt for an empty list, an unknown or repeated level.
+std::optional<TrajectoryLevels> ParseTrajectoryLevels(std::string_view text);
+// {q, a} -> "q,a".
+std::string FormatTrajectoryLevels(const TrajectoryLevels& levels);
+
 // How a run integrates and solves.
 struct Settings {
   Scalar t_end = 1.0;    // tEnd
@@ -188,6 +202,10 @@ struct Settings {
   int max_iterations = 25;            // Newton iterations per group and step
   bool stop_on_failure = true;        // onFailure: stop | continue
   bool write_coordinates = true;      // trajectory: every unknown coordinate (else outputs)
+  // trajectoryEvery: keep every N-th step (the initial row and the last step always).
+  int trajectory_every = 1;
+  TrajectoryLevels trajectory_levels;     // trajectoryLevels
+  std::string trajectory_format = "csv";  // trajectoryFormat: csv | hdf5
   Location where;
 };
 

@@ -136,7 +136,8 @@ void Reader::ReadSettings(const YAML::Node& n) {
   };
   std::vector<std::string> keys;
   for (const auto& [k, p] : numbers) keys.push_back(k);
-  keys.insert(keys.end(), {"maxIterations", "onFailure", "trajectory"});
+  keys.insert(keys.end(), {"maxIterations", "onFailure", "trajectory", "trajectoryEvery",
+                           "trajectoryLevels", "trajectoryFormat"});
   Entries e = Map(n, keys, "settings", "settings");
   for (const auto& [k, p] : numbers) {
     if (const YAML::Node* v = e.Find(k)) {
@@ -159,6 +160,45 @@ void Reader::ReadSettings(const YAML::Node& n) {
   };
   choice("onFailure", "stop", "continue", s.stop_on_failure);
   choice("trajectory", "coordinates", "outputs", s.write_coordinates);
+  if (const YAML::Node* v = e.Find("trajectoryEvery")) {
+    if (auto x = Integer(*v, "trajectoryEvery", "settings")) {
+      if (*x >= 1) {
+        s.trajectory_every = *x;
+      } else {
+        Error(*v, "settings", "'trajectoryEvery' must be at least 1, not " + std::to_string(*x),
+              "write trajectoryEvery: 10 to keep every 10th step (1 keeps every step)");
+      }
+    }
+  }
+  if (const YAML::Node* v = e.Find("trajectoryLevels")) {
+    // A list [q, v] or the text "q,v".
+    std::string text;
+    bool words = v->IsScalar();
+    if (v->IsScalar()) text = v->Scalar();
+    if (v->IsSequence()) {
+      words = true;
+      for (const YAML::Node& item : *v) {
+        if (!item.IsScalar()) words = false;
+        if (words) text += (text.empty() ? "" : ",") + item.Scalar();
+      }
+    }
+    const auto levels = words ? ParseTrajectoryLevels(text) : std::nullopt;
+    if (levels) {
+      s.trajectory_levels = *levels;
+    } else {
+      Error(*v, "settings",
+            "'trajectoryLevels' must list some of q, v, a once each, not " + Describe(*v),
+            "write trajectoryLevels: [q, v, a] (positions, velocities, accelerations)");
+    }
+  }
+  if (const YAML::Node* v = e.Find("trajectoryFormat")) {
+    if (v->IsScalar() && (v->Scalar() == "csv" || v->Scalar() == "hdf5")) {
+      s.trajectory_format = v->Scalar();
+    } else {
+      Error(*v, "settings", "'trajectoryFormat' must be csv or hdf5, not " + Describe(*v),
+            "write trajectoryFormat: csv or trajectoryFormat: hdf5");
+    }
+  }
 }
 
 std::optional<std::pair<int, int>> Reader::ThreadPair(const std::string& text) {

@@ -324,18 +324,32 @@ std::string WriteModelText(const Model& m) {
   });
   Section(out, "outputs", m.outputs, WriteOutput);
   const Settings& s = m.settings;
-  out += "settings: " +
-         Flow()
-             .Add("tEnd", Number(s.t_end))
-             .Add("tIncr", Number(s.t_incr))
-             .Add("absoluteTolerance", Number(s.absolute_tolerance))
-             .Add("relativeTolerance", Number(s.relative_tolerance))
-             .Add("residualTolerance", Number(s.residual_tolerance))
-             .Add("maxIterations", std::to_string(s.max_iterations))
-             .Add("onFailure", s.stop_on_failure ? "stop" : "continue")
-             .Add("trajectory", s.write_coordinates ? "coordinates" : "outputs")
-             .str() +
-         "\n";
+  Flow settings;
+  settings.Add("tEnd", Number(s.t_end))
+      .Add("tIncr", Number(s.t_incr))
+      .Add("absoluteTolerance", Number(s.absolute_tolerance))
+      .Add("relativeTolerance", Number(s.relative_tolerance))
+      .Add("residualTolerance", Number(s.residual_tolerance))
+      .Add("maxIterations", std::to_string(s.max_iterations))
+      .Add("onFailure", s.stop_on_failure ? "stop" : "continue")
+      .Add("trajectory", s.write_coordinates ? "coordinates" : "outputs");
+  // The trajectory's sampling, levels and format only when not the defaults: files that do not
+  // use them are written as before.
+  const Settings defaults;
+  if (s.trajectory_every != defaults.trajectory_every) {
+    settings.Add("trajectoryEvery", std::to_string(s.trajectory_every));
+  }
+  if (!(s.trajectory_levels == defaults.trajectory_levels)) {
+    std::string list = FormatTrajectoryLevels(s.trajectory_levels);
+    for (std::size_t i = 0; (i = list.find(',', i)) != std::string::npos; i += 2) {
+      list.replace(i, 1, ", ");
+    }
+    settings.Add("trajectoryLevels", "[" + list + "]");
+  }
+  if (s.trajectory_format != defaults.trajectory_format) {
+    settings.Add("trajectoryFormat", s.trajectory_format);
+  }
+  out += "settings: " + settings.str() + "\n";
   // Scripts and config are saved when the file had them or their values are not the defaults.
   const std::string scripts = WriteScripts(m.scripts);
   if (m.has_scripts || scripts != WriteScripts(Scripts())) out += "scripts: " + scripts + "\n";

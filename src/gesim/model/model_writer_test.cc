@@ -320,6 +320,56 @@ TEST(ModelWriterTest, SaveModelWritesAFileThatLoadsBack) {
 namespace gesim::model {
 namespace {
 
+// The trajectory's settings round-trip, and are written only when not the defaults (files that
+// do not use them are saved as before).
+TEST(ModelWriterTest, TrajectorySettingsRoundTripAndDefaultsAreNotWritten) {
+  Model m = Read(kEverything);
+  EXPECT_EQ(WriteModelText(m).find("trajectoryEvery"), std::string::npos);
+  EXPECT_EQ(WriteModelText(m).find("trajectoryLevels"), std::string::npos);
+  EXPECT_EQ(WriteModelText(m).find("trajectoryFormat"), std::string::npos);
+  m.settings.trajectory_every = 25;
+  m.settings.trajectory_levels = {true, false, true};
+  m.settings.trajectory_format = "hdf5";
+  const std::string text = WriteModelText(m);
+  EXPECT_NE(text.find("trajectoryEvery: 25, trajectoryLevels: [q, a], trajectoryFormat: hdf5}"),
+            std::string::npos)
+      << text;
+  const Model back = Read(text);
+  EXPECT_EQ(back.settings.trajectory_every, 25);
+  EXPECT_EQ(back.settings.trajectory_levels, (TrajectoryLevels{true, false, true}));
+  EXPECT_EQ(back.settings.trajectory_format, "hdf5");
+  EXPECT_TRUE(SameModel(m, back));
+  EXPECT_EQ(WriteModelText(back), text);
+}
+
+TEST(ModelWriterTest, TrajectoryLevelsParseAndFormat) {
+  EXPECT_EQ(ParseTrajectoryLevels("q,v,a"), (TrajectoryLevels{}));
+  EXPECT_EQ(ParseTrajectoryLevels(" v "), (TrajectoryLevels{false, true, false}));
+  EXPECT_EQ(ParseTrajectoryLevels("a,q"), (TrajectoryLevels{true, false, true}));
+  EXPECT_FALSE(ParseTrajectoryLevels(""));
+  EXPECT_FALSE(ParseTrajectoryLevels("q,"));
+  EXPECT_FALSE(ParseTrajectoryLevels("q,q"));
+  EXPECT_FALSE(ParseTrajectoryLevels("x"));
+  for (const char* text : {"q", "v", "a", "q,v", "q,a", "v,a", "q,v,a"}) {
+    EXPECT_EQ(FormatTrajectoryLevels(*ParseTrajectoryLevels(text)), text);
+  }
+}
+
+TEST(ModelWriterTest, BadTrajectorySettingsAreErrorsNamingTheKey) {
+  for (const char* bad :
+       {"trajectoryEvery: 0", "trajectoryEvery: 1.5", "trajectoryLevels: [q, q]",
+        "trajectoryLevels: []", "trajectoryLevels: \"p\"", "trajectoryFormat: npz"}) {
+    const std::string text = std::string("gesim: 1\nsettings: {") + bad + "}\n";
+    const ReadResult r = ReadModelText(text);
+    EXPECT_FALSE(r.ok()) << bad;
+    const std::string key = std::string(bad).substr(0, std::string(bad).find(':'));
+    EXPECT_NE(Dump(r.diagnostics).find(key), std::string::npos) << Dump(r.diagnostics);
+  }
+  const ReadResult text_form = ReadModelText("gesim: 1\nsettings: {trajectoryLevels: \"q,v\"}\n");
+  EXPECT_TRUE(text_form.ok()) << Dump(text_form.diagnostics);
+  EXPECT_EQ(text_form.model.settings.trajectory_levels, (TrajectoryLevels{true, true, false}));
+}
+
 TEST(ModelWriterTest, GroupsAutoRoundTrips) {
   const std::string text =
       "gesim: 1\ndimension: 2\npoints:\n  - {name: A, fixed: [0, 0]}\n"

@@ -4,6 +4,8 @@
 # text written here, the viewer draws them.
 gesim_add_library(output
                   SOURCES trajectory_table.cc trajectory_csv.cc trajectory_recorder.cc
+                          trajectory_csv_writer.cc trajectory_writer.cc trajectory_sampling.cc
+                          column_extremes.cc
                           run_statistics.cc run_summary.cc progress.cc nice_ticks.cc chart.cc
                           svg_plot.cc plot_font.cc cairo_plot.cc study_table.cc study_plot.cc
                           trajectory_positions.cc assembled_positions.cc
@@ -13,6 +15,8 @@ target_compile_definitions(gesim_output PRIVATE GESIM_BUILD_TYPE="${CMAKE_BUILD_
 
 gesim_add_test(output_test
                SOURCES trajectory_table_test.cc trajectory_csv_test.cc trajectory_recorder_test.cc
+                       trajectory_csv_writer_test.cc trajectory_writer_test.cc
+                       trajectory_sampling_test.cc column_extremes_test.cc
                        run_statistics_test.cc run_summary_test.cc nice_ticks_test.cc
                        chart_test.cc svg_plot_test.cc plot_font_test.cc cairo_plot_test.cc
                        progress_test.cc study_table_test.cc study_plot_test.cc

@@ -2,14 +2,17 @@
 // RunStatistics::Observe, ProgressReporter::Update) must not allocate: this binary links
 // gesim_allocation_counter and counts every allocation made while stepping.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "gesim/core/allocation_counter.h"
 #include "gesim/output/progress.h"
 #include "gesim/output/run_statistics.h"
 #include "gesim/output/testing_models.h"
+#include "gesim/output/trajectory_csv_writer.h"
 #include "gesim/output/trajectory_recorder.h"
 
 namespace gesim::output {
@@ -61,6 +64,35 @@ TEST(OutputAllocationTest, RecordingInsideTheStepLoopDoesNotAllocate) {
   }
   EXPECT_GE(progress_lines, 1);
   std::fclose(sink);
+}
+
+// A streamed run's recording: the row assembled without keeping it, then formatted into the CSV
+// writer's buffer and written out whenever it fills (several times here).
+TEST(OutputAllocationTest, StreamingARunsRowsToItsCsvFileDoesNotAllocate) {
+  const auto system = kinematics::System::Compile(testing::SlidingCircle(0.0, 0.5, 1.0, 5e-5));
+  kinematics::Simulation sim(system);
+  TrajectoryRecorder recorder = TrajectoryRecorder::Keeping(system, 0);
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("gesim_output_allocation_test." + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "trajectory.csv").string();
+  CsvTrajectoryWriter writer(path);
+  writer.Begin(recorder.Header());
+  ASSERT_TRUE(sim.Initialise().ok());
+  writer.Append(recorder.Record(sim));
+
+  bool ok = true;
+  const long before = gesim::testing::AllocationCount();
+  for (int k = 1; k <= sim.step_count(); ++k) {
+    ok = ok && sim.Step().ok();
+    writer.Append(recorder.Record(sim));
+  }
+  const long after = gesim::testing::AllocationCount();
+  writer.Commit("");
+  EXPECT_TRUE(ok);
+  EXPECT_EQ(after - before, 0);
+  EXPECT_GT(std::filesystem::file_size(path), 2 * kCsvWriterBufferBytes);  // it flushed
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ struct RunTimings {
   double check_s = 0.0;       // reading and the coherence check
   double initialise_s = 0.0;  // compile and the assembly at t = 0
   double loop_s = 0.0;        // the time-step loop (solve, record, progress)
-  double write_s = 0.0;       // writing trajectory.csv
+  double write_s = 0.0;       // finishing the trajectory file (streamed during the loop)
 };
 
 struct RunConfiguration {

@@ -8,6 +8,7 @@
 
 #include "gesim/core/atomic_file.h"
 #include "gesim/core/error.h"
+#include "gesim/output/trajectory_csv.h"
 
 namespace gesim::output {
 
@@ -28,9 +29,8 @@ std::string Text(const std::string& s) {
 
 std::string Number(double v) {
   if (!std::isfinite(v)) return "";
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.17g", v);
-  return buffer;
+  char buffer[kMaxCsvNumberChars];
+  return std::string(buffer, AppendCsvNumber(buffer, v));
 }
 
 // One CSV record from `text` at `pos` (quoted fields may hold line breaks); false at the end.

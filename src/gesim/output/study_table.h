@@ -45,7 +45,8 @@ struct StudyTable {
 
 // The CSV text: variant, each quantity, status (assembled|failed), group, time, step, kind,
 // reason, max_residual, then OUTPUT:min, OUTPUT:max, OUTPUT:final for each output. Numbers as
-// %.17g, empty where not available; a text with a comma, quote or line break is quoted.
+// the shortest text that reads back to the same double (trajectory_csv.h), empty where not
+// available; a text with a comma, quote or line break is quoted.
 std::string FormatStudyCsv(const StudyTable& table);
 
 // Parses what FormatStudyCsv writes; throws InputError naming `file` and the line otherwise.

@@ -27,11 +27,8 @@ void AppendName(std::string& out, const std::string& name) {
 }
 
 void AppendNumber(std::string& out, double value) {
-  char buffer[32];
-  // chars_format::general with precision 17 is printf's %.17g: enough digits to round-trip.
-  const auto result =
-      std::to_chars(buffer, buffer + sizeof(buffer), value, std::chars_format::general, 17);
-  out.append(buffer, result.ptr);
+  char buffer[kMaxCsvNumberChars];
+  out.append(buffer, AppendCsvNumber(buffer, value));
 }
 
 std::string Where(const std::string& file, int line) {
@@ -72,16 +69,26 @@ std::vector<std::string> SplitHeader(std::string_view line, const std::string& f
 
 }  // namespace
 
-std::string FormatCsv(const std::vector<std::string>& names, std::span<const double> values) {
+char* AppendCsvNumber(char* out, double value) {
+  // Without a format, to_chars writes the shortest text from_chars reads back to `value`.
+  return std::to_chars(out, out + kMaxCsvNumberChars, value).ptr;
+}
+
+std::string CsvHeaderLine(const std::vector<std::string>& names) {
   std::string out;
-  const std::size_t cols = names.size();
-  const std::size_t rows = cols == 0 ? 0 : values.size() / cols;
-  out.reserve(cols * 16 + rows * cols * 24);
-  for (std::size_t c = 0; c < cols; ++c) {
+  for (std::size_t c = 0; c < names.size(); ++c) {
     if (c > 0) out += ',';
     AppendName(out, names[c]);
   }
   out += '\n';
+  return out;
+}
+
+std::string FormatCsv(const std::vector<std::string>& names, std::span<const double> values) {
+  const std::size_t cols = names.size();
+  const std::size_t rows = cols == 0 ? 0 : values.size() / cols;
+  std::string out = CsvHeaderLine(names);
+  out.reserve(out.size() + rows * cols * 20);
   for (std::size_t r = 0; r < rows; ++r) {
     for (std::size_t c = 0; c < cols; ++c) {
       if (c > 0) out += ',';

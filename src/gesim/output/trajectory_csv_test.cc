@@ -27,8 +27,7 @@ std::string ErrorOf(const std::string& text) {
 
 TEST(TrajectoryCsvTest, FormatsHeaderAndRows) {
   const std::vector<double> values = {0.0, 1.5, -2.0, 0.001, 0.1, 3.0};
-  EXPECT_EQ(FormatCsv({"t", "q:B.x", "v:B.x"}, values),
-            "t,q:B.x,v:B.x\n0,1.5,-2\n0.001,0.10000000000000001,3\n");
+  EXPECT_EQ(FormatCsv({"t", "q:B.x", "v:B.x"}, values), "t,q:B.x,v:B.x\n0,1.5,-2\n0.001,0.1,3\n");
 }
 
 TEST(TrajectoryCsvTest, RoundTripIsBitExact) {

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include "gesim/core/error.h"
 #include "gesim/output/testing_models.h"
@@ -96,6 +98,63 @@ TEST(TrajectoryRecorderTest, CsvHoldsEveryRecordedRow) {
   recorder.Clear();
   EXPECT_EQ(recorder.rows(), 0);
   std::filesystem::remove_all(dir);
+}
+
+// trajectoryLevels keeps some blocks: the same numbers as the full recording's columns of those
+// names, q before a whatever order the setting lists them in.
+TEST(TrajectoryRecorderTest, LevelsKeepTheirColumnsOfTheFullRow) {
+  model::Model m = testing::SlidingCircle();
+  const auto full_system = kinematics::System::Compile(m);
+  m.settings.trajectory_levels = {true, false, true};
+  const auto system = kinematics::System::Compile(m);
+  kinematics::Simulation sim(system), full_sim(full_system);
+  TrajectoryRecorder recorder(system, 1), full(full_system, 1);
+  EXPECT_EQ(recorder.column_names(),
+            (std::vector<std::string>{"t", "q:B.x", "q:B.y", "q:radius", "q:height", "a:B.x",
+                                      "a:B.y", "a:radius", "a:height"}));
+  ASSERT_TRUE(sim.Initialise().ok());
+  ASSERT_TRUE(full_sim.Initialise().ok());
+  ASSERT_TRUE(sim.Step().ok());
+  ASSERT_TRUE(full_sim.Step().ok());
+  const auto row = recorder.Record(sim);
+  const auto full_row = full.Record(full_sim);
+  ASSERT_EQ(row.size(), 9u);
+  for (std::size_t c = 0; c < row.size(); ++c) {
+    const auto& names = full.column_names();
+    const auto at = std::find(names.begin(), names.end(), recorder.column_names()[c]);
+    ASSERT_NE(at, names.end());
+    EXPECT_EQ(row[c], full_row[static_cast<std::size_t>(at - names.begin())])
+        << recorder.column_names()[c];
+  }
+  EXPECT_EQ(recorder.Header().names, recorder.column_names());
+  EXPECT_EQ(recorder.Header().units.front(), "s");
+}
+
+// Keeping no rows (a streamed run): Record returns each row as a kept recording holds it, and
+// keeps nothing, however many rows it assembles.
+TEST(TrajectoryRecorderTest, KeepingNoRowsReturnsTheRowsAKeptRecordingHolds) {
+  const auto system = kinematics::System::Compile(testing::SlidingCircle());
+  kinematics::Simulation sim(system);
+  TrajectoryRecorder kept(system, sim.step_count());
+  TrajectoryRecorder streamed = TrajectoryRecorder::Keeping(system, 0);
+  ASSERT_TRUE(sim.Initialise().ok());
+  std::vector<std::vector<double>> rows;
+  auto record = [&] {
+    kept.Record(sim);
+    const auto row = streamed.Record(sim);
+    rows.emplace_back(row.begin(), row.end());
+  };
+  record();
+  for (int k = 0; k < sim.step_count(); ++k) {
+    ASSERT_TRUE(sim.Step().ok());
+    record();
+  }
+  EXPECT_EQ(streamed.rows(), 0);
+  EXPECT_EQ(streamed.capacity(), 0);
+  ASSERT_EQ(kept.rows(), static_cast<int>(rows.size()));
+  for (int r = 0; r < kept.rows(); ++r) {
+    EXPECT_EQ(std::vector<double>(kept.row(r).begin(), kept.row(r).end()), rows[r]) << r;
+  }
 }
 
 }  // namespace

@@ -9,14 +9,19 @@
 #include <mutex>
 #include <new>
 #include <nlohmann/json.hpp>
+#include <span>
+#include <string>
 #include <system_error>
 #include <thread>
+#include <vector>
 
 #include "gesim/core/argument_error.h"
 #include "gesim/core/atomic_file.h"
 #include "gesim/core/error.h"
 #include "gesim/core/version.h"
 #include "gesim/exec/backend_choice.h"
+#include "gesim/output/column_extremes.h"
+#include "gesim/output/trajectory_recorder.h"
 #include "gesim/run/run.h"
 #include "gesim/run/settings_override.h"
 #include "gesim/run/simple_run.h"
@@ -205,6 +210,7 @@ VariantOutcome DesignStudy::RunVariant(int k, const VariantRunOptions& options) 
     if (!is_setting_[i]) check.parameters[spec_.variations[i].name] = variant.values[i];
   }
   check.adjust = [&](model::Model& m) {
+    m.settings.trajectory_levels.q = true;  // the extremes and limits are of the positions
     for (std::size_t i = 0; i < spec_.variations.size(); ++i) {
       if (is_setting_[i]) {
         SetNumericSetting(m.settings, spec_.variations[i].name, variant.values[i]);
@@ -245,46 +251,53 @@ VariantOutcome DesignStudy::RunVariant(int k, const VariantRunOptions& options) 
       row.kind = f.kind;
       row.reason = f.message;
     };
-    // The extremes of each output's position over the rows recorded: the same numbers the
-    // variant's trajectory.csv holds.
-    run.on_end = [&](const output::TrajectoryRecorder& recorder,
-                     const output::RunStatistics& statistics) {
+    // The extremes of each output's position over the rows recorded, accumulated while the
+    // run goes (no row stays in memory): the same numbers the variant's trajectory.csv holds.
+    std::vector<std::string> position_columns;
+    for (const auto& o : outputs_) position_columns.push_back("q:" + o);
+    const output::TrajectoryRecorder columns =
+        output::TrajectoryRecorder::Keeping(*runnable.system(), 0);
+    output::ColumnExtremes extremes(columns.column_names(), position_columns);
+    // Per limit the column of its output's position (-1: not recorded).
+    std::vector<int> limit_columns;
+    for (const OutputLimit& limit : spec_.limits) {
+      const auto& names = columns.column_names();
+      const auto it = std::find(names.begin(), names.end(), "q:" + limit.output);
+      limit_columns.push_back(it == names.end() ? -1 : static_cast<int>(it - names.begin()));
+    }
+    // The first row where an output leaves its limits (rows come in time order, column 0 is t);
+    // its text is made after the run, outside the step loop.
+    int limit_hit = -1;
+    double limit_value = 0.0, limit_time = 0.0;
+    int limit_step = 0;
+    run.keep_rows = false;
+    run.on_row = [&](int step, std::span<const double> values) {
+      extremes.Observe(values);
+      if (limit_hit >= 0) return;
+      for (std::size_t l = 0; l < limit_columns.size(); ++l) {
+        if (limit_columns[l] < 0) continue;
+        const double v = values[static_cast<std::size_t>(limit_columns[l])];
+        const OutputLimit& limit = spec_.limits[l];
+        if (v >= limit.min && v <= limit.max) continue;
+        limit_hit = static_cast<int>(l);
+        limit_value = v;
+        limit_time = values[0];
+        limit_step = step;
+        break;
+      }
+    };
+    run.on_end = [&](const output::TrajectoryRecorder&, const output::RunStatistics& statistics) {
       row.max_residual = statistics.max_constraint_residual();
-      const auto& names = recorder.column_names();
       row.outputs.assign(outputs_.size(), {});
-      for (std::size_t o = 0; o < outputs_.size(); ++o) {
-        const auto it = std::find(names.begin(), names.end(), "q:" + outputs_[o]);
-        if (it == names.end() || recorder.rows() == 0) continue;
-        const auto c = static_cast<std::size_t>(it - names.begin());
-        output::OutputExtremes& e = row.outputs[o];
-        e.min = e.max = recorder.row(0)[c];
-        for (int r = 0; r < recorder.rows(); ++r) {
-          const double v = recorder.row(r)[c];
-          e.min = std::min(e.min, v);
-          e.max = std::max(e.max, v);
-        }
-        e.final = recorder.row(recorder.rows() - 1)[c];
-      }
-      // The first row where an output leaves its limits (rows in time order, column 0 is t).
-      for (const OutputLimit& limit : spec_.limits) {
-        if (failed) break;  // a failed step is the variant's first failure
-        const auto it = std::find(names.begin(), names.end(), "q:" + limit.output);
-        if (it == names.end()) continue;
-        const auto c = static_cast<std::size_t>(it - names.begin());
-        for (int r = 0; r < recorder.rows(); ++r) {
-          const double v = recorder.row(r)[c];
-          if (v >= limit.min && v <= limit.max) continue;
-          const double t = recorder.row(r)[0];
-          if (!out_of_limits || t < row.time) {
-            out_of_limits = true;
-            row.time = t;
-            row.step = r;
-            row.reason = limit.output + " = " + Number(v) + " at t = " + Number(t) +
-                         " is outside " + Number(limit.min) + ".." + Number(limit.max);
-          }
-          break;
-        }
-      }
+      if (extremes.rows() > 0) row.outputs = extremes.extremes();
+      // A failed step is the variant's first failure, before any limit.
+      if (failed || limit_hit < 0) return;
+      const OutputLimit& limit = spec_.limits[static_cast<std::size_t>(limit_hit)];
+      out_of_limits = true;
+      row.time = limit_time;
+      row.step = limit_step;
+      row.reason = limit.output + " = " + Number(limit_value) + " at t = " + Number(limit_time) +
+                   " is outside " + Number(limit.min) + ".." + Number(limit.max);
     };
     const SimpleRunOutcome outcome = RunSimple(runnable, run);
     out.cancelled = outcome.cancelled;

@@ -16,14 +16,14 @@ namespace {
 // Before any matrix is generated: the largest estimate over the configurations to run (they
 // differ in their threads only) against this machine's memory.
 void RefuseWhatDoesNotFit(const tuning::RunnableModel& model,
-                          const std::vector<exec::Configuration>& configurations,
-                          bool allow_large) {
+                          const std::vector<exec::Configuration>& configurations, bool allow_large,
+                          bool rows_in_memory) {
   if (allow_large) return;
   MemoryEstimate largest;
   for (const auto& c : configurations) {
     // Above the thread limit the executor refuses the configuration, saying why.
     if (static_cast<long>(c.explicit_threads) * c.implicit_threads > model::kMaxThreads) continue;
-    const MemoryEstimate e = EstimateMemory(model, c);
+    const MemoryEstimate e = EstimateMemory(model, c, rows_in_memory);
     if (e.total() > largest.total()) largest = e;
   }
   CheckMemoryFits(model, largest, allow_large);
@@ -81,7 +81,9 @@ PreparedRun PrepareRun(const tuning::RunnableModel& model, const RunPlan& plan) 
     simple.gpus = choices.gpus;
     simple.gpu_interface = choices.gpu_interface;
     run.configuration = SimpleConfiguration(model, simple);
-    RefuseWhatDoesNotFit(model, {run.configuration}, choices.allow_large);
+    // A simple run streams its trajectory to its file; without files it keeps the rows for
+    // the caller.
+    RefuseWhatDoesNotFit(model, {run.configuration}, choices.allow_large, !choices.write_files);
     return run;
   }
   model::Scripts scripts = model.model().scripts;
@@ -91,7 +93,8 @@ PreparedRun PrepareRun(const tuning::RunnableModel& model, const RunPlan& plan) 
   for (const auto& c : run.space.configurations) {
     exec::BackendChoice::Parse({c.backend}).Validate(model.groups());
   }
-  RefuseWhatDoesNotFit(model, run.space.configurations, choices.allow_large);
+  // The sweeps' runs record no trajectory.
+  RefuseWhatDoesNotFit(model, run.space.configurations, choices.allow_large, false);
   return run;
 }
 

@@ -12,7 +12,10 @@
 
 #include "gesim/core/error.h"
 #include "gesim/core/number_text.h"
+#include "gesim/output/trajectory_csv.h"
+#include "gesim/output/trajectory_csv_writer.h"
 #include "gesim/output/trajectory_recorder.h"
+#include "gesim/output/trajectory_sampling.h"
 #include "gesim/synthetic/pattern.h"
 
 namespace gesim::run {
@@ -73,7 +76,7 @@ std::string Plural(int count, const char* word) {
 }  // namespace
 
 MemoryEstimate EstimateMemory(const tuning::RunnableModel& model,
-                              const exec::Configuration& configuration) {
+                              const exec::Configuration& configuration, bool rows_in_memory) {
   MemoryEstimate e;
   e.steps = model.step_count();
   bool dense = false;  // dense multiply or add: BLAS packing buffers per thread
@@ -90,7 +93,16 @@ MemoryEstimate EstimateMemory(const tuning::RunnableModel& model,
       e.factorisations += FactorBytes(g.size);
     }
     const output::TrajectoryRecorder probe(*model.system(), 0);
-    e.trajectory = kDouble * (e.steps + 1.0) * probe.columns();
+    const model::Settings& settings = model.system()->settings();
+    const double row = kDouble * probe.columns();
+    if (rows_in_memory) {
+      e.trajectory =
+          row * output::TrajectorySampling(e.steps, settings.trajectory_every).KeptRows();
+    } else {
+      // The row being assembled, and the file writer's buffer (two rows at least).
+      e.trajectory = row + std::max(static_cast<double>(output::kCsvWriterBufferBytes),
+                                    2.0 * probe.columns() * (output::kMaxCsvNumberChars + 1));
+    }
   }
   const long threads = static_cast<long>(std::max(1, configuration.explicit_threads)) *
                        std::max(1, configuration.implicit_threads);

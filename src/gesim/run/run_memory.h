@@ -25,7 +25,8 @@ struct MemoryEstimate {
   // Per group: a dense LU (n^2 doubles and the pivots), which is also the bound for a sparse
   // backend (a random pattern fills in to nearly dense).
   double factorisations = 0.0;
-  // The recorded trajectory: 8 bytes x (steps + 1) x columns (mechanisms; 0 for a scenario).
+  // The recorded trajectory (mechanisms; 0 for a scenario): kept in memory, 8 bytes x the rows
+  // kept x columns; streamed to its file, the writer's buffer whatever the number of steps.
   double trajectory = 0.0;
   int threads = 1;  // E x I
   // threads x kBytesPerThread, and with multiply or add threads x kPackingBytesPerThread.
@@ -41,9 +42,10 @@ inline constexpr double kBytesPerThread = 4.0 * 1024 * 1024;
 inline constexpr double kPackingBytesPerThread = 16.0 * 1024 * 1024;
 
 // The estimate of `model` run with `configuration`'s E x I threads (its backend does not change
-// it: every factorisation counts as dense).
+// it: every factorisation counts as dense), its trajectory kept in memory (`rows_in_memory`: a
+// run without files that hands its rows over) or streamed to its file (`gesim run`).
 MemoryEstimate EstimateMemory(const tuning::RunnableModel& model,
-                              const exec::Configuration& configuration);
+                              const exec::Configuration& configuration, bool rows_in_memory = true);
 
 // The memory a run may use on this machine: MemTotal of /proc/meminfo (else the physical pages
 // sysconf reports), or the control group's memory.max when that is lower. 0 when unknown.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gesim/core/error.h"
+#include "gesim/output/trajectory_csv_writer.h"
 #include "gesim/output/trajectory_recorder.h"
 #include "gesim/tuning/tuning_test_support.h"
 
@@ -122,6 +123,17 @@ TEST(RunMemory, AMechanismsTrajectoryIsItsRecordersSize) {
   EXPECT_EQ(e.steps, 2000);
   const output::TrajectoryRecorder recorder(*model.system(), 0);
   EXPECT_EQ(e.trajectory, 8.0 * 2001 * recorder.columns());
+  // Streamed to its file (gesim run), the trajectory is a row and the writer's buffer, whatever
+  // the number of steps.
+  const MemoryEstimate streamed = EstimateMemory(model, Threads(1, 1), false);
+  EXPECT_EQ(streamed.trajectory,
+            8.0 * recorder.columns() + static_cast<double>(output::kCsvWriterBufferBytes));
+  // trajectoryEvery keeps fewer rows in memory: steps 0, 7, ..., 1995 and 2000.
+  m.settings.trajectory_every = 7;
+  const RunnableModel sparse = RunnableModel::Compile(m, "crank.yaml");
+  EXPECT_EQ(EstimateMemory(sparse, Threads(1, 1)).trajectory,
+            8.0 * (1 + 285 + 1) * recorder.columns());
+  m.settings.trajectory_every = 1;
   EXPECT_GT(e.matrices, 0.0);
   EXPECT_GT(e.factorisations, 0.0);
   // A trajectory too long for the machine says to record fewer steps.
@@ -130,6 +142,7 @@ TEST(RunMemory, AMechanismsTrajectoryIsItsRecordersSize) {
   const RunnableModel longer = RunnableModel::Compile(m, "crank.yaml");
   const std::string why = MemoryRefusal(longer, EstimateMemory(longer, Threads(1, 1)), 8e9);
   EXPECT_NE(why.find("record fewer steps"), std::string::npos) << why;
+  EXPECT_EQ(MemoryRefusal(longer, EstimateMemory(longer, Threads(1, 1), false), 8e9), "");
 }
 
 TEST(RunMemory, ThreadsAddTheirStacks) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "gesim/core/argument_error.h"
 #include "gesim/core/text.h"
@@ -19,9 +20,17 @@ void Set(model::Scalar& scalar, double value) {
 }  // namespace
 
 const std::vector<std::string>& SettingKeys() {
-  static const std::vector<std::string> keys = {
-      "tEnd",          "tIncr",     "absoluteTolerance", "relativeTolerance", "residualTolerance",
-      "maxIterations", "onFailure", "trajectory"};
+  static const std::vector<std::string> keys = {"tEnd",
+                                                "tIncr",
+                                                "absoluteTolerance",
+                                                "relativeTolerance",
+                                                "residualTolerance",
+                                                "maxIterations",
+                                                "onFailure",
+                                                "trajectory",
+                                                "trajectoryEvery",
+                                                "trajectoryLevels",
+                                                "trajectoryFormat"};
   return keys;
 }
 
@@ -31,7 +40,8 @@ bool IsSettingKey(const std::string& key) {
 }
 
 bool IsNumericSetting(const std::string& key) {
-  return IsSettingKey(key) && key != "onFailure" && key != "trajectory";
+  return IsSettingKey(key) && key != "onFailure" && key != "trajectory" &&
+         key != "trajectoryLevels" && key != "trajectoryFormat";
 }
 
 void SetNumericSetting(model::Settings& settings, const std::string& key, double value) {
@@ -51,6 +61,12 @@ void SetNumericSetting(model::Settings& settings, const std::string& key, double
                           std::to_string(value));
     }
     settings.max_iterations = static_cast<int>(value);
+  } else if (key == "trajectoryEvery") {
+    if (!(value >= 1.0) || value != std::floor(value) || value > 1e9) {
+      throw ArgumentError("setting trajectoryEvery: must be a whole number of at least 1, not " +
+                          std::to_string(value));
+    }
+    settings.trajectory_every = static_cast<int>(value);
   } else if (IsSettingKey(key)) {
     throw ArgumentError("setting " + key + ": takes a word, not a number");
   } else {
@@ -68,10 +84,30 @@ void ApplySetting(model::Settings& settings, const std::string& key, const Setti
       throw ArgumentError(key + " needs a finite number, not " + std::to_string(number),
                           "setting-value");
     }
-    if (key == "maxIterations" && !(number >= 1.0 && number == std::floor(number))) {
+    if ((key == "maxIterations" || key == "trajectoryEvery") &&
+        !(number >= 1.0 && number == std::floor(number) && number <= 1e9)) {
       throw ArgumentError(key + " must be a whole number of at least 1", "setting-value");
     }
     SetNumericSetting(settings, key, number);
+    return;
+  }
+  if (key == "trajectoryLevels") {
+    const auto levels = word ? model::ParseTrajectoryLevels(*word) : std::nullopt;
+    if (!levels) {
+      throw ArgumentError(key + " must list some of q, v, a once each (such as q,v), not " +
+                              (word ? "'" + *word + "'" : "a number"),
+                          "setting-value");
+    }
+    settings.trajectory_levels = *levels;
+    return;
+  }
+  if (key == "trajectoryFormat") {
+    if (!word || (*word != "csv" && *word != "hdf5")) {
+      throw ArgumentError(
+          key + " must be csv or hdf5, not " + (word ? "'" + *word + "'" : "a number"),
+          "setting-value");
+    }
+    settings.trajectory_format = *word;
     return;
   }
   const bool on_failure = key == "onFailure";

@@ -1,5 +1,6 @@
 // The run settings a caller may replace over the model file's `settings` map, by the names the
-// file uses (tEnd, tIncr, the tolerances, maxIterations, onFailure, trajectory), and the
+// file uses (tEnd, tIncr, the tolerances, maxIterations, onFailure, trajectory and the
+// trajectory's trajectoryEvery, trajectoryLevels, trajectoryFormat), and the
 // parameter values it may replace: `gesim run --set`, the Python module's `set={...}` and a
 // design study's varied quantities (design_study.h) all name them so. Each front end turns its
 // own syntax into a SettingValue and adds its own prefix to the messages ("--set KEY", "set").
@@ -21,14 +22,16 @@ namespace gesim::run {
 const std::vector<std::string>& SettingKeys();
 bool IsSettingKey(const std::string& key);
 
-// The settings that take a number (every key but onFailure and trajectory).
+// The settings that take a number (every key but onFailure, trajectory, trajectoryLevels and
+// trajectoryFormat).
 bool IsNumericSetting(const std::string& key);
 
 // Sets a numeric setting. Throws ArgumentError naming the key when it is not a numeric setting
 // or when maxIterations is not a whole number of at least 1.
 void SetNumericSetting(model::Settings& settings, const std::string& key, double value);
 
-// A value as a caller gives it: a number, or a word (onFailure, trajectory).
+// A value as a caller gives it: a number, or a word (onFailure, trajectory, trajectoryLevels
+// "q,v", trajectoryFormat).
 using SettingValue = std::variant<double, std::string>;
 
 // Sets any setting. Throws ArgumentError (reason "setting-value") whose message starts with the

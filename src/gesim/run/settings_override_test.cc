@@ -18,7 +18,10 @@ TEST(SettingsOverride, NumericSettingsAreTheKeysThatTakeNumbers) {
   EXPECT_FALSE(IsNumericSetting("trajectory"));
   EXPECT_FALSE(IsNumericSetting("L1"));
   EXPECT_TRUE(IsSettingKey("onFailure"));
-  EXPECT_EQ(SettingKeys().size(), 8u);
+  EXPECT_TRUE(IsNumericSetting("trajectoryEvery"));
+  EXPECT_FALSE(IsNumericSetting("trajectoryLevels"));
+  EXPECT_FALSE(IsNumericSetting("trajectoryFormat"));
+  EXPECT_EQ(SettingKeys().size(), 11u);
 }
 
 TEST(SettingsOverride, SetsTheValueAndForgetsTheWrittenText) {
@@ -71,6 +74,28 @@ TEST(SettingsOverride, WordsAndNumbersGoWhereTheKeySays) {
   EXPECT_EQ(Refusal([&] { ApplySetting(s, "maxIterations", 2.5); }),
             "maxIterations must be a whole number of at least 1");
   EXPECT_TRUE(s.write_coordinates == false && s.t_incr.value == 0.002);  // refusals change nothing
+}
+
+TEST(SettingsOverride, TheTrajectorysSamplingLevelsAndFormat) {
+  model::Settings s;
+  ApplySetting(s, "trajectoryEvery", 10.0);
+  ApplySetting(s, "trajectoryLevels", std::string("a, q"));
+  ApplySetting(s, "trajectoryFormat", std::string("hdf5"));
+  EXPECT_EQ(s.trajectory_every, 10);
+  EXPECT_EQ(s.trajectory_levels, (model::TrajectoryLevels{true, false, true}));
+  EXPECT_EQ(s.trajectory_format, "hdf5");
+  EXPECT_EQ(Refusal([&] { ApplySetting(s, "trajectoryEvery", 0.0); }),
+            "trajectoryEvery must be a whole number of at least 1");
+  EXPECT_EQ(Refusal([&] { ApplySetting(s, "trajectoryEvery", 2.5); }),
+            "trajectoryEvery must be a whole number of at least 1");
+  EXPECT_EQ(Refusal([&] { ApplySetting(s, "trajectoryLevels", std::string("q,q")); }),
+            "trajectoryLevels must list some of q, v, a once each (such as q,v), not 'q,q'");
+  EXPECT_EQ(Refusal([&] { ApplySetting(s, "trajectoryLevels", std::string("")); }),
+            "trajectoryLevels must list some of q, v, a once each (such as q,v), not ''");
+  EXPECT_EQ(Refusal([&] { ApplySetting(s, "trajectoryFormat", std::string("npz")); }),
+            "trajectoryFormat must be csv or hdf5, not 'npz'");
+  EXPECT_EQ(s.trajectory_every, 10);  // refusals change nothing
+  EXPECT_EQ(s.trajectory_format, "hdf5");
 }
 
 TEST(SettingsOverride, OverridesSortSettingsFromParametersAndCheckValuesFirst) {

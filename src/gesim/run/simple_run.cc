@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <span>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "gesim/core/atomic_file.h"
@@ -13,10 +17,14 @@
 #include "gesim/core/version.h"
 #include "gesim/exec/backend_choice.h"
 #include "gesim/linalg/auto_solver.h"
+#include "gesim/model/model_writer.h"
 #include "gesim/output/machine_json.h"
 #include "gesim/output/run_statistics.h"
 #include "gesim/output/run_summary.h"
 #include "gesim/output/trajectory_recorder.h"
+#include "gesim/output/trajectory_sampling.h"
+#include "gesim/output/trajectory_sink.h"
+#include "gesim/output/trajectory_writer.h"
 #include "gesim/run/recorded_mechanism.h"
 #include "gesim/store/database.h"
 #include "gesim/tuning/machine_fingerprint.h"
@@ -30,7 +38,8 @@ namespace gesim::run {
 
 namespace {
 
-// A trajectory bigger than this is refused before anything is computed.
+// A trajectory kept in memory (for on_end) bigger than this is refused before anything is
+// computed; a streamed one has no such limit.
 constexpr double kMaxTrajectoryBytes = 4.0 * 1024 * 1024 * 1024;
 
 void CreateFolder(const std::string& dir) {
@@ -53,30 +62,69 @@ bool Store(const tuning::RunnableModel& model, const exec::ExecutionResult& resu
   return true;
 }
 
+// The trajectory file of a run while it goes: abandoned (its temporary file removed) unless
+// committed, also when an exception leaves RunMechanism.
+class TrajectoryFile {
+ public:
+  explicit TrajectoryFile(std::unique_ptr<output::TrajectorySink> sink) : sink_(std::move(sink)) {}
+  ~TrajectoryFile() {
+    if (sink_ && !committed_) sink_->Abandon();
+  }
+  TrajectoryFile(const TrajectoryFile&) = delete;
+  TrajectoryFile& operator=(const TrajectoryFile&) = delete;
+  output::TrajectorySink* get() const { return sink_.get(); }
+  void Commit(const std::string& summary_json) {
+    sink_->Commit(summary_json);
+    committed_ = true;
+  }
+  void Abandon() { sink_->Abandon(); }
+
+ private:
+  std::unique_ptr<output::TrajectorySink> sink_;
+  bool committed_ = false;
+};
+
 SimpleRunOutcome RunMechanism(const tuning::RunnableModel& model, const SimpleRunOptions& options) {
   const kinematics::System& system = *model.system();
+  const model::Settings& settings = system.settings();
   const std::string& file = model.file();
   const std::string& dir = options.out_dir;
-  const std::string csv_path = (std::filesystem::path(dir) / "trajectory.csv").string();
+  const std::string trajectory_name = output::TrajectoryFileName(settings.trajectory_format);
+  const std::string trajectory_path = (std::filesystem::path(dir) / trajectory_name).string();
   const std::string summary_path = (std::filesystem::path(dir) / "summary.json").string();
   const bool write = options.write_files;
+  // A format this gesim cannot write is refused before the folder is made.
+  TrajectoryFile sink(
+      write ? output::MakeTrajectoryWriter(settings.trajectory_format, trajectory_path) : nullptr);
   if (write) CreateFolder(dir);
 
-  const bool stop = system.settings().stop_on_failure;
+  const bool stop = settings.stop_on_failure;
   RecordedMechanism workload(system, stop);
   const int steps = workload.step_count();
-  {
-    output::TrajectoryRecorder probe(system, 0);
-    const double bytes = 8.0 * (steps + 1.0) * probe.columns();
+  const output::TrajectorySampling sampling(steps, settings.trajectory_every);
+  // Rows stay in memory only for an on_end that wants them; a file is written while the run
+  // goes, so its memory does not depend on the number of steps.
+  const bool keep = options.on_end && options.keep_rows;
+  int kept_rows = 0;
+  if (keep) {
+    kept_rows = sampling.KeptRows();
+    const output::TrajectoryRecorder probe = output::TrajectoryRecorder::Keeping(system, 0);
+    const double bytes = 8.0 * kept_rows * probe.columns();
     if (bytes > kMaxTrajectoryBytes) {
       throw Error(file + ": the trajectory would take " + std::to_string(bytes / 1e9) +
                   " GB of memory; " + kTrajectoryAdvice);
     }
   }
-  output::TrajectoryRecorder recorder(system, steps);
+  output::TrajectoryRecorder recorder = output::TrajectoryRecorder::Keeping(system, kept_rows);
   output::RunStatistics statistics(system);
+  if (sink.get() != nullptr) {
+    output::TrajectoryHeader header = recorder.Header();
+    header.model_name = model.name();
+    header.model_text = model::WriteModelText(model.model());
+    sink.get()->Begin(header);
+  }
   if (options.on_start) {
-    options.on_start(steps, system.settings().t_end.value, system.settings().t_incr.value);
+    options.on_start(steps, settings.t_end.value, settings.t_incr.value);
   }
 
   bool stopped = false;
@@ -98,10 +146,20 @@ SimpleRunOutcome RunMechanism(const tuning::RunnableModel& model, const SimpleRu
       stop_status = status;
     }
   };
+  // One kept row: assembled once, then to the file, the memory and on_row. Never allocates.
+  output::TrajectorySink* const out = sink.get();
+  auto record = [&](int step) {
+    if (!sampling.Keeps(step)) return;
+    const std::span<const double> row = recorder.Record(workload.simulation());
+    if (out != nullptr) out->Append(row);
+    if (options.on_row) options.on_row(step, row);
+  };
+  bool initialised = false;
   workload.after_initialise = [&](const kinematics::StepStatus& status) {
+    initialised = true;
     statistics.Observe(workload.simulation(), status);
     if (!status.ok()) on_failure_step(status);
-    if (!stopped) recorder.Record(workload.simulation());
+    if (!stopped) record(0);
   };
 
   exec::ExecutionOptions exec_options;
@@ -114,7 +172,7 @@ SimpleRunOutcome RunMechanism(const tuning::RunnableModel& model, const SimpleRu
     const kinematics::StepStatus& status = workload.step_status();
     statistics.Observe(sim, status);
     if (!status.ok()) on_failure_step(status);
-    recorder.Record(sim);
+    record(step);
     if (options.on_step) options.on_step(step, sim.time());
   };
   const exec::ExecutionResult result = exec::Execute(workload, exec_options);
@@ -128,8 +186,13 @@ SimpleRunOutcome RunMechanism(const tuning::RunnableModel& model, const SimpleRu
 
   if (options.on_end) options.on_end(recorder, statistics);
 
-  output::RunSummary summary = output::SummarizeRun(system, workload.simulation(), statistics, file,
-                                                    workload.solver_names());
+  // A cancel before the workload was prepared (Ctrl-C during the set-up) leaves it without a
+  // simulation: the summary then describes one that never stepped.
+  std::optional<kinematics::Simulation> unprepared;
+  const kinematics::Simulation& final_state =
+      initialised ? workload.simulation() : unprepared.emplace(system);
+  output::RunSummary summary =
+      output::SummarizeRun(system, final_state, statistics, file, workload.solver_names());
   summary.timings.check_s = options.check_seconds;
   summary.timings.initialise_s = options.compile_seconds + result.initialise_seconds;
   summary.timings.loop_s = result.wall_seconds;
@@ -144,17 +207,22 @@ SimpleRunOutcome RunMechanism(const tuning::RunnableModel& model, const SimpleRu
 
   if (stopped || result.cancelled) {
     summary.status = "stopped";
-    if (write) RemoveEarlierResult(csv_path);  // a stale trajectory must not pass for this run's
+    if (write) {
+      sink.Abandon();
+      RemoveEarlierResult(trajectory_path);  // a stale trajectory must not pass for this run's
+    }
     if (stopped && !result.cancelled) outcome.failure = stop_status.Describe(system);
   } else {
-    if (write) {
-      const auto write_start = SteadyClock::now();
-      recorder.WriteCsv(csv_path);
-      summary.timings.write_s = SecondsSince(write_start);
-      summary.trajectory = "trajectory.csv";
-      outcome.trajectory_path = csv_path;
-    }
     summary.status = summary.failures_total > 0 ? "failures" : "ok";
+    if (write) {
+      summary.trajectory = trajectory_name;
+      // The rows are in the file already: what is left is its last buffer, the sync and the
+      // rename. The summary it keeps (where the format can) lacks only this time.
+      const auto write_start = SteadyClock::now();
+      sink.Commit(output::SummaryToJson(summary));
+      summary.timings.write_s = SecondsSince(write_start);
+      outcome.trajectory_path = trajectory_path;
+    }
     if (summary.failures_total > 0) outcome.first_failure = summary.failures.front().message;
   }
   outcome.summary_json = output::SummaryToJson(summary);

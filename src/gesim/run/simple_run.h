@@ -1,15 +1,19 @@
 // The simple mode (docs/tuning.md): one run of one configuration through the executor, with
-// its results folder. A mechanism keeps its trajectory (DIR/trajectory.csv) and
-// DIR/summary.json; a synthetic scenario writes DIR/summary.json (its timings). With a
-// database a finished run is stored (one transaction); a cancelled one is not, so the database
-// holds only complete runs. `gesim run --mode simple` and gesim-studio's Execute both call
-// RunSimple; what they print or show comes from the callbacks and the outcome.
+// its results folder. A mechanism writes its trajectory while it runs (DIR/trajectory.csv, or
+// the file of the trajectoryFormat setting, through a TrajectorySink: a temporary file renamed
+// into place when the run ends, so memory does not depend on the number of steps and an
+// interrupted run leaves no trajectory) and DIR/summary.json; a synthetic scenario writes
+// DIR/summary.json (its timings). With a database a finished run is stored (one transaction); a
+// cancelled one is not, so the database holds only complete runs. `gesim run --mode simple` and
+// gesim-studio's Execute both call RunSimple; what they print or show comes from the callbacks and
+// the outcome.
 #ifndef GESIM_RUN_SIMPLE_RUN_H_
 #define GESIM_RUN_SIMPLE_RUN_H_
 
 #include <atomic>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,11 +57,17 @@ struct SimpleRunOptions {
   std::function<void(int step, double time)> on_step;
   // Every failed step (the one that stops the run too).
   std::function<void(const SimpleRunFailure&)> on_failure;
-  // A mechanism's run, once it ended and before its files are written: the rows recorded (all
-  // of them when it finished, up to the failure when it stopped) and its statistics. A design
-  // study (design_study.h) takes its extremes and residual from here, the Python module the
-  // trajectory.
+  // A mechanism's run, once it ended and before its files are written: the rows kept (all of
+  // them when it finished, up to the failure when it stopped; with keep_rows only) and its
+  // statistics. The Python module takes the trajectory from here, a design study the residual.
   std::function<void(const output::TrajectoryRecorder&, const output::RunStatistics&)> on_end;
+  // With on_end: its recorder holds the rows kept, in memory (refused above 4 GiB). false: the
+  // rows only go to the file and on_row; on_end sees none (memory independent of the steps).
+  bool keep_rows = true;
+  // A mechanism's run: every row kept (t = 0, every trajectoryEvery-th step, the last), in
+  // time order, as it is recorded; `step` 0 is the assembly at t = 0. Inside the step loop:
+  // keep it cheap and never allocate. A design study takes its extremes from here.
+  std::function<void(int step, std::span<const double> row)> on_row;
   // false: no results folder and no files (out_dir is not used); summary.json's text comes back
   // in the outcome, the rows through on_end (a front end that keeps them in memory: the Python
   // module).
@@ -76,7 +86,7 @@ struct SimpleRunOutcome {
   long failures = 0;  // failed steps
   exec::ExecutionResult result;
   std::string summary_path;     // DIR/summary.json; "" when write_files is false
-  std::string trajectory_path;  // DIR/trajectory.csv; "" when none was written
+  std::string trajectory_path;  // DIR/trajectory.csv (or .h5); "" when none was written
   bool stored = false;          // in `database`
   std::string summary_json;     // summary.json's text (also when write_files is false)
   bool ok() const { return status == "ok" || status == "failures"; }

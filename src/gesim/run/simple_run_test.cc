@@ -6,11 +6,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "gesim/core/argument_error.h"
 #include "gesim/core/error.h"
+#include "gesim/output/trajectory_csv.h"
 #include "gesim/tuning/machine_fingerprint.h"
 #include "gesim/tuning/tuning_test_support.h"
 
@@ -178,7 +180,7 @@ TEST(SimpleRun, InMemoryRowsEqualTheWrittenTrajectoryAndWriteFilesFalseWritesNot
     while (start <= line.size()) {
       const std::size_t comma = std::min(line.find(',', start), line.size());
       ASSERT_LT(k, rows.size());
-      EXPECT_EQ(std::stod(line.substr(start, comma - start)), rows[k++]);  // %.17g round-trips
+      EXPECT_EQ(std::stod(line.substr(start, comma - start)), rows[k++]);  // the CSV round-trips
       start = comma + 1;
     }
   }
@@ -201,6 +203,133 @@ TEST(SimpleRun, InMemoryRowsEqualTheWrittenTrajectoryAndWriteFilesFalseWritesNot
   EXPECT_TRUE(memory.trajectory_path.empty());
   EXPECT_NE(memory.summary_json.find("\"status\": \"ok\""), std::string::npos);
   EXPECT_NE(memory.summary_json.find("\"trajectory\": null"), std::string::npos);
+}
+
+// The rows the file gets with trajectoryEvery and trajectoryLevels are the ones on_row sees and
+// the in-memory rows: the steps 0, 3, 6, 9, 10 and only the positions.
+TEST(SimpleRun, EveryAndLevelsGoToTheFileOnRowAndTheMemoryAlike) {
+  const std::string folder = FreshTestFolder();
+  model::Model m = SmallMechanism();
+  m.settings.trajectory_every = 3;
+  m.settings.trajectory_levels = {true, false, false};
+  const RunnableModel model = RunnableModel::Compile(m, folder + "/m.yaml");
+  SimpleRunOptions options;
+  options.out_dir = folder + "/out";
+  std::vector<int> steps;
+  std::vector<double> streamed, kept;
+  options.on_row = [&](int step, std::span<const double> row) {
+    steps.push_back(step);
+    streamed.insert(streamed.end(), row.begin(), row.end());
+  };
+  int columns = 0;
+  options.on_end = [&](const output::TrajectoryRecorder& r, const output::RunStatistics&) {
+    columns = r.columns();
+    for (int i = 0; i < r.rows(); ++i) kept.insert(kept.end(), r.row(i).begin(), r.row(i).end());
+  };
+  const SimpleRunOutcome outcome = RunSimple(model, options);
+  ASSERT_EQ(outcome.status, "ok") << outcome.failure;
+  EXPECT_EQ(steps, (std::vector<int>{0, 3, 6, 9, 10}));
+  EXPECT_EQ(kept, streamed);
+  const output::TrajectoryTable file = output::ReadTrajectoryCsv(outcome.trajectory_path);
+  ASSERT_EQ(file.rows(), 5u);
+  ASSERT_EQ(static_cast<int>(file.names.size()), columns);
+  for (std::size_t c = 1; c < file.names.size(); ++c) {
+    EXPECT_EQ(file.names[c].substr(0, 2), "q:") << file.names[c];
+  }
+  for (std::size_t r = 0; r < file.rows(); ++r) {
+    for (std::size_t c = 0; c < file.names.size(); ++c) {
+      EXPECT_EQ(file.columns[c][r], streamed[r * file.names.size() + c]);
+    }
+    EXPECT_NEAR(file.columns[0][r], 0.01 * steps[r], 1e-12);
+  }
+  EXPECT_NE(outcome.summary_json.find("\"trajectory\": \"trajectory.csv\""), std::string::npos);
+}
+
+// Without keep_rows on_end sees no rows (the design study's case): memory independent of the
+// steps, while on_row still gets every row.
+TEST(SimpleRun, WithoutKeepRowsOnEndSeesNoRows) {
+  const std::string folder = FreshTestFolder();
+  const RunnableModel model = RunnableModel::Compile(SmallMechanism(), folder + "/m.yaml");
+  SimpleRunOptions options;
+  options.out_dir = folder + "/out";
+  options.keep_rows = false;
+  int rows_seen = -1, capacity = -1, streamed = 0;
+  options.on_row = [&](int, std::span<const double>) { ++streamed; };
+  options.on_end = [&](const output::TrajectoryRecorder& r, const output::RunStatistics&) {
+    rows_seen = r.rows();
+    capacity = r.capacity();
+  };
+  ASSERT_EQ(RunSimple(model, options).status, "ok");
+  EXPECT_EQ(rows_seen, 0);
+  EXPECT_EQ(capacity, 0);
+  EXPECT_EQ(streamed, 11);
+}
+
+// A cancel mid-run: the temporary file is removed, an earlier trajectory too, summary.json
+// says stopped.
+TEST(SimpleRun, ACancelledRunLeavesNoTrajectoryAndNoTemporaryFile) {
+  const std::string folder = FreshTestFolder();
+  const RunnableModel model = RunnableModel::Compile(SmallMechanism(), folder + "/m.yaml");
+  SimpleRunOptions options;
+  options.out_dir = folder + "/out";
+  ASSERT_EQ(RunSimple(model, options).status, "ok");  // an earlier result in the folder
+  std::atomic<bool> cancel{false};
+  options.cancel = &cancel;
+  bool temporary_seen = false;
+  options.on_step = [&](int step, double) {
+    for (const auto& e : std::filesystem::directory_iterator(options.out_dir)) {
+      temporary_seen =
+          temporary_seen || e.path().filename().string().find("trajectory.csv.tmp.") == 0;
+    }
+    if (step == 4) cancel = true;
+  };
+  const SimpleRunOutcome outcome = RunSimple(model, options);
+  EXPECT_TRUE(outcome.cancelled);
+  EXPECT_TRUE(temporary_seen);
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(options.out_dir)) {
+    files.push_back(e.path().filename().string());
+  }
+  EXPECT_EQ(files, std::vector<std::string>{"summary.json"});
+  EXPECT_NE(outcome.summary_json.find("\"trajectory\": null"), std::string::npos);
+}
+
+// Cancelled before the workload is prepared (Ctrl-C during the set-up): a summary of a run that
+// never stepped, and no trajectory, rather than an internal error.
+TEST(SimpleRun, ACancelBeforeTheFirstStepLeavesASummaryAndNoTrajectory) {
+  const std::string folder = FreshTestFolder();
+  const RunnableModel model = RunnableModel::Compile(SmallMechanism(), folder + "/m.yaml");
+  SimpleRunOptions options;
+  options.out_dir = folder + "/out";
+  const std::atomic<bool> cancel{true};
+  options.cancel = &cancel;
+  const SimpleRunOutcome outcome = RunSimple(model, options);
+  EXPECT_TRUE(outcome.cancelled);
+  EXPECT_EQ(outcome.status, "stopped");
+  EXPECT_EQ(outcome.steps_completed, 0);
+  EXPECT_TRUE(std::filesystem::exists(outcome.summary_path));
+  EXPECT_FALSE(std::filesystem::exists(folder + "/out/trajectory.csv"));
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(options.out_dir))
+    ++files;
+  EXPECT_EQ(files, 1u);  // summary.json only: no temporary file
+}
+
+TEST(SimpleRun, AFormatWithoutAWriterIsRefusedBeforeTheFolderIsMade) {
+  const std::string folder = FreshTestFolder();
+  model::Model m = SmallMechanism();
+  m.settings.trajectory_format = "hdf5";
+  const RunnableModel model = RunnableModel::Compile(m, folder + "/m.yaml");
+  SimpleRunOptions options;
+  options.out_dir = folder + "/out";
+  try {
+    const SimpleRunOutcome outcome = RunSimple(model, options);
+    // A build with the HDF5 writer writes trajectory.h5.
+    EXPECT_EQ(outcome.trajectory_path, options.out_dir + "/trajectory.h5");
+  } catch (const ArgumentError& e) {
+    EXPECT_EQ(std::string(e.what()), "trajectory.h5: this gesim has no HDF5 writer");
+    EXPECT_FALSE(std::filesystem::exists(options.out_dir));
+  }
 }
 
 }  // namespace
