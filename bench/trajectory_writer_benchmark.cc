@@ -2,7 +2,7 @@
 // output"): rows of 613 doubles, the width of the Stewart platform's trajectory (t and q, v, a of
 // its 102 coordinates and 2 outputs), of varied magnitudes, appended as the run loop does, then
 // the file committed (synced and renamed). Also the formatting alone, without the file.
-// Reproduce: build/ci/bench/trajectory_writer_benchmark --benchmark_min_time=0.5s
+// Reproduce: build/ci/bench/trajectory_writer_benchmark --benchmark_min_time=0.5
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 

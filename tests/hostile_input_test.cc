@@ -154,7 +154,8 @@ TEST_F(HostileInputTest, AnOutputFailureLeavesNoResultAndStoresNothing) {
   ASSERT_FALSE(events.empty()) << r.err;
   EXPECT_EQ(events.back()["event"], "done");
   EXPECT_EQ(events.back()["status"], "error");
-  EXPECT_EQ(events.back()["steps_completed"], 10);
+  // The trajectory is streamed: its path is refused when its file is opened, before any step.
+  EXPECT_EQ(events.back()["steps_completed"], 0);
   EXPECT_FALSE(fs::exists(Path("runs.db"))) << "a run whose results failed was stored";
 }
 
