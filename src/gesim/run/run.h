@@ -100,7 +100,7 @@ struct RunObserver {
   std::function<void(int step, double time)> on_step;
   std::function<void(const SimpleRunFailure&)> on_failure;
   // Simple mode, a mechanism: its recorded rows and statistics once after the steps
-  // (SimpleRunOptions::on_end).
+  // (SimpleRunOptions::on_end; setting it keeps the rows in memory besides the file).
   std::function<void(const output::TrajectoryRecorder&, const output::RunStatistics&)> on_end;
   // Normal mode: after each run (or skipped stored one).
   std::function<void(const tuning::SweepProgress&)> on_run;
