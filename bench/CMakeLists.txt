@@ -21,6 +21,10 @@ if(TARGET gesim_distributed)
   gesim_add_benchmark(distributed_levels_benchmark SOURCES distributed_levels_benchmark.cc
                       DEPS gesim::distributed gesim::exec nlohmann_json::nlohmann_json)
 endif()
+
+# The streaming CSV trajectory writer in MB/s (docs/performance.md, "Trajectory output").
+gesim_add_benchmark(trajectory_writer_benchmark SOURCES trajectory_writer_benchmark.cc
+                    DEPS gesim::output)
 # One frame of the studio's mechanism view with 10 000 points and links (QPainter into an
 # offscreen QImage); only when the studio is built (Qt 6).
 if(TARGET gesim_studio_widgets)
