@@ -24,10 +24,6 @@ endforeach()
 add_custom_target(gesim_python ALL DEPENDS ${gesim_python_outputs} _gesim)
 
 if(GESIM_BUILD_TESTS)
-  # Writes a trajectory.h5 from a trajectory.csv with gesim's HDF5 writer, for the h5py test.
-  add_executable(trajectory_to_hdf5 tests/trajectory_to_hdf5.cc)
-  target_link_libraries(trajectory_to_hdf5 PRIVATE gesim::output gesim_options)
-  add_dependencies(gesim_python trajectory_to_hdf5)
   # pytest under ctest, one test per file: the module from this build, the CLI beside it for the
   # cross-checks.
   file(GLOB gesim_python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
@@ -38,7 +34,7 @@ if(GESIM_BUILD_TESTS)
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(python_${stem} PROPERTIES
                          LABELS python
-                         ENVIRONMENT "PYTHONPATH=${GESIM_PYTHON_DIR};GESIM_CLI=$<TARGET_FILE:gesim>;GESIM_TRAJECTORY_TO_HDF5=$<TARGET_FILE:trajectory_to_hdf5>;GESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1"
+                         ENVIRONMENT "PYTHONPATH=${GESIM_PYTHON_DIR};GESIM_CLI=$<TARGET_FILE:gesim>;GESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1"
                          TIMEOUT 600)
   endforeach()
 endif()

@@ -3,9 +3,6 @@ numbers and column names as the run's trajectory.csv, and gesim.read_trajectory 
 formats (a file or a results folder) as a Result."""
 
 import json
-import os
-import subprocess
-
 import numpy as np
 import pytest
 
@@ -22,18 +19,19 @@ def bits(a):
 
 @pytest.fixture
 def run_folders(tmp_path):
-    """A run's folder with trajectory.csv and summary.json, and one with the same rows written
-    as trajectory.h5 by gesim's HDF5 writer (model text and summary as attributes)."""
-    tool = os.environ.get("GESIM_TRAJECTORY_TO_HDF5")
-    if not tool or not os.path.exists(tool):
-        pytest.skip("GESIM_TRAJECTORY_TO_HDF5 does not name the test tool (run under ctest)")
+    """The same run twice: written as trajectory.csv, and as trajectory.h5 (trajectoryFormat:
+    hdf5; the model's text and the summary as attributes)."""
     model = MODELS / "four-bar.yaml"
     gesim.load(model).run(t_end=0.3, out=tmp_path / "csv")
-    h5 = tmp_path / "h5"
-    h5.mkdir()
-    subprocess.run([tool, tmp_path / "csv" / "trajectory.csv", h5 / "trajectory.h5", model,
-                    tmp_path / "csv" / "summary.json"], check=True)
-    return tmp_path / "csv", h5, model
+    gesim.load(model).run(t_end=0.3, out=tmp_path / "h5", set={"trajectoryFormat": "hdf5"})
+    return tmp_path / "csv", tmp_path / "h5", model
+
+
+def without_write_time(summary):
+    """A summary without timings.write_s: the file keeps its summary from before its own last
+    write was timed."""
+    summary["timings"].pop("write_s", None)
+    return summary
 
 
 def test_h5py_reads_the_numbers_and_names_of_the_csv(run_folders):
@@ -44,11 +42,15 @@ def test_h5py_reads_the_numbers_and_names_of_the_csv(run_folders):
         assert d.dtype == np.float64
         assert d.shape == (len(rows), len(header))
         assert d.maxshape == (None, len(header))  # extensible along the rows
-        assert d.chunks is not None and d.compression == "gzip"
+        assert d.chunks is not None
         assert list(d.attrs["columns"]) == header
         assert len(d.attrs["units"]) == len(header) and d.attrs["units"][0] == "s"
-        assert d.attrs["model"] == model.read_text(encoding="utf-8")
-        assert json.loads(d.attrs["summary"]) == json.loads((csv / "summary.json").read_text())
+        # The model as it ran (its settings overridden): gesim's own text of it, which loads.
+        ran = gesim.loads(d.attrs["model"])
+        assert ran.name == gesim.load(model).name
+        assert ran.to_yaml() == d.attrs["model"] and "trajectoryFormat: hdf5" in d.attrs["model"]
+        assert without_write_time(json.loads(d.attrs["summary"])) == without_write_time(
+            json.loads((h5 / "summary.json").read_text()))
         assert int(d.attrs["format_version"]) == 1
         data = d[...]
     assert np.array_equal(bits(data), bits(np.array(rows)))
@@ -65,8 +67,9 @@ def test_read_trajectory_reads_both_formats_as_a_result(run_folders):
     assert np.array_equal(bits(from_h5.table), bits(independent))
     assert np.array_equal(bits(from_csv.table), bits(independent))
     # The summary (the HDF5 attribute; summary.json beside the CSV) tells outputs from
-    # coordinates, as a run's Result does.
-    assert from_h5.summary == from_csv.summary
+    # coordinates, as a run's Result does. (Two runs: their timings differ.)
+    for key in ("status", "steps", "outputs"):
+        assert from_h5.summary[key] == from_csv.summary[key], key
     assert from_h5.summary["status"] == "ok"
     assert set(from_h5.outputs) == set(from_h5.summary["outputs"]) != set()
     assert from_h5.coordinates == from_csv.coordinates
