@@ -10,7 +10,7 @@ gesim_add_library(output
                           run_statistics.cc run_summary.cc progress.cc nice_ticks.cc chart.cc
                           svg_plot.cc plot_font.cc cairo_plot.cc study_table.cc study_plot.cc
                           trajectory_positions.cc assembled_positions.cc trajectory_hdf5.cc
-                          trajectory_file.cc
+                          trajectory_file.cc background_trajectory_sink.cc
                   DEPS gesim::kinematics gesim::core nlohmann_json::nlohmann_json
                   PRIVATE_DEPS PkgConfig::CAIRO PkgConfig::HDF5)
 target_compile_definitions(gesim_output PRIVATE GESIM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
@@ -24,6 +24,7 @@ gesim_add_test(output_test
                        progress_test.cc study_table_test.cc study_plot_test.cc
                        trajectory_positions_test.cc assembled_positions_test.cc
                        trajectory_hdf5_test.cc trajectory_file_test.cc
+                       background_trajectory_sink_test.cc
                DEPS gesim::output nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::HDF5)
 # Its own binary: gesim_allocation_counter replaces the global operator new.
 gesim_add_test(output_allocation_test SOURCES output_allocation_test.cc

@@ -6,9 +6,12 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <span>
 #include <string>
 
 #include "gesim/core/allocation_counter.h"
+#include "gesim/output/background_trajectory_sink.h"
 #include "gesim/output/progress.h"
 #include "gesim/output/run_statistics.h"
 #include "gesim/output/testing_models.h"
@@ -118,6 +121,35 @@ TEST(OutputAllocationTest, StreamingARunsRowsToItsCsvFileDoesNotAllocate) {
   EXPECT_EQ(after - before, 0);
   EXPECT_GT(std::filesystem::file_size(path), 2 * kCsvWriterBufferBytes);  // it flushed
   std::filesystem::remove_all(dir);
+}
+
+// The step loop's side of a background writer: the row copied into the ring, the writer thread
+// woken now and then. (The inner sink here keeps nothing, so that the count is the loop's.)
+TEST(OutputAllocationTest, HandingRowsToTheBackgroundWriterDoesNotAllocate) {
+  class Discard : public TrajectorySink {
+   public:
+    void Begin(const TrajectoryHeader&) override {}
+    void Append(std::span<const double>) override {}
+    void Commit(const std::string&) override {}
+    void Abandon() noexcept override {}
+    const std::string& path() const override { return path_; }
+
+   private:
+    std::string path_;
+  };
+  BackgroundTrajectorySink sink(std::make_unique<Discard>(), 1024);
+  TrajectoryHeader header;
+  header.names = {"t", "q:x", "v:x", "a:x"};
+  sink.Begin(header);
+  double row[4] = {0.0, 1.0, 2.0, 3.0};
+  const long before = gesim::testing::AllocationCount();
+  for (int k = 0; k < 100000; ++k) {
+    row[0] = k * 1e-3;
+    sink.Append(row);
+  }
+  const long after = gesim::testing::AllocationCount();
+  sink.Commit("");
+  EXPECT_EQ(after - before, 0);
 }
 
 }  // namespace

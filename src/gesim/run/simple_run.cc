@@ -18,6 +18,7 @@
 #include "gesim/exec/backend_choice.h"
 #include "gesim/linalg/auto_solver.h"
 #include "gesim/model/model_writer.h"
+#include "gesim/output/background_trajectory_sink.h"
 #include "gesim/output/machine_json.h"
 #include "gesim/output/run_statistics.h"
 #include "gesim/output/run_summary.h"
@@ -93,9 +94,12 @@ SimpleRunOutcome RunMechanism(const tuning::RunnableModel& model, const SimpleRu
   const std::string trajectory_path = (std::filesystem::path(dir) / trajectory_name).string();
   const std::string summary_path = (std::filesystem::path(dir) / "summary.json").string();
   const bool write = options.write_files;
-  // A format this gesim cannot write is refused before the folder is made.
+  // A format this gesim cannot write is refused before the folder is made. The file is
+  // formatted and written on a thread of its own, beside the steps.
   TrajectoryFile sink(
-      write ? output::MakeTrajectoryWriter(settings.trajectory_format, trajectory_path) : nullptr);
+      write ? std::make_unique<output::BackgroundTrajectorySink>(
+                  output::MakeTrajectoryWriter(settings.trajectory_format, trajectory_path))
+            : nullptr);
   if (write) CreateFolder(dir);
 
   const bool stop = settings.stop_on_failure;
