@@ -108,31 +108,6 @@ class Handle {
   herr_t (*close_)(hid_t);
 };
 
-// mkstemp's 0600 would make a result only its owner can read; a new file gets 0666 less the
-// umask, read from /proc because umask() can only be read by setting it (a race with threads).
-mode_t NewFileMode() {
-  mode_t mask = 022;
-  if (std::FILE* f = std::fopen("/proc/self/status", "r")) {
-    char line[256];
-    while (std::fgets(line, sizeof line, f) != nullptr) {
-      unsigned value = 0;
-      if (std::sscanf(line, "Umask: %o", &value) == 1) {
-        mask = static_cast<mode_t>(value);
-        break;
-      }
-    }
-    std::fclose(f);
-  }
-  return 0666 & ~mask;
-}
-
-std::string Folder(const std::string& path) {
-  const std::size_t slash = path.rfind('/');
-  if (slash == std::string::npos) return ".";
-  if (slash == 0) return "/";
-  return path.substr(0, slash);
-}
-
 // A variable-length UTF-8 string type (h5py reads it as str).
 hid_t StringType() {
   const hid_t type = H5Tcopy(H5T_C_S1);
@@ -218,9 +193,7 @@ void Hdf5TrajectoryWriter::Begin(const TrajectoryHeader& header) {
     temporary_.clear();
     FailWrite(path_, reason + "; check that the folder exists and is writable");
   }
-  struct stat existing {};
-  const bool exists = ::stat(target_.c_str(), &existing) == 0;
-  ::fchmod(fd, exists ? (existing.st_mode & 07777) : NewFileMode());
+  ::fchmod(fd, static_cast<mode_t>(ResultFileMode(target_)));
   ::close(fd);
   begun_ = true;
 
@@ -361,11 +334,7 @@ void Hdf5TrajectoryWriter::Commit(const std::string& summary_json) {
   }
   begun_ = false;
   temporary_.clear();
-  const int dir = ::open(Folder(target_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dir >= 0) {
-    ::fsync(dir);
-    ::close(dir);
-  }
+  SyncFolderOf(target_);
 }
 
 void Hdf5TrajectoryWriter::CloseHandles() noexcept {
