@@ -183,7 +183,8 @@ def test_sigint_from_another_thread_interrupts_within_a_step(tmp_path):
 
 
 def test_two_threads_run_concurrently_with_the_same_results():
-    m = gesim.new("four-bar", t_end=0.2)
+    # Runs long enough (5000 steps of a Stewart platform) for both to be in flight at once.
+    m = gesim.new("stewart", t_end=0.5)
     reference = m.run(t_incr=1e-4)
     results, order, errors = {}, [], []
 
