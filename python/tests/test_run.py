@@ -183,14 +183,16 @@ def test_sigint_from_another_thread_interrupts_within_a_step(tmp_path):
 
 
 def test_two_threads_run_concurrently_with_the_same_results():
-    # Runs long enough (5000 steps of a Stewart platform) for both to be in flight at once.
-    m = gesim.new("stewart", t_end=0.5)
+    # Runs long enough (20 000 steps of a Stewart platform) that the two are in flight at once.
+    m = gesim.new("stewart", t_end=2.0)
     reference = m.run(t_incr=1e-4)
-    results, order, errors = {}, [], []
+    results, spans, errors = {}, {}, []
 
     def work(name):
         try:
-            results[name] = m.run(t_incr=1e-4, progress=lambda s, n, t: order.append(name))
+            start = time.monotonic()
+            results[name] = m.run(t_incr=1e-4)
+            spans[name] = (start, time.monotonic())
         except Exception as e:  # pragma: no cover - reported below
             errors.append(e)
 
@@ -202,9 +204,9 @@ def test_two_threads_run_concurrently_with_the_same_results():
     assert not errors
     for r in results.values():
         assert np.array_equal(r.table, reference.table)
-    # Both were in flight at once: their steps interleave.
-    switches = sum(1 for x, y in zip(order, order[1:]) if x != y)
-    assert switches >= 2, switches
+    # Both were in flight at once: each started before the other ended.
+    (a0, a1), (b0, b1) = spans["a"], spans["b"]
+    assert a0 < b1 and b0 < a1, spans
 
 
 def test_the_gil_is_released_while_the_engine_runs():
