@@ -74,6 +74,12 @@ TEST(OutputAllocationTest, RecordingInsideTheStepLoopDoesNotAllocate) {
 // nothing of gesim's allocates on the way. (HDF5 is C: what it mallocs for its bookkeeping
 // once per chunk is not counted here, and is independent of the number of rows.)
 TEST(OutputAllocationTest, Hdf5AppendDoesNotAllocate) {
+  if (gesim::testing::AllocationCountIncludesMalloc()) {
+    GTEST_SKIP()
+        << "the sanitizer build counts every thread's malloc calls, the libraries' own "
+           "included (HDF5's per chunk); gesim's allocations are counted in the build without "
+           "sanitizers";
+  }
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("gesim_alloc_test." + std::to_string(::getpid()) + ".h5"))
                                .string();
@@ -126,6 +132,12 @@ TEST(OutputAllocationTest, StreamingARunsRowsToItsCsvFileDoesNotAllocate) {
 // The step loop's side of a background writer: the row copied into the ring, the writer thread
 // woken now and then. (The inner sink here keeps nothing, so that the count is the loop's.)
 TEST(OutputAllocationTest, HandingRowsToTheBackgroundWriterDoesNotAllocate) {
+  if (gesim::testing::AllocationCountIncludesMalloc()) {
+    GTEST_SKIP() << "the sanitizer build counts every thread's malloc calls, the libraries' own "
+                    "included (the C++ runtime's on the writer thread); gesim's allocations are "
+                    "counted in the build without "
+                    "sanitizers";
+  }
   class Discard : public TrajectorySink {
    public:
     void Begin(const TrajectoryHeader&) override {}

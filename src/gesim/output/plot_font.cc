@@ -88,7 +88,11 @@ double PlotTextWidth(const std::string& text, double pixel_size) {
 #endif
 #ifdef GESIM_LEAK_SANITIZER
 extern "C" const char* __lsan_default_suppressions();
-extern "C" const char* __lsan_default_suppressions() { return "leak:libfontconfig.so\n"; }
+// libhdf5's: its exit-time cleanup is off (trajectory_hdf5.cc: it crashes after a failed
+// write), so what it keeps for the process's lifetime is still held at exit.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libfontconfig.so\nleak:libhdf5_serial.so\n";
+}
 extern "C" const char* __lsan_default_options();
 extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
 #endif
