@@ -22,6 +22,11 @@
 namespace gesim::output {
 namespace {
 
+// The same doubles to the last bit (memcmp, which must not see the null data() of no rows).
+bool SameBits(const double* a, const double* b, std::size_t n) {
+  return n == 0 || std::memcmp(a, b, n * sizeof(double)) == 0;
+}
+
 namespace fs = std::filesystem;
 
 class TrajectoryHdf5Test : public ::testing::Test {
@@ -151,13 +156,12 @@ TEST_P(TrajectoryHdf5RoundTrip, EqualsTheCsvBitForBit) {
   ASSERT_EQ(csv.rows(), GetParam().rows);
   ASSERT_EQ(hdf5.columns.size(), csv.columns.size());
   for (std::size_t c = 0; c < csv.columns.size(); ++c) {
-    EXPECT_EQ(
-        std::memcmp(hdf5.columns[c].data(), csv.columns[c].data(), csv.rows() * sizeof(double)), 0)
+    EXPECT_TRUE(SameBits(hdf5.columns[c].data(), csv.columns[c].data(), csv.rows()))
         << "column " << header.names[c];
   }
   const std::vector<double> back = Flatten(hdf5);
   ASSERT_EQ(back.size(), values.size());
-  EXPECT_EQ(std::memcmp(back.data(), values.data(), values.size() * sizeof(double)), 0);
+  EXPECT_TRUE(SameBits(back.data(), values.data(), values.size()));
 }
 
 constexpr std::size_t kChunk = Hdf5TrajectoryWriter::kMaxChunkRows;
