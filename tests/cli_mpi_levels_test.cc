@@ -53,18 +53,9 @@ class CliMpiLevelsTest : public CliFolderTest {
   }
 
   CliResult Mpirun(int ranks, const std::vector<std::string>& args, int timeout_s = 300) const {
-    std::string command = "cd " + Quote(dir_.string()) + " && timeout -s KILL " +
-                          std::to_string(timeout_s) + " mpirun -n " + std::to_string(ranks) +
-                          " --oversubscribe --allow-run-as-root " + Quote(GESIM_CLI);
-    for (const auto& a : args) command += " " + Quote(a);
-    command += " >stdout.txt 2>stderr.txt </dev/null";
-    const int status = std::system(command.c_str());
-    CliResult r;
-    r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.signalled = !WIFEXITED(status) || r.rc > 128;
-    r.out = Slurp(dir_ / "stdout.txt");
-    r.err = Slurp(dir_ / "stderr.txt");
-    return r;
+    return RunCommand(
+        "</dev/null mpirun -n " + std::to_string(ranks) + " --oversubscribe --allow-run-as-root",
+        args, timeout_s);
   }
 
   nlohmann::json Summary(const std::string& dir) const {
